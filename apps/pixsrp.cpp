@@ -1,0 +1,165 @@
+// pixsrp: the command line over the library (SPEC 3). Parses arguments, calls the library, prints.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "pixsrp/atomic_file.h"
+#include "pixsrp/error.h"
+#include "pixsrp/hit_cloud.h"
+#include "pixsrp/model_check.h"
+#include "pixsrp/report.h"
+#include "pixsrp/spacecraft_loader.h"
+#include "pixsrp/srp_model.h"
+#include "pixsrp/sun.h"
+#include "pixsrp/units.h"
+#include "pixsrp/version.h"
+#include "progress_bar.h"
+
+namespace {
+
+using namespace pixsrp;
+
+struct CommonOptions {
+  std::string pitch = "5mm";
+  int bounces = kDefaultBounces;
+  int diffuseRays = 0;
+  double flux = kDefaultFlux_Wpm2;
+  int threads = 0;
+  bool quiet = false;
+
+  void addTo(CLI::App& cmd) {
+    cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
+    cmd.add_option("--bounces", bounces, "Specular bounces after the first hit")->capture_default_str()->check(CLI::NonNegativeNumber);
+    cmd.add_option("--diffuse-rays", diffuseRays, "Cosine-distributed rays per diffuse reflection (0 = off)")->capture_default_str();
+    cmd.add_option("--flux", flux, "Solar irradiance E [W/m^2]")->capture_default_str();
+    cmd.add_option("--threads", threads, "Threads (0 = every core)")->capture_default_str()->check(CLI::NonNegativeNumber);
+    cmd.add_flag("--quiet", quiet, "No progress bar");
+  }
+
+  TraceSettings settings() const {
+    TraceSettings s;
+    try {
+      s.pitch_m = parseLength_m(pitch);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--pitch", 0, e.what());
+    }
+    if (diffuseRays != 0)
+      throw InputError("--diffuse-rays", 0, "diffuse secondary rays are not available in this version; use 0");
+    if (!(flux > 0.0) || !std::isfinite(flux)) throw InputError("--flux", 0, "the irradiance must be a positive number");
+    s.bounces = bounces;
+    s.flux_Wpm2 = flux;
+    s.threads = threads;
+    return s;
+  }
+};
+
+std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* option) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw InputError(option, 0, fmt::format("'{}' is not a number", item));
+    values.push_back(v);
+  }
+  if (values.size() != count) throw InputError(option, 0, fmt::format("expected {} comma-separated numbers, got '{}'", count, text));
+  return values;
+}
+
+int runForce(const std::string& modelPath, const CommonOptions& common, const std::optional<std::string>& sunText,
+             const std::optional<std::string>& latlonText, const std::optional<double>& eps,
+             const std::optional<double>& perturb, bool json, const std::string& hitsPath) {
+  TraceSettings settings = common.settings();
+  if ((sunText ? 1 : 0) + (latlonText ? 1 : 0) + (eps ? 1 : 0) != 1)
+    throw InputError("force", 0, "give exactly one of --sun, --latlon and --eps");
+  if (perturb && !eps) throw InputError("--perturb-deg", 0, "--perturb-deg goes with --eps");
+  Vec3 sun_B, articulationSun_B;
+  if (sunText) {
+    const auto v = parseNumbers(*sunText, 3, "--sun");
+    sun_B = Vec3(v[0], v[1], v[2]);
+    if (sun_B.norm() < 1e-12) throw InputError("--sun", 0, "the Sun vector must not be zero");
+    sun_B.normalize();
+    articulationSun_B = sun_B;
+  } else if (latlonText) {
+    const auto v = parseNumbers(*latlonText, 2, "--latlon");
+    if (std::abs(v[0]) > 90.0) throw InputError("--latlon", 0, "latitude must lie in [-90, 90]");
+    sun_B = articulationSun_B = sunFromLatLon(v[0], v[1]);
+  } else {
+    if (*eps < 0.0 || *eps > 180.0) throw InputError("--eps", 0, "the EPS angle must lie in [0, 180] deg");
+    articulationSun_B = sunFromEps(*eps);
+    sun_B = sunFromEpsPerturbed(*eps, perturb.value_or(0.0));
+  }
+  settings.recordHits = !hitsPath.empty();
+
+  const SrpModel model(loadSpacecraft(modelPath), common.threads);
+  app::ProgressBar bar(common.quiet);
+  settings.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
+  const SrpResult result = model.compute(sun_B, articulationSun_B, settings);
+  bar.finish();
+  if (!hitsPath.empty()) writeFileAtomically(hitsPath, [&](std::ostream& out) { writeHitCloudPly(out, result.hits); }, true);
+  std::cout << (json ? forceReportJson(result) : forceReportText(result));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pixsrp: solar radiation pressure of spacecraft by pixel-array ray tracing"};
+  app.set_version_flag("--version", std::string("pixsrp ") + kVersion);
+  app.require_subcommand(1);
+
+  CommonOptions common;
+  std::string modelPath;
+
+  CLI::App* force = app.add_subcommand("force", "Force, acceleration and torque for one Sun direction");
+  std::optional<std::string> sunText, latlonText, hitsPathOpt;
+  std::optional<double> eps, perturb;
+  bool json = false;
+  std::string hitsPath;
+  force->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+  force->add_option("--sun", sunText, "Sun direction in B: X,Y,Z");
+  force->add_option("--latlon", latlonText, "Sun latitude,longitude in B [deg]");
+  force->add_option("--eps", eps, "EPS angle [deg] of a yaw-steered spacecraft");
+  force->add_option("--perturb-deg", perturb, "Non-nominal attitude: perturbation angle [deg] (with --eps)");
+  force->add_flag("--json", json, "Print one JSON object");
+  force->add_option("--hits", hitsPath, "Write the hit point cloud (PLY)");
+  common.addTo(*force);
+
+  CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
+  check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
+    if (check->parsed()) {
+      std::cout << checkReportText(checkSpacecraft(loadSpacecraft(modelPath)));
+      return 0;
+    }
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

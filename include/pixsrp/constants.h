@@ -1,0 +1,12 @@
+#pragma once
+// Physical constants and defaults of SPEC 1.
+
+namespace pixsrp {
+
+inline constexpr double kSpeedOfLight_mps = 299'792'458.0;
+inline constexpr double kDefaultFlux_Wpm2 = 1361.0;          // irradiance at 1 AU
+inline constexpr double kAstronomicalUnit_m = 149'597'870'700.0;
+inline constexpr double kDefaultPitch_m = 5e-3;
+inline constexpr int kDefaultBounces = 3;
+
+}  // namespace pixsrp

@@ -1,0 +1,13 @@
+#pragma once
+#include <ostream>
+#include <vector>
+
+#include "pixsrp/srp_result.h"
+
+namespace pixsrp {
+
+/// Binary little-endian PLY point cloud of hits (SPEC 4.6): x y z nx ny nz (float), bounce (uchar),
+/// component (int), fx fy fz (float, N). Opens in MeshLab, CloudCompare and ParaView.
+void writeHitCloudPly(std::ostream& out, const std::vector<HitRecord>& hits);
+
+}  // namespace pixsrp

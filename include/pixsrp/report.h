@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+#include "pixsrp/model_check.h"
+#include "pixsrp/srp_result.h"
+
+namespace pixsrp {
+
+/// `pixsrp force --json`: one JSON object with the keys of SPEC 3.
+std::string forceReportJson(const SrpResult& result);
+
+/// `pixsrp force`: the same values as `key: value` lines and a per-component table.
+std::string forceReportText(const SrpResult& result);
+
+/// `pixsrp check`: the model summary and its warnings.
+std::string checkReportText(const ModelSummary& summary);
+
+}  // namespace pixsrp

@@ -1,0 +1,47 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "pixsrp/constants.h"
+#include "pixsrp/spacecraft.h"
+#include "pixsrp/srp_result.h"
+
+namespace pixsrp {
+
+struct TraceSettings {
+  double pitch_m = kDefaultPitch_m;     // pixel spacing
+  int bounces = kDefaultBounces;        // specular bounces after the first hit
+  double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
+  int threads = 0;                      // 0 = every core
+  bool recordHits = false;              // fill SrpResult::hits
+  /// Called from the calling thread with the primary rays done and in all; may be empty.
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+};
+
+/// A spacecraft made ready to trace: its Embree scene is built once and posed per Sun direction.
+/// One direction is traced in parallel; calls on one SrpModel must not overlap.
+class SrpModel {
+ public:
+  /// `threads` caps Embree's build threads (0 = every core).
+  explicit SrpModel(Spacecraft craft, int threads = 0);
+  ~SrpModel();
+  SrpModel(const SrpModel&) = delete;
+  SrpModel& operator=(const SrpModel&) = delete;
+
+  const Spacecraft& spacecraft() const { return craft_; }
+
+  /// Force and torque for the Sun direction `sun_B`, articulations set for that same Sun.
+  SrpResult compute(const Vec3& sun_B, const TraceSettings& settings) const;
+
+  /// Articulations set for `articulationSun_B`, light from `sun_B`: Ziebart's non-nominal
+  /// attitude, where arrays track the nominal Sun while the body is perturbed (SPEC 1).
+  SrpResult compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;
+
+ private:
+  struct Impl;
+  Spacecraft craft_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pixsrp

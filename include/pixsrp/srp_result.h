@@ -1,0 +1,43 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pixsrp/vec.h"
+
+namespace pixsrp {
+
+/// One ray-surface hit, for the point cloud of SPEC 4.6.
+struct HitRecord {
+  Vec3 point_B;
+  Vec3 normal_B;      // normal of the lit side
+  Vec3 force_N;       // force of this hit on the spacecraft
+  int bounce = 0;     // 0 = primary, 1 = secondary, ...
+  int component = 0;  // index into Spacecraft::components
+};
+
+struct ComponentResult {
+  std::string name;
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+  std::uint64_t hits = 0;         // all bounce levels
+};
+
+/// SRP on the spacecraft for one Sun direction, at the irradiance of the settings (1 AU by default).
+struct SrpResult {
+  Vec3 sun_B = Vec3::Zero();              // unit vector to the Sun in B
+  Vec3 force_N = Vec3::Zero();
+  Vec3 accel_mps2 = Vec3::Zero();         // force / mass
+  Vec3 torque_Nm = Vec3::Zero();          // about the centre of mass
+  double interceptedArea_m2 = 0.0;        // primary hits x pixel area
+  std::uint64_t primaryRays = 0;          // pixels of the array
+  std::uint64_t rays = 0;                 // every ray cast, primaries and reflections
+  std::vector<std::uint64_t> hitsPerBounce;  // [0] primary hits, [1] secondary, ...
+  std::vector<ComponentResult> components;
+  std::vector<HitRecord> hits;            // only when asked for
+  double seconds = 0.0;                   // tracing time
+  double pitch_m = 0.0;
+  int bounces = 0;
+};
+
+}  // namespace pixsrp

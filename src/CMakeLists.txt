@@ -1,0 +1,35 @@
+add_library(pixsrp SHARED
+  articulation.cpp
+  atomic_file.cpp
+  embree_scene.cpp
+  hit_cloud.cpp
+  mesh_import.cpp
+  model_check.cpp
+  optics.cpp
+  pixel_array.cpp
+  polygon.cpp
+  report.cpp
+  shapes/disc.cpp
+  shapes/triangle_mesh.cpp
+  spacecraft.cpp
+  spacecraft_loader.cpp
+  srp_model.cpp
+  sun.cpp
+  units.cpp
+)
+add_library(pixsrp::pixsrp ALIAS pixsrp)
+target_include_directories(pixsrp PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(pixsrp PUBLIC cxx_std_20)
+target_link_libraries(pixsrp
+  PUBLIC Eigen3::Eigen
+  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+          $<BUILD_INTERFACE:pixsrp_warnings>)
+set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS pixsrp EXPORT pixsrpTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,58 @@
+#pragma once
+// Force and torque sums of a part of the pixel array (internal). Partial sums are combined in a
+// fixed order so that results do not depend on the thread count.
+#include <cstdint>
+#include <vector>
+
+#include "pixsrp/srp_result.h"
+
+namespace pixsrp::detail {
+
+struct Accumulator {
+  struct PerComponent {
+    Vec3 force_N = Vec3::Zero();
+    Vec3 torque_Nm = Vec3::Zero();
+    std::uint64_t hits = 0;
+  };
+
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();
+  std::uint64_t rays = 0;
+  std::vector<std::uint64_t> hitsPerBounce;
+  std::vector<PerComponent> components;
+  std::vector<HitRecord> hits;
+
+  void reset(std::size_t componentCount, int bounces) {
+    force_N.setZero();
+    torque_Nm.setZero();
+    rays = 0;
+    hitsPerBounce.assign(static_cast<std::size_t>(bounces) + 1, 0);
+    components.assign(componentCount, {});
+    hits.clear();
+  }
+
+  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque) {
+    force_N += force;
+    torque_Nm += torque;
+    ++hitsPerBounce[bounce];
+    auto& c = components[component];
+    c.force_N += force;
+    c.torque_Nm += torque;
+    ++c.hits;
+  }
+
+  void add(const Accumulator& o) {
+    force_N += o.force_N;
+    torque_Nm += o.torque_Nm;
+    rays += o.rays;
+    for (std::size_t i = 0; i < hitsPerBounce.size(); ++i) hitsPerBounce[i] += o.hitsPerBounce[i];
+    for (std::size_t i = 0; i < components.size(); ++i) {
+      components[i].force_N += o.components[i].force_N;
+      components[i].torque_Nm += o.components[i].torque_Nm;
+      components[i].hits += o.components[i].hits;
+    }
+    hits.insert(hits.end(), o.hits.begin(), o.hits.end());
+  }
+};
+
+}  // namespace pixsrp::detail

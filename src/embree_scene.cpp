@@ -1,0 +1,220 @@
+#include "embree_scene.h"
+
+#include <fmt/format.h>
+
+#include <cfloat>
+#include <cmath>
+#include <stdexcept>
+
+namespace pixsrp::detail {
+
+EmbreeDevice::EmbreeDevice(int threads) {
+  const std::string config = threads > 0 ? fmt::format("threads={}", threads) : std::string();
+  device_ = rtcNewDevice(config.c_str());
+  if (!device_) throw std::runtime_error(fmt::format("Embree: cannot create a device ({})", static_cast<int>(rtcGetDeviceError(nullptr))));
+  rtcSetDeviceErrorFunction(device_, &EmbreeDevice::onError, this);
+}
+
+EmbreeDevice::~EmbreeDevice() { rtcReleaseDevice(device_); }
+
+void EmbreeDevice::onError(void* self, RTCError code, const char* message) {
+  static_cast<EmbreeDevice*>(self)->lastError_ = fmt::format("code {}: {}", static_cast<int>(code), message ? message : "");
+}
+
+void EmbreeDevice::check(const char* during) {
+  if (lastError_.empty()) return;
+  const std::string error = std::move(lastError_);
+  lastError_.clear();
+  throw std::runtime_error(fmt::format("Embree error while {}: {}", during, error));
+}
+
+namespace {
+
+// ---- Analytic surfaces as Embree user geometry: intersected in double from the float ray. ----
+
+template <class S>
+void boundsOf(const RTCBoundsFunctionArguments* args) {
+  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
+  const Bounds3 b = bounds(shape);
+  const double pad = 1e-6 * (b.diagonal().norm() + b.hi.cwiseAbs().maxCoeff() + b.lo.cwiseAbs().maxCoeff());
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = static_cast<float>(b.lo.x() - pad), out->lower_y = static_cast<float>(b.lo.y() - pad);
+  out->lower_z = static_cast<float>(b.lo.z() - pad), out->upper_x = static_cast<float>(b.hi.x() + pad);
+  out->upper_y = static_cast<float>(b.hi.y() + pad), out->upper_z = static_cast<float>(b.hi.z() + pad);
+}
+
+template <class S>
+void intersectN(const RTCIntersectFunctionNArguments* args) {
+  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    const auto t = intersect(shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    if (!t) continue;
+    RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
+    const Vec3 ng = frontNormal(shape);
+    RTCHitN_Ng_x(hit, n, i) = static_cast<float>(ng.x());
+    RTCHitN_Ng_y(hit, n, i) = static_cast<float>(ng.y());
+    RTCHitN_Ng_z(hit, n, i) = static_cast<float>(ng.z());
+    RTCHitN_u(hit, n, i) = 0.0f;
+    RTCHitN_v(hit, n, i) = 0.0f;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
+}
+
+template <class S>
+void occludedN(const RTCOccludedFunctionNArguments* args) {
+  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
+    const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+    if (intersect(shape, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
+      RTCRayN_tfar(args->ray, n, i) = -INFINITY;
+  }
+}
+
+RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices_m.size()));
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices_m[i][k]);
+  auto* idx = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.size()));
+  for (std::size_t t = 0; t < mesh.size(); ++t)
+    for (int k = 0; k < 3; ++k) idx[3 * t + k] = mesh.triangles[t][k];
+  return geom;
+}
+
+template <class S>
+RTCGeometry makeUser(RTCDevice device, const S& shape) {
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geom, 1);
+  rtcSetGeometryUserData(geom, const_cast<S*>(&shape));
+  rtcSetGeometryBoundsFunction(geom, &boundsOf<S>, nullptr);
+  rtcSetGeometryIntersectFunction(geom, &intersectN<S>);
+  rtcSetGeometryOccludedFunction(geom, &occludedN<S>);
+  return geom;
+}
+
+struct MakeGeometry {
+  RTCDevice device;
+  RTCGeometry operator()(const TriangleMesh& mesh) const { return makeTriangles(device, mesh); }
+  template <class S>
+  RTCGeometry operator()(const S& shape) const { return makeUser(device, shape); }
+};
+
+struct Refine {
+  unsigned primID;
+  const Vec3& origin;
+  const Vec3& dir;
+  SurfaceHit operator()(const TriangleMesh& mesh) const {
+    SurfaceHit h;
+    h.t = intersectPlane(mesh, primID, origin, dir);
+    h.frontNormal_B = frontNormal(mesh, primID);
+    return h;
+  }
+  template <class S>
+  SurfaceHit operator()(const S& shape) const {
+    SurfaceHit h;
+    // The ray met the surface in float; in double it may fall a hair outside: take the plane or
+    // surface solution without the tMax/extent limits, which is where the hit truly is.
+    h.t = intersect(shape, origin, dir, -INFINITY, INFINITY).value_or(0.0);
+    h.frontNormal_B = frontNormal(shape);
+    return h;
+  }
+};
+
+void commit(RTCScene scene) {
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  rtcCommitScene(scene);
+}
+
+}  // namespace
+
+void RayScene::addGeometry(RTCScene scene, int c) {
+  RTCGeometry geom = std::visit(MakeGeometry{device_.get()}, craft_.components[c].shape);
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(scene, geom, static_cast<unsigned>(c));
+  rtcReleaseGeometry(geom);
+}
+
+RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
+  const int nComponents = static_cast<int>(craft.components.size());
+  for (int c = 0; c < nComponents; ++c)
+    if (craft.components[c].articulation < 0) {
+      addGeometry(top_.get(), c);
+      staticBounds_.extend(bounds(craft.components[c].shape));
+    }
+  for (std::size_t k = 0; k < craft.articulations.size(); ++k) {
+    EmbreeScene group(device_.get());
+    Bounds3 b;
+    for (int c : craft.articulations[k].components) {
+      addGeometry(group.get(), c);
+      b.extend(bounds(craft.components[c].shape));
+    }
+    commit(group.get());
+    RTCGeometry inst = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, group.get());
+    rtcAttachGeometryByID(top_.get(), inst, static_cast<unsigned>(nComponents + k));
+    instances_.push_back(inst);
+    groups_.push_back(std::move(group));
+    groupBounds_.push_back(b);
+  }
+  device_.check("building the scene");
+  const Bounds3 all = craft.bounds();
+  const double scale = all.diagonal().norm() + all.hi.cwiseAbs().maxCoeff() + all.lo.cwiseAbs().maxCoeff();
+  launchOffset_m_ = 64.0 * FLT_EPSILON * scale;
+  setPose(std::vector<Rigid3>(craft.articulations.size(), Rigid3::Identity()));
+}
+
+RayScene::~RayScene() {
+  for (RTCGeometry inst : instances_) rtcReleaseGeometry(inst);
+}
+
+void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
+  if (bodyFromGroup.size() != instances_.size()) throw std::invalid_argument("setPose: one transform per articulation");
+  bodyFromGroup_ = bodyFromGroup;
+  groupFromBody_.clear();
+  for (const auto& xf : bodyFromGroup) groupFromBody_.push_back(xf.inverse());
+  posedBounds_ = staticBounds_;
+  for (std::size_t k = 0; k < instances_.size(); ++k) {
+    const Eigen::Matrix<float, 3, 4> m = bodyFromGroup[k].matrix().topRows<3>().cast<float>();
+    float columnMajor[12];
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 3; ++row) columnMajor[3 * col + row] = m(row, col);
+    rtcSetGeometryTransform(instances_[k], 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, columnMajor);
+    rtcCommitGeometry(instances_[k]);
+    posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
+  }
+  commit(top_.get());
+  device_.check("committing the scene");
+}
+
+SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const {
+  const Shape& shape = craft_.components[geomID].shape;
+  if (instID == RTC_INVALID_GEOMETRY_ID) {
+    SurfaceHit h = std::visit(Refine{primID, origin_B, dir_B}, shape);
+    h.point_B = origin_B + h.t * dir_B;
+    return h;
+  }
+  const std::size_t k = instID - craft_.components.size();
+  const Rigid3& xf = bodyFromGroup_[k];
+  const Vec3 origin = groupFromBody_[k] * origin_B;
+  const Vec3 dir = xf.linear().transpose() * dir_B;
+  SurfaceHit h = std::visit(Refine{primID, origin, dir}, shape);
+  h.point_B = origin_B + h.t * dir_B;
+  h.frontNormal_B = xf.linear() * h.frontNormal_B;
+  return h;
+}
+
+}  // namespace pixsrp::detail

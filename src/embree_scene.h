@@ -1,0 +1,98 @@
+#pragma once
+// Embree side of the tracer (internal): RAII device and scenes, the spacecraft's surfaces as
+// Embree geometry, articulated groups as instances, and the double-precision refinement of a hit.
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pixsrp/spacecraft.h"
+
+namespace pixsrp::detail {
+
+/// Owns an RTCDevice; Embree errors are recorded by the callback and thrown by check().
+class EmbreeDevice {
+ public:
+  explicit EmbreeDevice(int threads);
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  RTCDevice get() const { return device_; }
+  /// Throws std::runtime_error if Embree reported an error since the last call.
+  void check(const char* during);
+
+ private:
+  static void onError(void* self, RTCError code, const char* message);
+  RTCDevice device_ = nullptr;
+  std::string lastError_;
+};
+
+/// Owns an RTCScene.
+class EmbreeScene {
+ public:
+  EmbreeScene() = default;
+  explicit EmbreeScene(RTCDevice device) : scene_(rtcNewScene(device)) {}
+  ~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+  }
+  EmbreeScene(EmbreeScene&& o) noexcept : scene_(o.scene_) { o.scene_ = nullptr; }
+  EmbreeScene& operator=(EmbreeScene&& o) noexcept {
+    std::swap(scene_, o.scene_);
+    return *this;
+  }
+  RTCScene get() const { return scene_; }
+
+ private:
+  RTCScene scene_ = nullptr;
+};
+
+/// A hit rebuilt in double in the body frame.
+struct SurfaceHit {
+  double t = 0.0;
+  Vec3 point_B;
+  Vec3 frontNormal_B;  // unit
+};
+
+/// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
+/// components fixed to the body and in the group's child scene for articulated ones; articulation
+/// k is instance `components.size() + k` of the top scene.
+class RayScene {
+ public:
+  RayScene(const Spacecraft& craft, int threads);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  /// Sets every articulation's body-from-group transform and commits the top scene.
+  void setPose(const std::vector<Rigid3>& bodyFromGroup);
+
+  RTCScene top() const { return top_.get(); }
+  const Spacecraft& craft() const { return craft_; }
+  /// Bounds of the posed spacecraft in B.
+  const Bounds3& posedBounds() const { return posedBounds_; }
+  /// Distance a secondary ray's origin is pushed off the surface: above the float error of
+  /// Embree's traversal for a model of this size, far below any feature of it.
+  double launchOffset_m() const { return launchOffset_m_; }
+
+  /// The hit Embree reported (found in float), recomputed in double along the double ray.
+  SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const;
+
+ private:
+  void addGeometry(RTCScene scene, int componentIndex);
+
+  const Spacecraft& craft_;
+  EmbreeDevice device_;
+  EmbreeScene top_;
+  std::vector<EmbreeScene> groups_;
+  std::vector<RTCGeometry> instances_;
+  std::vector<Rigid3> bodyFromGroup_;
+  std::vector<Rigid3> groupFromBody_;
+  std::vector<Bounds3> groupBounds_;
+  Bounds3 staticBounds_;
+  Bounds3 posedBounds_;
+  double launchOffset_m_ = 0.0;
+};
+
+}  // namespace pixsrp::detail

@@ -1,0 +1,160 @@
+#include "pixsrp/model_check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace pixsrp {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+// ---- Mesh topology: every edge of a closed, consistently wound mesh is used twice, once each way.
+void checkTopology(const Component& c, const TriangleMesh& mesh, std::vector<ModelWarning>& warnings) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;  // (lo, hi) -> (lo->hi, hi->lo)
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      auto& u = uses[{std::min(a, b), std::max(a, b)}];
+      (a < b ? u.first : u.second)++;
+    }
+  std::size_t boundary = 0, nonManifold = 0, misWound = 0;
+  for (const auto& [edge, u] : uses) {
+    const int total = u.first + u.second;
+    if (total == 1) ++boundary;
+    else if (total > 2) ++nonManifold;
+    else if (u.first != 1) ++misWound;
+  }
+  if (boundary)
+    warnings.push_back({c.name, fmt::format("open mesh: {} boundary edges (fine for a sheet such as a solar array; a solid must be closed)", boundary)});
+  if (nonManifold) warnings.push_back({c.name, fmt::format("non-manifold mesh: {} edges shared by more than two triangles", nonManifold)});
+  if (misWound)
+    warnings.push_back({c.name, fmt::format("inconsistently wound mesh: {} edges whose two triangles run the same way (front and back materials would swap)", misWound)});
+}
+
+// ---- Coplanar overlap between components.
+struct PlanarFace {
+  int component;
+  std::vector<Vec2> outline;  // counter-clockwise in the plane's 2D frame
+  double lo, hi;              // extent along the first 2D axis, for the sweep
+};
+
+bool separatedAlongEdges(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 e = a[(i + 1) % a.size()] - a[i];
+    const Vec2 outward(e.y(), -e.x());
+    double minB = INFINITY;
+    for (const auto& p : b) minB = std::min(minB, outward.dot(p - a[i]));
+    if (minB >= -eps * e.norm()) return true;  // b lies outside (or touches) edge i
+  }
+  return false;
+}
+
+/// Convex outlines overlap with positive area (touching edges do not count).
+bool overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
+  return !separatedAlongEdges(a, b, eps) && !separatedAlongEdges(b, a, eps);
+}
+
+void checkCoplanarOverlap(const Spacecraft& craft, double scale, std::vector<ModelWarning>& warnings) {
+  // Group every planar face by its oriented plane. Faces back to back (a panel on a bus face)
+  // are in contact, which is harmless; faces facing the same way on one plane are the problem.
+  std::map<std::array<long long, 4>, std::vector<std::pair<int, std::vector<Vec3>>>> planes;
+  auto addFace = [&](int component, const Vec3& n, std::vector<Vec3> outline) {
+    const double d = n.dot(outline[0]) / scale;
+    const std::array<long long, 4> key{std::llround(n.x() * 1e7), std::llround(n.y() * 1e7), std::llround(n.z() * 1e7),
+                                       std::llround(d * 1e7)};
+    planes[key].emplace_back(component, std::move(outline));
+  };
+  for (std::size_t c = 0; c < craft.components.size(); ++c) {
+    const Shape& shape = craft.components[c].shape;
+    if (const auto* mesh = std::get_if<TriangleMesh>(&shape)) {
+      for (std::size_t t = 0; t < mesh->size(); ++t) {
+        const Vec3 an = mesh->areaNormal(t);
+        if (an.norm() <= 1e-14 * scale * scale) continue;
+        addFace(static_cast<int>(c), an.normalized(), {mesh->vertex(t, 0), mesh->vertex(t, 1), mesh->vertex(t, 2)});
+      }
+    } else if (const auto* disc = std::get_if<Disc>(&shape)) {
+      const Vec3 e1 = disc->normal.unitOrthogonal(), e2 = disc->normal.cross(e1);
+      std::vector<Vec3> outline;
+      for (int k = 0; k < 64; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / 64.0;
+        outline.push_back(disc->center_m + disc->radius_m * (std::cos(a) * e1 + std::sin(a) * e2));
+      }
+      addFace(static_cast<int>(c), disc->normal, std::move(outline));
+    }
+  }
+  std::map<std::pair<int, int>, std::size_t> overlaps;
+  for (auto& [key, faces] : planes) {
+    if (faces.size() < 2) continue;
+    const Vec3 n(static_cast<double>(key[0]), static_cast<double>(key[1]), static_cast<double>(key[2]));
+    const Vec3 e1 = n.normalized().unitOrthogonal(), e2 = n.normalized().cross(e1);
+    std::vector<PlanarFace> flat;
+    for (auto& [component, outline] : faces) {
+      PlanarFace f{component, {}, INFINITY, -INFINITY};
+      for (const auto& p : outline) f.outline.emplace_back(p.dot(e1), p.dot(e2));
+      // Make the outline counter-clockwise in this 2D frame.
+      double area2 = 0.0;
+      for (std::size_t i = 0; i < f.outline.size(); ++i) {
+        const Vec2& a = f.outline[i];
+        const Vec2& b = f.outline[(i + 1) % f.outline.size()];
+        area2 += a.x() * b.y() - a.y() * b.x();
+      }
+      if (area2 < 0) std::reverse(f.outline.begin(), f.outline.end());
+      for (const auto& p : f.outline) f.lo = std::min(f.lo, p.x()), f.hi = std::max(f.hi, p.x());
+      flat.push_back(std::move(f));
+    }
+    std::sort(flat.begin(), flat.end(), [](const PlanarFace& a, const PlanarFace& b) { return a.lo < b.lo; });
+    for (std::size_t i = 0; i < flat.size(); ++i)
+      for (std::size_t j = i + 1; j < flat.size() && flat[j].lo < flat[i].hi; ++j) {
+        if (flat[i].component == flat[j].component) continue;
+        if (overlap(flat[i].outline, flat[j].outline, 1e-9 * scale))
+          ++overlaps[{std::min(flat[i].component, flat[j].component), std::max(flat[i].component, flat[j].component)}];
+      }
+  }
+  for (const auto& [pair, count] : overlaps)
+    warnings.push_back({craft.components[pair.first].name,
+                        fmt::format("overlaps component '{}' in the same plane ({} face pairs): which one a ray strikes there is arbitrary",
+                                    craft.components[pair.second].name, count)});
+}
+
+}  // namespace
+
+ModelSummary checkSpacecraft(const Spacecraft& craft) {
+  ModelSummary s;
+  s.name = craft.name;
+  s.mass_kg = craft.mass_kg;
+  s.centerOfMass_m = craft.centerOfMass_m;
+  s.bounds = craft.bounds();
+  const double scale = std::max(s.bounds.diagonal().norm(), 1e-300);
+  for (const auto& m : craft.materials) s.materials.push_back({m.name, 0.0, 0.0});
+
+  for (const auto& c : craft.components) {
+    ComponentSummary cs{c.name, c.kind, primitiveCount(c.shape), area_m2(c.shape),
+                        c.articulation >= 0 ? craft.articulations[c.articulation].name : std::string()};
+    s.triangles += std::holds_alternative<TriangleMesh>(c.shape) ? cs.primitives : 0;
+    s.area_m2 += cs.area_m2;
+    for (std::size_t p = 0; p < cs.primitives; ++p) {
+      const double a = std::holds_alternative<TriangleMesh>(c.shape) ? std::get<TriangleMesh>(c.shape).area_m2(p) : cs.area_m2;
+      s.materials[c.materialOf(p, true)].front_m2 += a;
+      s.materials[c.materialOf(p, false)].back_m2 += a;
+    }
+    if (const auto* mesh = std::get_if<TriangleMesh>(&c.shape)) {
+      std::size_t zero = 0;
+      for (std::size_t t = 0; t < mesh->size(); ++t) zero += mesh->area_m2(t) <= 1e-14 * scale * scale;
+      if (zero) s.warnings.push_back({c.name, fmt::format("{} zero-area faces", zero)});
+      if (c.kind == "mesh") checkTopology(c, *mesh, s.warnings);
+    }
+    s.components.push_back(std::move(cs));
+  }
+  if (craft.centerOfMass_m.x() < s.bounds.lo.x() || craft.centerOfMass_m.y() < s.bounds.lo.y() ||
+      craft.centerOfMass_m.z() < s.bounds.lo.z() || craft.centerOfMass_m.x() > s.bounds.hi.x() ||
+      craft.centerOfMass_m.y() > s.bounds.hi.y() || craft.centerOfMass_m.z() > s.bounds.hi.z())
+    s.warnings.push_back({"", "the centre of mass lies outside the model's bounding box"});
+  checkCoplanarOverlap(craft, scale, s.warnings);
+  return s;
+}
+
+}  // namespace pixsrp

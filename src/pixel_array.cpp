@@ -1,0 +1,39 @@
+#include "pixsrp/pixel_array.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pixsrp {
+
+PixelArray makePixelArray(const Bounds3& bounds, const Vec3& sun_B, double pitch_m) {
+  PixelArray pa;
+  pa.dir = -sun_B;
+  pa.pitch_m = pitch_m;
+  // u: the body axis least aligned with the Sun, made perpendicular to it (first axis on ties),
+  // so that a Sun along a body axis gives a grid along the other two.
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(sun_B[i]) < std::abs(sun_B[k])) k = i;
+  const Vec3 axis = Vec3::Unit(k);
+  pa.u = (axis - axis.dot(sun_B) * sun_B).normalized();
+  pa.v = sun_B.cross(pa.u);
+
+  double uLo = INFINITY, uHi = -INFINITY, vLo = INFINITY, vHi = -INFINITY, depth = -INFINITY;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p = bounds.corner(c);
+    uLo = std::min(uLo, p.dot(pa.u)), uHi = std::max(uHi, p.dot(pa.u));
+    vLo = std::min(vLo, p.dot(pa.v)), vHi = std::max(vHi, p.dot(pa.v));
+    depth = std::max(depth, p.dot(sun_B));
+  }
+  const double cells = std::ceil((uHi - uLo) / pitch_m), cellsV = std::ceil((vHi - vLo) / pitch_m);
+  if (!(cells * cellsV < 4e12)) throw std::invalid_argument("pixel array too large for this pitch");
+  pa.countU = std::max(1, static_cast<int>(cells));
+  pa.countV = std::max(1, static_cast<int>(cellsV));
+  const double margin = 1e-3 * (bounds.diagonal().norm() + 1.0);  // launch plane clear of the model
+  const double u0 = 0.5 * (uLo + uHi) - 0.5 * (pa.countU - 1) * pitch_m;
+  const double v0 = 0.5 * (vLo + vHi) - 0.5 * (pa.countV - 1) * pitch_m;
+  pa.firstCenter_m = u0 * pa.u + v0 * pa.v + (depth + margin) * sun_B;
+  return pa;
+}
+
+}  // namespace pixsrp

@@ -1,0 +1,197 @@
+#include "pixsrp/srp_model.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "accumulator.h"
+#include "embree_scene.h"
+#include "pixsrp/articulation.h"
+#include "pixsrp/pixel_array.h"
+
+namespace pixsrp {
+
+using detail::Accumulator;
+using detail::RayScene;
+using detail::SurfaceHit;
+
+struct SrpModel::Impl {
+  Impl(const Spacecraft& craft, int threads) : scene(craft, threads) {
+    for (const auto& m : craft.materials) optics.push_back(m.optics);
+  }
+  RayScene scene;
+  std::vector<Optics> optics;
+};
+
+namespace {
+
+constexpr int kPacket = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
+constexpr int kTile = 32;   // 32 x 32 pixels = one unit of parallel work
+constexpr std::size_t kTilesPerBatch = 512;
+
+/// Traces one tile of the pixel array: primary packets, then each hit's chain of specular reflections.
+class TileTracer {
+ public:
+  TileTracer(const RayScene& scene, const std::vector<Optics>& optics, const PixelArray& pa, const TraceSettings& settings)
+      : scene_(scene), craft_(scene.craft()), optics_(optics), pa_(pa), settings_(settings),
+        pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
+
+  void trace(int tileU, int tileV, Accumulator& acc) const {
+    const int u0 = tileU * kTile, v0 = tileV * kTile;
+    const int u1 = std::min(u0 + kTile, pa_.countU), v1 = std::min(v0 + kTile, pa_.countV);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int pv = v0; pv < v1; pv += kPacket)
+      for (int pu = u0; pu < u1; pu += kPacket) tracePacket(pu, pv, u1, v1, context, acc);
+  }
+
+ private:
+  void tracePacket(int pu, int pv, int u1, int v1, RTCIntersectContext& context, Accumulator& acc) const {
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    const Eigen::Vector3f dir = pa_.dir.cast<float>();
+    for (int lane = 0; lane < 16; ++lane) {
+      const int i = pu + lane % kPacket, j = pv + lane / kPacket;
+      valid[lane] = (i < u1 && j < v1) ? -1 : 0;
+      const Vec3 o = pa_.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
+      rh.ray.org_x[lane] = static_cast<float>(o.x());
+      rh.ray.org_y[lane] = static_cast<float>(o.y());
+      rh.ray.org_z[lane] = static_cast<float>(o.z());
+      rh.ray.dir_x[lane] = dir.x(), rh.ray.dir_y[lane] = dir.y(), rh.ray.dir_z[lane] = dir.z();
+      rh.ray.tnear[lane] = 0.0f;
+      rh.ray.tfar[lane] = INFINITY;
+      rh.ray.time[lane] = 0.0f;
+      rh.ray.mask[lane] = 0xFFFFFFFFu;
+      rh.ray.id[lane] = static_cast<unsigned>(lane);
+      rh.ray.flags[lane] = 0;
+      rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene_.top(), &context, &rh);
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      ++acc.rays;
+      if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      const Vec3 origin = pa_.center_m(pu + lane % kPacket, pv + lane / kPacket);
+      followRay(rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], origin, pa_.dir, pixelPower_W_, acc);
+    }
+  }
+
+  /// Applies the force kernel at a hit and traces its specular reflections up to the bounce limit.
+  void followRay(unsigned instID, unsigned geomID, unsigned primID, Vec3 origin, Vec3 dir, double power_W,
+                 Accumulator& acc) const {
+    for (int bounce = 0;; ++bounce) {
+      const SurfaceHit h = scene_.refine(instID, geomID, primID, origin, dir);
+      const Component& component = craft_.components[geomID];
+      const bool front = dir.dot(h.frontNormal_B) < 0.0;
+      const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
+      const Optics& optics = optics_[component.materialOf(primID, front)];
+      const Interaction out = interact(optics, normalLit, dir, power_W);
+      const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
+      acc.addHit(static_cast<int>(geomID), bounce, out.force_N, torque);
+      if (settings_.recordHits) acc.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(geomID)});
+
+      if (bounce >= settings_.bounces || out.reflectedPower_W <= 0.0) return;
+      origin = h.point_B + scene_.launchOffset_m() * normalLit;
+      dir = out.reflectedDir.normalized();
+      power_W = out.reflectedPower_W;
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+      RTCRayHit rh;
+      rh.ray.org_x = static_cast<float>(origin.x()), rh.ray.org_y = static_cast<float>(origin.y());
+      rh.ray.org_z = static_cast<float>(origin.z());
+      rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y());
+      rh.ray.dir_z = static_cast<float>(dir.z());
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = INFINITY;
+      rh.ray.time = 0.0f;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.id = 0;
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(scene_.top(), &context, &rh);
+      ++acc.rays;
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;  // escapes: its momentum is already counted
+      instID = rh.hit.instID[0], geomID = rh.hit.geomID, primID = rh.hit.primID;
+    }
+  }
+
+  const RayScene& scene_;
+  const Spacecraft& craft_;
+  const std::vector<Optics>& optics_;
+  const PixelArray& pa_;
+  const TraceSettings& settings_;
+  double pixelPower_W_;
+};
+
+void validate(const Vec3& sun_B, const TraceSettings& s) {
+  if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");
+  if (!(s.pitch_m > 0.0) || !std::isfinite(s.pitch_m)) throw std::invalid_argument("the pitch must be positive");
+  if (s.bounces < 0) throw std::invalid_argument("the bounce count must not be negative");
+  if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
+}
+
+}  // namespace
+
+SrpModel::SrpModel(Spacecraft craft, int threads) : craft_(std::move(craft)), impl_(std::make_unique<Impl>(craft_, threads)) {}
+
+SrpModel::~SrpModel() = default;
+
+SrpResult SrpModel::compute(const Vec3& sun_B, const TraceSettings& settings) const {
+  return compute(sun_B, sun_B, settings);
+}
+
+SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const {
+  validate(sun_B, settings);
+  const auto start = std::chrono::steady_clock::now();
+  RayScene& scene = impl_->scene;
+  scene.setPose(poseFor(craft_, articulationSun_B));
+  const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
+  const TileTracer tracer(scene, impl_->optics, pa, settings);
+
+  const int tilesU = (pa.countU + kTile - 1) / kTile, tilesV = (pa.countV + kTile - 1) / kTile;
+  const std::size_t tileCount = static_cast<std::size_t>(tilesU) * static_cast<std::size_t>(tilesV);
+  const std::size_t nComponents = craft_.components.size();
+  Accumulator total;
+  total.reset(nComponents, settings.bounces);
+  std::vector<Accumulator> partial(std::min(tileCount, kTilesPerBatch));
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+
+  for (std::size_t first = 0; first < tileCount; first += kTilesPerBatch) {
+    const std::size_t count = std::min(kTilesPerBatch, tileCount - first);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t tile = first + k;
+      partial[k].reset(nComponents, settings.bounces);
+      tracer.trace(static_cast<int>(tile % tilesU), static_cast<int>(tile / tilesU), partial[k]);
+    }
+    for (std::size_t k = 0; k < count; ++k) total.add(partial[k]);  // fixed order: thread-count independent
+    if (settings.progress) settings.progress(pa.size() * (first + count) / tileCount, pa.size());
+  }
+
+  SrpResult r;
+  r.sun_B = sun_B;
+  r.force_N = total.force_N;
+  r.torque_Nm = total.torque_Nm;
+  r.accel_mps2 = total.force_N / craft_.mass_kg;
+  r.hitsPerBounce = total.hitsPerBounce;
+  r.interceptedArea_m2 = static_cast<double>(total.hitsPerBounce[0]) * pa.pixelArea_m2();
+  r.primaryRays = pa.size();
+  r.rays = total.rays;
+  for (std::size_t c = 0; c < nComponents; ++c)
+    r.components.push_back({craft_.components[c].name, total.components[c].force_N, total.components[c].torque_Nm,
+                            total.components[c].hits});
+  r.hits = std::move(total.hits);
+  r.pitch_m = settings.pitch_m;
+  r.bounces = settings.bounces;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace pixsrp

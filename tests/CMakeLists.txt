@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(pixsrp_tests
+  test_optics.cpp
+  test_plate.cpp
+  test_cube.cpp
+  test_bounces.cpp
+  test_torque.cpp
+  test_mesh.cpp
+  test_articulation.cpp
+  test_polygon.cpp
+  test_input_errors.cpp
+  test_check.cpp
+  test_threads.cpp
+  test_units_sun.cpp
+)
+target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp GTest::gtest_main fmt::fmt pixsrp_warnings)
+target_compile_definitions(pixsrp_tests PRIVATE
+  PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60)
+
+# The command line: exit status 2 and no output file on bad input.
+if(TARGET pixsrp_cli)
+  add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pixsrp_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+endif()
+
+# An installed tree is usable from another CMake project through find_package(pixsrp CONFIG).
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_SOURCE_DIR}/models)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)

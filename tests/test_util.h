@@ -1,0 +1,65 @@
+#pragma once
+// Shared helpers of the test suite: small spacecraft built in code, and the closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pixsrp/constants.h"
+#include "pixsrp/spacecraft.h"
+#include "pixsrp/spacecraft_loader.h"
+
+namespace pixsrp::test {
+
+inline constexpr double kP = kDefaultFlux_Wpm2 / kSpeedOfLight_mps;  // radiation pressure at 1 AU [N/m^2]
+
+inline double relErr(const Vec3& got, const Vec3& want) { return (got - want).norm() / want.norm(); }
+
+/// A square plate of side `side_m` centred at `center`, front normal `normal`, in-plane edge
+/// direction derived from `edge` (made perpendicular to the normal).
+inline TriangleMesh squarePlate(const Vec3& center, const Vec3& normal, double side_m, const Vec3& edge = Vec3::UnitX()) {
+  const Vec3 n = normal.normalized();
+  Vec3 e1 = (edge - edge.dot(n) * n);
+  if (e1.norm() < 1e-6) e1 = n.unitOrthogonal();
+  e1.normalize();
+  const Vec3 e2 = n.cross(e1);
+  const double h = 0.5 * side_m;
+  TriangleMesh m;
+  m.vertices_m = {center - h * e1 - h * e2, center + h * e1 - h * e2, center + h * e1 + h * e2, center - h * e1 + h * e2};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return m;
+}
+
+/// A spacecraft of the given components, materials named m0, m1, ... in order.
+inline Spacecraft craftOf(std::vector<Shape> shapes, std::vector<Optics> optics, std::vector<std::pair<int, int>> sides,
+                          double mass_kg = 100.0, Vec3 com = Vec3::Zero()) {
+  Spacecraft c;
+  c.name = "test";
+  c.mass_kg = mass_kg;
+  c.centerOfMass_m = com;
+  for (std::size_t i = 0; i < optics.size(); ++i) c.materials.push_back({"m" + std::to_string(i), optics[i]});
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    Component comp;
+    comp.name = "c" + std::to_string(i);
+    comp.kind = std::holds_alternative<Disc>(shapes[i]) ? "disc" : "polygon";
+    comp.shape = std::move(shapes[i]);
+    comp.frontMaterial = sides[i].first;
+    comp.backMaterial = sides[i].second;
+    c.components.push_back(std::move(comp));
+  }
+  return c;
+}
+
+/// SPEC 1 / Ziebart 2004 Eqs. (5)-(6) integrated over a fully lit flat surface of area A with unit
+/// normal n of the lit side: F = P A cos(theta) [(1 - rho_s) d - (2 rho_s cos(theta) + 2/3 rho_d) n].
+inline Vec3 flatPlateForce(double area_m2, const Vec3& normalLit, const Vec3& sun_B, const Optics& o, double pressure = kP) {
+  const Vec3 d = -sun_B;
+  const double c = sun_B.dot(normalLit);
+  return pressure * area_m2 * c * ((1.0 - o.specular()) * d - (2.0 * o.specular() * c + (2.0 / 3.0) * o.diffuse()) * normalLit);
+}
+
+inline Spacecraft loadTestYaml(const std::string& yaml, const std::string& name = "test.yaml") {
+  return parseSpacecraft(yaml, name, PIXSRP_TEST_DATA);
+}
+
+}  // namespace pixsrp::test

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -172,8 +173,10 @@ RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device
   }
   device_.check("building the scene");
   const Bounds3 all = craft.bounds();
-  const double scale = all.diagonal().norm() + all.hi.cwiseAbs().maxCoeff() + all.lo.cwiseAbs().maxCoeff();
-  launchOffset_m_ = 64.0 * FLT_EPSILON * scale;
+  // Eight float ulps of the model's largest coordinate: Embree's float test of a ray leaving the
+  // surface then sees it start clearly off the plane, and the light path shifts by ~1e-6 x size.
+  const double scale = std::max({all.diagonal().norm(), all.hi.cwiseAbs().maxCoeff(), all.lo.cwiseAbs().maxCoeff()});
+  launchOffset_m_ = 8.0 * FLT_EPSILON * scale;
   setPose(std::vector<Rigid3>(craft.articulations.size(), Rigid3::Identity()));
 }
 

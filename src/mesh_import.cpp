@@ -15,8 +15,13 @@ ImportedMesh importMesh(const std::string& path) {
   // No step that drops, merges or re-orients faces: a lost facet changes the answer.
   const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices;
   const aiScene* scene = importer.ReadFile(path, flags);
-  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
-    throw std::runtime_error(fmt::format("assimp cannot read it: {}", importer.GetErrorString()));
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+    const std::string reason = importer.GetErrorString();
+    // A file that parses but has no faces makes assimp report no meshes: say so plainly.
+    if (reason.find("No output meshes") != std::string::npos || reason.find("no meshes") != std::string::npos)
+      throw std::runtime_error("the mesh file holds no triangles (assimp: " + reason + ")");
+    throw std::runtime_error(fmt::format("assimp cannot read it: {}", reason));
+  }
 
   ImportedMesh out;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m) out.materialNames.emplace_back(scene->mMaterials[m]->GetName().C_Str());

@@ -9,13 +9,19 @@ PixelArray makePixelArray(const Bounds3& bounds, const Vec3& sun_B, double pitch
   PixelArray pa;
   pa.dir = -sun_B;
   pa.pitch_m = pitch_m;
-  // u: the body axis least aligned with the Sun, made perpendicular to it (first axis on ties),
-  // so that a Sun along a body axis gives a grid along the other two.
+  // Base axis: the body axis least aligned with the Sun, made perpendicular to it (first axis on
+  // ties). The grid is then turned about the Sun line by alpha, tan(alpha) = (sqrt 5 - 1)/2: body-
+  // aligned edges then run at a golden-ratio slope across the grid instead of along its rows,
+  // where one misplaced row costs up to pitch/L of the area (a lattice-point counting error that
+  // is smallest for badly approximable slopes; 45 deg edges get slope phi^-3, also golden).
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(sun_B[i]) < std::abs(sun_B[k])) k = i;
   const Vec3 axis = Vec3::Unit(k);
-  pa.u = (axis - axis.dot(sun_B) * sun_B).normalized();
+  const Vec3 base = (axis - axis.dot(sun_B) * sun_B).normalized();
+  const Vec3 baseV = sun_B.cross(base);
+  const double alpha = std::atan(0.5 * (std::sqrt(5.0) - 1.0));
+  pa.u = std::cos(alpha) * base + std::sin(alpha) * baseV;
   pa.v = sun_B.cross(pa.u);
 
   double uLo = INFINITY, uHi = -INFINITY, vLo = INFINITY, vHi = -INFINITY, depth = -INFINITY;
@@ -25,7 +31,8 @@ PixelArray makePixelArray(const Bounds3& bounds, const Vec3& sun_B, double pitch
     vLo = std::min(vLo, p.dot(pa.v)), vHi = std::max(vHi, p.dot(pa.v));
     depth = std::max(depth, p.dot(sun_B));
   }
-  const double cells = std::ceil((uHi - uLo) / pitch_m), cellsV = std::ceil((vHi - vLo) / pitch_m);
+  // An extent that is a whole number of pitches, up to rounding, gets exactly that many pixels.
+  const double cells = std::ceil((uHi - uLo) / pitch_m * (1.0 - 1e-12)), cellsV = std::ceil((vHi - vLo) / pitch_m * (1.0 - 1e-12));
   if (!(cells * cellsV < 4e12)) throw std::invalid_argument("pixel array too large for this pitch");
   pa.countU = std::max(1, static_cast<int>(cells));
   pa.countV = std::max(1, static_cast<int>(cellsV));

@@ -49,15 +49,17 @@ const std::vector<Optics> kOptics = {{0.0, 0.0}, {1.0, 1.0}, {0.6, 0.0}, {0.5, 0
 
 TEST(Cube, LitAlongFaceNormal) {
   const Vec3 sun = Vec3::UnitX();
-  for (const Optics& o : kOptics)
-    for (double pitch : {4e-3, 1e-3}) {
-      const CubeResult c = runCube(o, sun, pitch, cubeFaceForce(o, sun), kEdge * kEdge);
-      SCOPED_TRACE(fmt::format("nu {} mu {} pitch {}", o.reflectivity, o.specularity, pitch));
-      EXPECT_LT(c.forceError, 1e-9);  // the grid is aligned with the face: exact
-      EXPECT_LT(c.lateral, 1e-12);
-      EXPECT_LT(c.torque, 1e-9);
-      EXPECT_LT(c.areaError, 1e-9);
-    }
+  for (const Optics& o : kOptics) {
+    const CubeResult coarse = runCube(o, sun, 4e-3, cubeFaceForce(o, sun), kEdge * kEdge);
+    const CubeResult fine = runCube(o, sun, 1e-3, cubeFaceForce(o, sun), kEdge * kEdge);
+    SCOPED_TRACE(fmt::format("nu {} mu {}: force errors {:.2e} {:.2e}", o.reflectivity, o.specularity, coarse.forceError,
+                             fine.forceError));
+    EXPECT_LT(fine.forceError, 0.5 * coarse.forceError);
+    EXPECT_LT(fine.forceError, 1e-4);
+    EXPECT_LT(fine.areaError, 1e-4);
+    EXPECT_LT(fine.lateral, 1e-12);  // the side faces are edge-on: nothing but the lit face
+    EXPECT_LT(fine.torque, 1e-3);
+  }
 }
 
 TEST(Cube, LitAlongBodyDiagonal) {

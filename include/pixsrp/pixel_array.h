@@ -24,7 +24,8 @@ struct PixelArray {
 };
 
 /// The pixel array for Sun direction `sun_B` (unit) covering `bounds` at spacing `pitch_m`. The grid
-/// is centred on the projected bounds; its axes depend only on `sun_B`.
+/// is centred on the projected bounds; its axes depend only on `sun_B` and are turned so that no
+/// body axis runs along a grid row.
 PixelArray makePixelArray(const Bounds3& bounds, const Vec3& sun_B, double pitch_m);
 
 }  // namespace pixsrp

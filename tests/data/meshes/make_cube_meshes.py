@@ -65,3 +65,6 @@ with open("garbage.stl", "w") as f:
 # An open sheet with one triangle wound the wrong way, and a zero-area triangle.
 with open("bad_winding.obj", "w") as f:
     f.write("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 4 3\nf 1 2 5\n")
+# One triangle, for the rotation-order test.
+with open("tri.obj", "w") as f:
+    f.write("v 0 0 0\nv 1 0 0\nv 0 2 0\nf 1 2 3\n")

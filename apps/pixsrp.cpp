@@ -143,7 +143,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "pixsrp: error: " << e.what() << " (see --help)\n";
+    return 2;
   }
   try {
     if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);

@@ -113,14 +113,28 @@ struct MakeGeometry {
   RTCGeometry operator()(const S& shape) const { return makeUser(device, shape); }
 };
 
+/// Unit front normal and offset (n . x = offset) of every triangle, so that refining a hit costs
+/// one dot product and a division.
+std::vector<TrianglePlane> planesOf(const Shape& shape) {
+  std::vector<TrianglePlane> planes;
+  if (const auto* mesh = std::get_if<TriangleMesh>(&shape))
+    for (std::size_t t = 0; t < mesh->size(); ++t) {
+      const Vec3 n = frontNormal(*mesh, t);
+      planes.push_back({n, n.dot(mesh->vertex(t, 0))});
+    }
+  return planes;
+}
+
 struct Refine {
+  const std::vector<TrianglePlane>& planes;
   unsigned primID;
   const Vec3& origin;
   const Vec3& dir;
-  SurfaceHit operator()(const TriangleMesh& mesh) const {
+  SurfaceHit operator()(const TriangleMesh&) const {
+    const TrianglePlane& p = planes[primID];
     SurfaceHit h;
-    h.t = intersectPlane(mesh, primID, origin, dir);
-    h.frontNormal_B = frontNormal(mesh, primID);
+    h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
+    h.frontNormal_B = p.normal;
     return h;
   }
   template <class S>
@@ -151,6 +165,7 @@ void RayScene::addGeometry(RTCScene scene, int c) {
 
 RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
   const int nComponents = static_cast<int>(craft.components.size());
+  for (const auto& c : craft.components) planes_.push_back(planesOf(c.shape));
   for (int c = 0; c < nComponents; ++c)
     if (craft.components[c].articulation < 0) {
       addGeometry(top_.get(), c);
@@ -206,7 +221,7 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
 SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const {
   const Shape& shape = craft_.components[geomID].shape;
   if (instID == RTC_INVALID_GEOMETRY_ID) {
-    SurfaceHit h = std::visit(Refine{primID, origin_B, dir_B}, shape);
+    SurfaceHit h = std::visit(Refine{planes_[geomID], primID, origin_B, dir_B}, shape);
     h.point_B = origin_B + h.t * dir_B;
     return h;
   }
@@ -214,7 +229,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, c
   const Rigid3& xf = bodyFromGroup_[k];
   const Vec3 origin = groupFromBody_[k] * origin_B;
   const Vec3 dir = xf.linear().transpose() * dir_B;
-  SurfaceHit h = std::visit(Refine{primID, origin, dir}, shape);
+  SurfaceHit h = std::visit(Refine{planes_[geomID], primID, origin, dir}, shape);
   h.point_B = origin_B + h.t * dir_B;
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
   return h;

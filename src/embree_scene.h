@@ -55,6 +55,11 @@ struct SurfaceHit {
   Vec3 frontNormal_B;  // unit
 };
 
+struct TrianglePlane {
+  Vec3 normal;    // unit front normal
+  double offset;  // normal . x on the plane
+};
+
 /// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
 /// components fixed to the body and in the group's child scene for articulated ones; articulation
 /// k is instance `components.size() + k` of the top scene.
@@ -90,6 +95,7 @@ class RayScene {
   std::vector<Rigid3> bodyFromGroup_;
   std::vector<Rigid3> groupFromBody_;
   std::vector<Bounds3> groupBounds_;
+  std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
   Bounds3 staticBounds_;
   Bounds3 posedBounds_;
   double launchOffset_m_ = 0.0;

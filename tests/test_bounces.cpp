@@ -63,7 +63,9 @@ TEST(Bounces, TwoPlatesAtEveryBounceLimit) {
         const SrpResult r = model.compute(Vec3::UnitX(), s);
         errors.push_back(relErr(r.force_N, want[bounces]));
         EXPECT_EQ(r.hitsPerBounce.size(), static_cast<std::size_t>(bounces) + 1);
-        if (bounces >= 1 && o1.specular() > 0) EXPECT_EQ(r.hitsPerBounce[1], r.hitsPerBounce[0]);  // every reflection lands on R
+        if (bounces >= 1 && o1.specular() > 0) {
+          EXPECT_EQ(r.hitsPerBounce[1], r.hitsPerBounce[0]);  // every reflection lands on R
+        }
       }
       SCOPED_TRACE(fmt::format("mirror nu {} mu {}, receiver nu {} mu {}, bounces {}: {:.2e} {:.2e} {:.2e}", o1.reflectivity,
                                o1.specularity, o2.reflectivity, o2.specularity, bounces, errors[0], errors[1], errors[2]));
@@ -81,7 +83,8 @@ TEST(Bounces, TwoPerfectMirrorsReturnTheLight) {
   const Vec3 want = -2.0 * kP * (1.0 / std::sqrt(2.0)) * Vec3::UnitX();
   EXPECT_LT(relErr(r.force_N, want), 1e-3);
   // The return ray ends on the very point it left, so within float error of M's edge a few miss.
-  EXPECT_NEAR(static_cast<double>(r.hitsPerBounce[2]), static_cast<double>(r.hitsPerBounce[0]), 1e-4 * r.hitsPerBounce[0]);
+  const double primaryHits = static_cast<double>(r.hitsPerBounce[0]);
+  EXPECT_NEAR(static_cast<double>(r.hitsPerBounce[2]), primaryHits, 1e-4 * primaryHits);
   EXPECT_EQ(r.hitsPerBounce[3], 0u);  // the third reflection escapes to the Sun
 }
 

@@ -1,0 +1,4 @@
+# The bench program reaches into the tracer's internal Embree scene for the bare-Embree baseline.
+add_executable(pixsrp_bench pixsrp_bench.cpp)
+target_link_libraries(pixsrp_bench PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

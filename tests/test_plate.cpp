@@ -72,3 +72,58 @@ TEST(FlatPlate, ErrorShrinksWithPitchForEveryOptics) {
 
 }  // namespace
 }  // namespace pixsrp::test
+
+namespace pixsrp::test {
+namespace {
+
+// Discs and rings are Embree user geometry intersected in double; a lit one is a flat plate of
+// area pi (r^2 - r_i^2). The ring is also put in an articulation (an instanced user geometry).
+TEST(FlatDisc, DiscAndRingErrorShrinksWithPitch) {
+  const Optics o = Optics::fromSpecularDiffuse(0.4, 0.3);
+  const Vec3 n = Vec3(0.2, -0.5, 1.0).normalized();
+  const Vec3 sun = Vec3(0.6, 0.1, 0.8).normalized();
+  for (double inner : {0.0, 0.3}) {
+    Disc disc;
+    disc.center_m = Vec3(0.5, 0.2, -0.1);
+    disc.normal = n;
+    disc.radius_m = 0.6;
+    disc.innerRadius_m = inner;
+    const Vec3 want = flatPlateForce(area_m2(disc), n, sun, o);
+    std::vector<double> errors;
+    for (double pitch : {8e-3, 2e-3, 1e-3}) {
+      TraceSettings s;
+      s.pitch_m = pitch;
+      errors.push_back(relErr(SrpModel(craftOf({disc}, {o}, {{0, 0}})).compute(sun, s).force_N, want));
+    }
+    SCOPED_TRACE(fmt::format("inner {}: {:.2e} {:.2e} {:.2e}", inner, errors[0], errors[1], errors[2]));
+    EXPECT_LT(errors[2], 1e-3);
+    EXPECT_LT(errors[2], 0.5 * errors[0]);
+  }
+}
+
+TEST(FlatDisc, ArticulatedRingTurnsWithItsGroup) {
+  Disc ring;
+  ring.center_m = Vec3(0, 1.5, 0);
+  ring.normal = Vec3::UnitX();
+  ring.radius_m = 0.5;
+  ring.innerRadius_m = 0.2;
+  Spacecraft craft = craftOf({ring}, {Optics{0.5, 0.5}}, {{0, 0}});
+  craft.components[0].articulation = 0;
+  Articulation art;
+  art.components = {0};
+  art.axis = Vec3::UnitY();
+  art.normal = Vec3::UnitX();
+  craft.articulations.push_back(art);
+  const SrpModel model(std::move(craft));
+  TraceSettings s;
+  s.pitch_m = 1e-3;
+  for (double eps : {0.0, 45.0, 120.0}) {
+    const Vec3 sun(std::sin(eps * M_PI / 180), 0, std::cos(eps * M_PI / 180));
+    const SrpResult r = model.compute(sun, s);
+    EXPECT_LT(relErr(r.force_N, flatPlateForce(area_m2(ring), sun, sun, Optics{0.5, 0.5})), 1e-3) << eps;
+    EXPECT_LT(relErr(r.torque_Nm, Vec3(0, 1.5, 0).cross(r.force_N)), 1e-3) << eps;
+  }
+}
+
+}  // namespace
+}  // namespace pixsrp::test

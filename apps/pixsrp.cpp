@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
   std::string modelPath;
 
   CLI::App* force = app.add_subcommand("force", "Force, acceleration and torque for one Sun direction");
-  std::optional<std::string> sunText, latlonText, hitsPathOpt;
+  std::optional<std::string> sunText, latlonText;
   std::optional<double> eps, perturb;
   bool json = false;
   std::string hitsPath;

@@ -128,6 +128,7 @@ std::vector<TrianglePlane> planesOf(const Shape& shape) {
 struct Refine {
   const std::vector<TrianglePlane>& planes;
   unsigned primID;
+  double tHint;
   const Vec3& origin;
   const Vec3& dir;
   SurfaceHit operator()(const TriangleMesh&) const {
@@ -140,9 +141,7 @@ struct Refine {
   template <class S>
   SurfaceHit operator()(const S& shape) const {
     SurfaceHit h;
-    // The ray met the surface in float; in double it may fall a hair outside: take the plane or
-    // surface solution without the tMax/extent limits, which is where the hit truly is.
-    h.t = intersect(shape, origin, dir, -INFINITY, INFINITY).value_or(0.0);
+    h.t = refineHit(shape, origin, dir, tHint);
     h.frontNormal_B = frontNormal(shape);
     return h;
   }
@@ -218,10 +217,11 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   device_.check("committing the scene");
 }
 
-SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const {
+SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
+                            const Vec3& dir_B) const {
   const Shape& shape = craft_.components[geomID].shape;
   if (instID == RTC_INVALID_GEOMETRY_ID) {
-    SurfaceHit h = std::visit(Refine{planes_[geomID], primID, origin_B, dir_B}, shape);
+    SurfaceHit h = std::visit(Refine{planes_[geomID], primID, tHint, origin_B, dir_B}, shape);
     h.point_B = origin_B + h.t * dir_B;
     return h;
   }
@@ -229,7 +229,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, c
   const Rigid3& xf = bodyFromGroup_[k];
   const Vec3 origin = groupFromBody_[k] * origin_B;
   const Vec3 dir = xf.linear().transpose() * dir_B;
-  SurfaceHit h = std::visit(Refine{planes_[geomID], primID, origin, dir}, shape);
+  SurfaceHit h = std::visit(Refine{planes_[geomID], primID, tHint, origin, dir}, shape);
   h.point_B = origin_B + h.t * dir_B;
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
   return h;

@@ -81,8 +81,10 @@ class RayScene {
   /// Embree's traversal for a model of this size, far below any feature of it.
   double launchOffset_m() const { return launchOffset_m_; }
 
-  /// The hit Embree reported (found in float), recomputed in double along the double ray.
-  SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const;
+  /// The hit Embree reported (found in float at ray parameter tHint), recomputed in double along the
+  /// double ray.
+  SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
+                    const Vec3& dir_B) const;
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);

@@ -77,15 +77,21 @@ class TileTracer {
       ++acc.rays;
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       const Vec3 origin = pa_.center_m(pu + lane % kPacket, pv + lane / kPacket);
-      followRay(rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], origin, pa_.dir, pixelPower_W_, acc);
+      followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, origin, pa_.dir,
+                pixelPower_W_, acc);
     }
   }
 
   /// Applies the force kernel at a hit and traces its specular reflections up to the bounce limit.
-  void followRay(unsigned instID, unsigned geomID, unsigned primID, Vec3 origin, Vec3 dir, double power_W,
-                 Accumulator& acc) const {
+  struct EmbreeHit {
+    unsigned instID, geomID, primID;
+    float t;
+  };
+
+  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, Accumulator& acc) const {
     for (int bounce = 0;; ++bounce) {
-      const SurfaceHit h = scene_.refine(instID, geomID, primID, origin, dir);
+      const unsigned geomID = hit.geomID, primID = hit.primID;
+      const SurfaceHit h = scene_.refine(hit.instID, geomID, primID, hit.t, origin, dir);
       const Component& component = craft_.components[geomID];
       const bool front = dir.dot(h.frontNormal_B) < 0.0;
       const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
@@ -118,7 +124,7 @@ class TileTracer {
       rtcIntersect1(scene_.top(), &context, &rh);
       ++acc.rays;
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;  // escapes: its momentum is already counted
-      instID = rh.hit.instID[0], geomID = rh.hit.geomID, primID = rh.hit.primID;
+      hit = {rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
     }
   }
 

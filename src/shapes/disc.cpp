@@ -25,4 +25,9 @@ std::optional<double> intersect(const Disc& disc, const Vec3& origin, const Vec3
   return t;
 }
 
+double refineHit(const Disc& disc, const Vec3& origin, const Vec3& dir, double tHint) {
+  const double denom = disc.normal.dot(dir);
+  return denom != 0.0 ? disc.normal.dot(disc.center_m - origin) / denom : tHint;
+}
+
 }  // namespace pixsrp

@@ -15,11 +15,6 @@ double area_m2(const TriangleMesh& mesh) {
   return sum;
 }
 
-double intersectPlane(const TriangleMesh& mesh, std::size_t tri, const Vec3& origin, const Vec3& dir) {
-  const Vec3 n = mesh.areaNormal(tri);
-  return n.dot(mesh.vertex(tri, 0) - origin) / n.dot(dir);
-}
-
 Vec3 frontNormal(const TriangleMesh& mesh, std::size_t tri) { return mesh.areaNormal(tri).normalized(); }
 
 TriangleMesh makeBox(const Vec3& center_m, const Vec3& size_m) {

@@ -20,6 +20,10 @@ double area_m2(const Disc& disc);
 /// Ray parameter t in (tMin, tMax) where the ray meets the disc or ring, if it does.
 std::optional<double> intersect(const Disc& disc, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
 
+/// The hit Embree found in float near ray parameter `tHint`, recomputed in double: the plane solve,
+/// without the radius tests (a ray that hit in float may pass a hair outside in double).
+double refineHit(const Disc& disc, const Vec3& origin, const Vec3& dir, double tHint);
+
 inline Vec3 frontNormal(const Disc& disc) { return disc.normal; }
 
 }  // namespace pixsrp

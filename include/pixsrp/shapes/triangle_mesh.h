@@ -28,10 +28,6 @@ struct TriangleMesh {
 Bounds3 bounds(const TriangleMesh& mesh);
 double area_m2(const TriangleMesh& mesh);
 
-/// Double-precision ray-plane intersection of triangle `tri`: the refinement of an Embree hit
-/// (which Embree found in float). Returns the ray parameter t; the hit point is origin + t dir.
-double intersectPlane(const TriangleMesh& mesh, std::size_t tri, const Vec3& origin, const Vec3& dir);
-
 /// Unit front normal of triangle `tri`.
 Vec3 frontNormal(const TriangleMesh& mesh, std::size_t tri);
 

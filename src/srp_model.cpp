@@ -82,12 +82,13 @@ class TileTracer {
     }
   }
 
-  /// Applies the force kernel at a hit and traces its specular reflections up to the bounce limit.
+  /// What Embree reports of a hit: which surface, and the float ray parameter.
   struct EmbreeHit {
     unsigned instID, geomID, primID;
     float t;
   };
 
+  /// Applies the force kernel at a hit and traces its specular reflections up to the bounce limit.
   void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, Accumulator& acc) const {
     for (int bounce = 0;; ++bounce) {
       const unsigned geomID = hit.geomID, primID = hit.primID;

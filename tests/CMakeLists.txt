@@ -14,6 +14,7 @@ add_executable(pixsrp_tests
   test_check.cpp
   test_threads.cpp
   test_units_sun.cpp
+  test_hit_cloud.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../src/embree_scene.h"
+#include "../src/primary_packet.h"
 #include "pixsrp/articulation.h"
 #include "pixsrp/pixel_array.h"
 #include "pixsrp/spacecraft_loader.h"
@@ -37,19 +38,7 @@ std::uint64_t bareEmbreeHits(const detail::RayScene& scene, const PixelArray& pa
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
     for (int pu = 0; pu < packetsU; ++pu) {
-      for (int lane = 0; lane < 16; ++lane) {
-        const int i = 4 * pu + lane % 4, j = 4 * pv + lane / 4;
-        valid[lane] = (i < pa.countU && j < pa.countV) ? -1 : 0;
-        const Vec3 o = pa.center_m(std::min(i, pa.countU - 1), std::min(j, pa.countV - 1));
-        rh.ray.org_x[lane] = static_cast<float>(o.x()), rh.ray.org_y[lane] = static_cast<float>(o.y());
-        rh.ray.org_z[lane] = static_cast<float>(o.z());
-        rh.ray.dir_x[lane] = static_cast<float>(pa.dir.x()), rh.ray.dir_y[lane] = static_cast<float>(pa.dir.y());
-        rh.ray.dir_z[lane] = static_cast<float>(pa.dir.z());
-        rh.ray.tnear[lane] = 0.0f, rh.ray.tfar[lane] = INFINITY, rh.ray.time[lane] = 0.0f;
-        rh.ray.mask[lane] = 0xFFFFFFFFu, rh.ray.id[lane] = 0, rh.ray.flags[lane] = 0;
-        rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-      }
+      detail::fillPrimaryPacket(pa, 4 * pu, 4 * pv, pa.countU, pa.countV, valid, rh);
       rtcIntersect16(valid, scene.top(), &context, &rh);
       for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
     }

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cfloat>
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 

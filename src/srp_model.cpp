@@ -9,6 +9,7 @@
 
 #include "accumulator.h"
 #include "embree_scene.h"
+#include "primary_packet.h"
 #include "pixsrp/articulation.h"
 #include "pixsrp/pixel_array.h"
 
@@ -28,7 +29,7 @@ struct SrpModel::Impl {
 
 namespace {
 
-constexpr int kPacket = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
+constexpr int kPacket = detail::kPacketSide;
 constexpr int kTile = 32;   // 32 x 32 pixels = one unit of parallel work
 constexpr std::size_t kTilesPerBatch = 512;
 
@@ -53,24 +54,7 @@ class TileTracer {
   void tracePacket(int pu, int pv, int u1, int v1, RTCIntersectContext& context, Accumulator& acc) const {
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
-    const Eigen::Vector3f dir = pa_.dir.cast<float>();
-    for (int lane = 0; lane < 16; ++lane) {
-      const int i = pu + lane % kPacket, j = pv + lane / kPacket;
-      valid[lane] = (i < u1 && j < v1) ? -1 : 0;
-      const Vec3 o = pa_.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
-      rh.ray.org_x[lane] = static_cast<float>(o.x());
-      rh.ray.org_y[lane] = static_cast<float>(o.y());
-      rh.ray.org_z[lane] = static_cast<float>(o.z());
-      rh.ray.dir_x[lane] = dir.x(), rh.ray.dir_y[lane] = dir.y(), rh.ray.dir_z[lane] = dir.z();
-      rh.ray.tnear[lane] = 0.0f;
-      rh.ray.tfar[lane] = INFINITY;
-      rh.ray.time[lane] = 0.0f;
-      rh.ray.mask[lane] = 0xFFFFFFFFu;
-      rh.ray.id[lane] = static_cast<unsigned>(lane);
-      rh.ray.flags[lane] = 0;
-      rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-    }
+    detail::fillPrimaryPacket(pa_, pu, pv, u1, v1, valid, rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;

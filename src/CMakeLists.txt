@@ -9,7 +9,11 @@ add_library(pixsrp SHARED
   pixel_array.cpp
   polygon.cpp
   report.cpp
+  shapes/cone.cpp
+  shapes/cylinder.cpp
   shapes/disc.cpp
+  shapes/paraboloid.cpp
+  shapes/sphere.cpp
   shapes/triangle_mesh.cpp
   spacecraft.cpp
   spacecraft_loader.cpp

@@ -13,6 +13,8 @@ struct Accumulator {
     Vec3 force_N = Vec3::Zero();
     Vec3 torque_Nm = Vec3::Zero();
     std::uint64_t hits = 0;
+    double incident_W = 0.0;
+    double absorbed_W = 0.0;
   };
 
   Vec3 force_N = Vec3::Zero();
@@ -21,23 +23,30 @@ struct Accumulator {
   std::vector<std::uint64_t> hitsPerBounce;
   std::vector<PerComponent> components;
   std::vector<HitRecord> hits;
+  double absorbed_W = 0.0;
+  double escaped_W = 0.0;
+  double untraced_W = 0.0;
 
   void reset(std::size_t componentCount, int bounces) {
     force_N.setZero();
     torque_Nm.setZero();
     rays = 0;
+    absorbed_W = escaped_W = untraced_W = 0.0;
     hitsPerBounce.assign(static_cast<std::size_t>(bounces) + 1, 0);
     components.assign(componentCount, {});
     hits.clear();
   }
 
-  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque) {
+  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque, double incident_W, double absorbedHere_W) {
     force_N += force;
     torque_Nm += torque;
+    absorbed_W += absorbedHere_W;
     ++hitsPerBounce[bounce];
     auto& c = components[component];
     c.force_N += force;
     c.torque_Nm += torque;
+    c.incident_W += incident_W;
+    c.absorbed_W += absorbedHere_W;
     ++c.hits;
   }
 
@@ -45,11 +54,16 @@ struct Accumulator {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;
     rays += o.rays;
+    absorbed_W += o.absorbed_W;
+    escaped_W += o.escaped_W;
+    untraced_W += o.untraced_W;
     for (std::size_t i = 0; i < hitsPerBounce.size(); ++i) hitsPerBounce[i] += o.hitsPerBounce[i];
     for (std::size_t i = 0; i < components.size(); ++i) {
       components[i].force_N += o.components[i].force_N;
       components[i].torque_Nm += o.components[i].torque_Nm;
       components[i].hits += o.components[i].hits;
+      components[i].incident_W += o.components[i].incident_W;
+      components[i].absorbed_W += o.components[i].absorbed_W;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());
   }

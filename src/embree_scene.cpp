@@ -36,7 +36,7 @@ namespace {
 template <class S>
 void boundsOf(const RTCBoundsFunctionArguments* args) {
   const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
-  const Bounds3 b = bounds(shape);
+  const Bounds3 b = bounds(shape);  // every part inside the whole shape's bounds: conservative
   const double pad = 1e-6 * (b.diagonal().norm() + b.hi.cwiseAbs().maxCoeff() + b.lo.cwiseAbs().maxCoeff());
   RTCBounds* out = args->bounds_o;
   out->lower_x = static_cast<float>(b.lo.x() - pad), out->lower_y = static_cast<float>(b.lo.y() - pad);
@@ -54,10 +54,11 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
     if (args->valid[i] == 0) continue;
     const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
     const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    const auto t = intersect(shape, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    const int part = static_cast<int>(args->primID);
+    const auto t = intersect(shape, part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
     if (!t) continue;
     RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
-    const Vec3 ng = frontNormal(shape);
+    const Vec3 ng = frontNormal(shape, part, o + *t * d);
     RTCHitN_Ng_x(hit, n, i) = static_cast<float>(ng.x());
     RTCHitN_Ng_y(hit, n, i) = static_cast<float>(ng.y());
     RTCHitN_Ng_z(hit, n, i) = static_cast<float>(ng.z());
@@ -77,7 +78,7 @@ void occludedN(const RTCOccludedFunctionNArguments* args) {
     if (args->valid[i] == 0) continue;
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
-    if (intersect(shape, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
+    if (intersect(shape, static_cast<int>(args->primID), o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
       RTCRayN_tfar(args->ray, n, i) = -INFINITY;
   }
 }
@@ -98,7 +99,7 @@ RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
 template <class S>
 RTCGeometry makeUser(RTCDevice device, const S& shape) {
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geom, 1);
+  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(partCount(shape)));
   rtcSetGeometryUserData(geom, const_cast<S*>(&shape));
   rtcSetGeometryBoundsFunction(geom, &boundsOf<S>, nullptr);
   rtcSetGeometryIntersectFunction(geom, &intersectN<S>);
@@ -140,9 +141,10 @@ struct Refine {
   }
   template <class S>
   SurfaceHit operator()(const S& shape) const {
+    const int part = static_cast<int>(primID);
     SurfaceHit h;
-    h.t = refineHit(shape, origin, dir, tHint);
-    h.frontNormal_B = frontNormal(shape);
+    h.t = refineHit(shape, part, origin, dir, tHint);
+    h.frontNormal_B = frontNormal(shape, part, origin + h.t * dir);
     return h;
   }
 };

@@ -58,6 +58,15 @@ bool overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps)
   return !separatedAlongEdges(a, b, eps) && !separatedAlongEdges(b, a, eps);
 }
 
+/// The flat circular parts of a shape: a disc itself, the caps of cylinders and cones.
+std::vector<Disc> flatDiscs(const Shape& shape) {
+  std::vector<Disc> discs;
+  if (const auto* disc = std::get_if<Disc>(&shape)) discs.push_back(*disc);
+  if (const auto* cyl = std::get_if<Cylinder>(&shape); cyl && cyl->caps) discs.push_back(capDisc(*cyl, 1)), discs.push_back(capDisc(*cyl, 2));
+  if (const auto* cone = std::get_if<Cone>(&shape); cone && cone->cap) discs.push_back(capDisc(*cone));
+  return discs;
+}
+
 void checkCoplanarOverlap(const Spacecraft& craft, double scale, std::vector<ModelWarning>& warnings) {
   // Group every planar face by its oriented plane. Faces back to back (a panel on a bus face)
   // are in contact, which is harmless; faces facing the same way on one plane are the problem.
@@ -76,14 +85,15 @@ void checkCoplanarOverlap(const Spacecraft& craft, double scale, std::vector<Mod
         if (an.norm() <= 1e-14 * scale * scale) continue;
         addFace(static_cast<int>(c), an.normalized(), {mesh->vertex(t, 0), mesh->vertex(t, 1), mesh->vertex(t, 2)});
       }
-    } else if (const auto* disc = std::get_if<Disc>(&shape)) {
-      const Vec3 e1 = disc->normal.unitOrthogonal(), e2 = disc->normal.cross(e1);
+    }
+    for (const Disc& disc : flatDiscs(shape)) {
+      const Vec3 e1 = disc.normal.unitOrthogonal(), e2 = disc.normal.cross(e1);
       std::vector<Vec3> outline;
       for (int k = 0; k < 64; ++k) {
         const double a = 2.0 * std::numbers::pi * k / 64.0;
-        outline.push_back(disc->center_m + disc->radius_m * (std::cos(a) * e1 + std::sin(a) * e2));
+        outline.push_back(disc.center_m + disc.radius_m * (std::cos(a) * e1 + std::sin(a) * e2));
       }
-      addFace(static_cast<int>(c), disc->normal, std::move(outline));
+      addFace(static_cast<int>(c), disc.normal, std::move(outline));
     }
   }
   std::map<std::pair<int, int>, std::size_t> overlaps;
@@ -132,12 +142,13 @@ ModelSummary checkSpacecraft(const Spacecraft& craft) {
   for (const auto& m : craft.materials) s.materials.push_back({m.name, 0.0, 0.0});
 
   for (const auto& c : craft.components) {
-    ComponentSummary cs{c.name, c.kind, primitiveCount(c.shape), area_m2(c.shape),
+    const std::string kind = c.tessellation ? fmt::format("{} (tessellate {})", c.kind, c.tessellation) : c.kind;
+    ComponentSummary cs{c.name, kind, primitiveCount(c.shape), area_m2(c.shape),
                         c.articulation >= 0 ? craft.articulations[c.articulation].name : std::string()};
     s.triangles += std::holds_alternative<TriangleMesh>(c.shape) ? cs.primitives : 0;
     s.area_m2 += cs.area_m2;
     for (std::size_t p = 0; p < cs.primitives; ++p) {
-      const double a = std::holds_alternative<TriangleMesh>(c.shape) ? std::get<TriangleMesh>(c.shape).area_m2(p) : cs.area_m2;
+      const double a = primitiveArea_m2(c.shape, p);
       s.materials[c.materialOf(p, true)].front_m2 += a;
       s.materials[c.materialOf(p, false)].back_m2 += a;
     }

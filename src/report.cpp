@@ -27,9 +27,18 @@ std::string forceReportJson(const SrpResult& r) {
   j["seconds"] = r.seconds;
   j["pitch_m"] = r.pitch_m;
   j["bounces"] = r.bounces;
+  j["power_W"] = {{"incident", r.incidentPower_W},
+                  {"absorbed", r.absorbedPower_W},
+                  {"escaped", r.escapedPower_W},
+                  {"untraced", r.untracedPower_W}};
   j["components"] = nlohmann::json::array();
   for (const auto& c : r.components)
-    j["components"].push_back({{"name", c.name}, {"force_N", array3(c.force_N)}, {"torque_Nm", array3(c.torque_Nm)}, {"hits", c.hits}});
+    j["components"].push_back({{"name", c.name},
+                               {"force_N", array3(c.force_N)},
+                               {"torque_Nm", array3(c.torque_Nm)},
+                               {"hits", c.hits},
+                               {"incident_W", c.incidentPower_W},
+                               {"absorbed_W", c.absorbedPower_W}});
   return j.dump(2) + "\n";
 }
 
@@ -46,6 +55,8 @@ std::string forceReportText(const SrpResult& r) {
   out += fmt::format("rays: {}\nprimary_rays: {}\n", r.rays, r.primaryRays);
   out += fmt::format("hits_per_bounce: [{}]\n", fmt::join(r.hitsPerBounce, ", "));
   out += fmt::format("pitch_m: {}\nbounces: {}\nseconds: {:.3f}\n", r.pitch_m, r.bounces, r.seconds);
+  out += fmt::format("power_W: {{incident: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n", r.incidentPower_W,
+                     r.absorbedPower_W, r.escapedPower_W, r.untracedPower_W);
   out += "components:\n";
   out += fmt::format("  {:<24} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>12}\n", "name", "fx_N", "fy_N", "fz_N", "tx_Nm",
                      "ty_Nm", "tz_Nm", "hits");
@@ -63,9 +74,9 @@ std::string checkReportText(const ModelSummary& s) {
   out += fmt::format("bounds_m: [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n", s.bounds.lo.x(), s.bounds.lo.y(),
                      s.bounds.lo.z(), s.bounds.hi.x(), s.bounds.hi.y(), s.bounds.hi.z());
   out += fmt::format("components: {}\ntriangles: {}\narea_m2: {:.6f}\n", s.components.size(), s.triangles, s.area_m2);
-  out += fmt::format("\n  {:<24} {:<10} {:>10} {:>14}  {}\n", "component", "kind", "prims", "area_m2", "articulation");
+  out += fmt::format("\n  {:<24} {:<26} {:>10} {:>14}  {}\n", "component", "kind", "prims", "area_m2", "articulation");
   for (const auto& c : s.components)
-    out += fmt::format("  {:<24} {:<10} {:>10} {:>14.6f}  {}\n", c.name, c.kind, c.primitives, c.area_m2, c.articulation);
+    out += fmt::format("  {:<24} {:<26} {:>10} {:>14.6f}  {}\n", c.name, c.kind, c.primitives, c.area_m2, c.articulation);
   out += fmt::format("\n  {:<24} {:>14} {:>14}\n", "material", "front_m2", "back_m2");
   for (const auto& m : s.materials) out += fmt::format("  {:<24} {:>14.6f} {:>14.6f}\n", m.name, m.front_m2, m.back_m2);
   out += fmt::format("\nwarnings: {}\n", s.warnings.size());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,8 @@ namespace pixsrp {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kMinSegments = 3;
+constexpr int kMaxSegments = 4096;  // a sphere at 4096 is 17 million triangles
 
 /// Reads one spacecraft document; every accessor checks the type and reports the line.
 class Reader {
@@ -84,6 +87,12 @@ class Reader {
     if (v.norm() < 1e-12) fail(node, fmt::format("{} must not be the zero vector", what));
     return v.normalized();
   }
+  bool boolean(const YAML::Node& node, const std::string& what) const {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+      fail(node, fmt::format("{} must be true or false, not '{}'", what, node.IsScalar() ? node.Scalar() : std::string("a list")));
+    return value;
+  }
   Vec3 point(const YAML::Node& node, const std::string& what) const { return scale_ * vec3(node, what); }
   double length(const YAML::Node& node, const std::string& what) const { return scale_ * positive(node, what); }
   double fraction(const YAML::Node& node, const std::string& what) const {
@@ -97,6 +106,12 @@ class Reader {
   void readComponent(const YAML::Node& node, std::size_t position, Spacecraft& craft);
   TriangleMesh readPolygon(const YAML::Node& node, const std::string& what) const;
   Disc readDisc(const YAML::Node& node, const std::string& what) const;
+  Cylinder readCylinder(const YAML::Node& node, const std::string& what) const;
+  Cone readCone(const YAML::Node& node, const std::string& what) const;
+  Paraboloid readParaboloid(const YAML::Node& node, const std::string& what) const;
+  Sphere readSphere(const YAML::Node& node, const std::string& what) const;
+  Facing facing(const YAML::Node& node, Facing byDefault, const std::string& what) const;
+  void distinct(const YAML::Node& at, const Vec3& a, const Vec3& b, const std::string& what) const;
   TriangleMesh readMesh(const YAML::Node& node, const YAML::Node& component, const std::string& what,
                         const Spacecraft& craft, const Component& c) const;
   void readArticulation(const YAML::Node& node, std::size_t position, Spacecraft& craft);
@@ -180,12 +195,13 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
     c.kind = kind;
   }
   if (c.kind.empty())
-    fail(node, fmt::format("component {} needs a shape: polygon, box, disc or mesh", position + 1));
+    fail(node, fmt::format("component {} needs a shape: polygon, box, disc, cylinder, cone, paraboloid, sphere or mesh",
+                           position + 1));
   c.name = node["name"] ? text(node["name"], "component name") : fmt::format("{}#{}", c.kind, position + 1);
   for (const auto& other : craft.components)
     if (other.name == c.name) fail(node, fmt::format("two components are named '{}'", c.name));
   const std::string what = fmt::format("component '{}'", c.name);
-  allowKeys(node, {"name", "material", "back_material", "materials_by_name", c.kind.c_str()}, what);
+  allowKeys(node, {"name", "material", "back_material", "materials_by_name", "tessellate", c.kind.c_str()}, what);
   const YAML::Node shape = node[c.kind];
 
   if (node["materials_by_name"] && c.kind != "mesh") fail(node["materials_by_name"], what + ": materials_by_name is for meshes");
@@ -202,8 +218,22 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
     c.shape = makeBox(point(required(shape, "center", what + " box"), what + " box center"), size_m);
   } else if (c.kind == "disc") c.shape = readDisc(shape, what);
   else if (c.kind == "mesh") c.shape = readMesh(shape, node, what, craft, c);
-  else
-    fail(shape, fmt::format("{}: the curved primitive '{}' is not supported by this version of pixsrp", what, c.kind));
+  else if (c.kind == "cylinder") c.shape = readCylinder(shape, what);
+  else if (c.kind == "cone") c.shape = readCone(shape, what);
+  else if (c.kind == "paraboloid") c.shape = readParaboloid(shape, what);
+  else c.shape = readSphere(shape, what);
+
+  if (const YAML::Node tess = node["tessellate"]) {
+    if (std::holds_alternative<TriangleMesh>(c.shape))
+      fail(tess, fmt::format("{}: tessellate is for curved primitives (disc, cylinder, cone, paraboloid, sphere), "
+                             "and a {} is already made of flat faces", what, c.kind));
+    const double n = number(tess, what + " tessellate");
+    if (n != std::floor(n) || n < kMinSegments || n > kMaxSegments)
+      fail(tess, fmt::format("{}: tessellate must be a whole number of segments from {} to {}, not {}", what, kMinSegments,
+                             kMaxSegments, tess.Scalar()));
+    c.tessellation = static_cast<int>(n);
+    c.shape = tessellate(c.shape, c.tessellation);
+  }
   craft.components.push_back(std::move(c));
 }
 
@@ -231,6 +261,66 @@ Disc Reader::readDisc(const YAML::Node& node, const std::string& what) const {
       fail(inner, what + ": inner_radius must be at least 0 and less than radius");
   }
   return disc;
+}
+
+Facing Reader::facing(const YAML::Node& node, Facing byDefault, const std::string& what) const {
+  if (!node) return byDefault;
+  const std::string f = text(node, what + " facing");
+  if (f == "outward") return Facing::Outward;
+  if (f == "inward") return Facing::Inward;
+  fail(node, fmt::format("{}: facing must be 'outward' or 'inward', not '{}'", what, f));
+}
+
+void Reader::distinct(const YAML::Node& at, const Vec3& a, const Vec3& b, const std::string& what) const {
+  if ((a - b).norm() <= 1e-12 * std::max({1.0, a.norm(), b.norm()})) fail(at, what);
+}
+
+Cylinder Reader::readCylinder(const YAML::Node& node, const std::string& what) const {
+  const std::string w = what + " cylinder";
+  allowKeys(node, {"base", "top", "radius", "facing", "caps"}, w);
+  Cylinder c;
+  c.base_m = point(required(node, "base", w), w + " base");
+  c.top_m = point(required(node, "top", w), w + " top");
+  distinct(node["top"], c.base_m, c.top_m, w + ": base and top must differ (the cylinder has no height)");
+  c.radius_m = length(required(node, "radius", w), w + " radius");
+  c.facing = facing(node["facing"], Facing::Outward, w);
+  if (node["caps"]) c.caps = boolean(node["caps"], w + " caps");
+  return c;
+}
+
+Cone Reader::readCone(const YAML::Node& node, const std::string& what) const {
+  const std::string w = what + " cone";
+  allowKeys(node, {"base", "apex", "radius", "facing", "cap"}, w);
+  Cone c;
+  c.base_m = point(required(node, "base", w), w + " base");
+  c.apex_m = point(required(node, "apex", w), w + " apex");
+  distinct(node["apex"], c.base_m, c.apex_m, w + ": base and apex must differ (the cone has no height)");
+  c.radius_m = length(required(node, "radius", w), w + " radius");
+  c.facing = facing(node["facing"], Facing::Outward, w);
+  if (node["cap"]) c.cap = boolean(node["cap"], w + " cap");
+  return c;
+}
+
+Paraboloid Reader::readParaboloid(const YAML::Node& node, const std::string& what) const {
+  const std::string w = what + " paraboloid";
+  allowKeys(node, {"rim_center", "vertex", "radius", "facing"}, w);
+  Paraboloid p;
+  p.rimCenter_m = point(required(node, "rim_center", w), w + " rim_center");
+  p.vertex_m = point(required(node, "vertex", w), w + " vertex");
+  distinct(node["vertex"], p.rimCenter_m, p.vertex_m, w + ": rim_center and vertex must differ (the dish has no depth)");
+  p.radius_m = length(required(node, "radius", w), w + " radius");
+  p.facing = facing(node["facing"], Facing::Inward, w);
+  return p;
+}
+
+Sphere Reader::readSphere(const YAML::Node& node, const std::string& what) const {
+  const std::string w = what + " sphere";
+  allowKeys(node, {"center", "radius", "facing"}, w);
+  Sphere s;
+  s.center_m = point(required(node, "center", w), w + " center");
+  s.radius_m = length(required(node, "radius", w), w + " radius");
+  s.facing = facing(node["facing"], Facing::Outward, w);
+  return s;
 }
 
 TriangleMesh Reader::readMesh(const YAML::Node& node, const YAML::Node& component, const std::string& what,

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "accumulator.h"
 #include "embree_scene.h"
 #include "primary_packet.h"
+#include "random.h"
 #include "pixsrp/articulation.h"
 #include "pixsrp/pixel_array.h"
 
@@ -17,6 +19,7 @@ namespace pixsrp {
 
 using detail::Accumulator;
 using detail::RayScene;
+using detail::PixelRng;
 using detail::SurfaceHit;
 
 struct SrpModel::Impl {
@@ -33,7 +36,7 @@ constexpr int kPacket = detail::kPacketSide;
 constexpr int kTile = 32;   // 32 x 32 pixels = one unit of parallel work
 constexpr std::size_t kTilesPerBatch = 512;
 
-/// Traces one tile of the pixel array: primary packets, then each hit's chain of specular reflections.
+/// Traces one tile of the pixel array: primary packets, then each hit's chain of reflections.
 class TileTracer {
  public:
   TileTracer(const RayScene& scene, const std::vector<Optics>& optics, const PixelArray& pa, const TraceSettings& settings)
@@ -51,6 +54,12 @@ class TileTracer {
   }
 
  private:
+  /// What Embree reports of a hit: which surface, and the float ray parameter.
+  struct EmbreeHit {
+    unsigned instID, geomID, primID;
+    float t;
+  };
+
   void tracePacket(int pu, int pv, int u1, int v1, RTCIntersectContext& context, Accumulator& acc) const {
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
@@ -60,21 +69,19 @@ class TileTracer {
       if (!valid[lane]) continue;
       ++acc.rays;
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-      const Vec3 origin = pa_.center_m(pu + lane % kPacket, pv + lane / kPacket);
-      followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, origin, pa_.dir,
-                pixelPower_W_, acc);
+      const int u = pu + lane % kPacket, v = pv + lane / kPacket;
+      PixelRng rng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
+      followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, pa_.center_m(u, v),
+                pa_.dir, pixelPower_W_, 0, settings_.diffuseRays, rng, acc);
     }
   }
 
-  /// What Embree reports of a hit: which surface, and the float ray parameter.
-  struct EmbreeHit {
-    unsigned instID, geomID, primID;
-    float t;
-  };
-
-  /// Applies the force kernel at a hit and traces its specular reflections up to the bounce limit.
-  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, Accumulator& acc) const {
-    for (int bounce = 0;; ++bounce) {
+  /// Applies the force kernel at a hit and follows what it reflects up to the bounce limit: the
+  /// specular ray in this loop, and when diffuse rays are on, `diffuseRays` cosine-distributed
+  /// rays sharing the diffuse power, each followed by a recursive call that splits no further.
+  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, int bounce, int diffuseRays, PixelRng& rng,
+                 Accumulator& acc) const {
+    for (;; ++bounce) {
       const unsigned geomID = hit.geomID, primID = hit.primID;
       const SurfaceHit h = scene_.refine(hit.instID, geomID, primID, hit.t, origin, dir);
       const Component& component = craft_.components[geomID];
@@ -83,34 +90,66 @@ class TileTracer {
       const Optics& optics = optics_[component.materialOf(primID, front)];
       const Interaction out = interact(optics, normalLit, dir, power_W);
       const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
-      acc.addHit(static_cast<int>(geomID), bounce, out.force_N, torque);
+      acc.addHit(static_cast<int>(geomID), bounce, out.force_N, torque, power_W, power_W * optics.absorbed());
       if (settings_.recordHits) acc.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(geomID)});
 
-      if (bounce >= settings_.bounces || out.reflectedPower_W <= 0.0) return;
-      origin = h.point_B + scene_.launchOffset_m() * normalLit;
+      const bool last = bounce >= settings_.bounces;
+      const Vec3 launch = h.point_B + scene_.launchOffset_m() * normalLit;
+      const double diffuse_W = power_W * optics.diffuse();
+      if (diffuse_W > 0.0) {
+        if (last || diffuseRays == 0) {
+          acc.untraced_W += diffuse_W;
+        } else {
+          const double share_W = diffuse_W / diffuseRays;
+          for (int k = 0; k < diffuseRays; ++k) {
+            const double u1 = rng.uniform(), u2 = rng.uniform();
+            const Vec3 scattered = detail::cosineDirection(normalLit, u1, u2);
+            if (const auto next = cast(launch, scattered, acc))
+              followRay(*next, launch, scattered, share_W, bounce + 1, 1, rng, acc);
+            else acc.escaped_W += share_W;
+          }
+        }
+      }
+
+      if (out.reflectedPower_W <= 0.0) return;
+      if (last) {
+        acc.untraced_W += out.reflectedPower_W;  // its momentum is already counted as leaving
+        return;
+      }
+      origin = launch;
       dir = out.reflectedDir.normalized();
       power_W = out.reflectedPower_W;
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-      RTCRayHit rh;
-      rh.ray.org_x = static_cast<float>(origin.x()), rh.ray.org_y = static_cast<float>(origin.y());
-      rh.ray.org_z = static_cast<float>(origin.z());
-      rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y());
-      rh.ray.dir_z = static_cast<float>(dir.z());
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = INFINITY;
-      rh.ray.time = 0.0f;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(scene_.top(), &context, &rh);
-      ++acc.rays;
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;  // escapes: its momentum is already counted
-      hit = {rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
+      const auto next = cast(origin, dir, acc);
+      if (!next) {
+        acc.escaped_W += power_W;
+        return;
+      }
+      hit = *next;
     }
+  }
+
+  /// One incoherent ray from a surface; nothing when it leaves the spacecraft.
+  std::optional<EmbreeHit> cast(const Vec3& origin, const Vec3& dir, Accumulator& acc) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(origin.x()), rh.ray.org_y = static_cast<float>(origin.y());
+    rh.ray.org_z = static_cast<float>(origin.z());
+    rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y());
+    rh.ray.dir_z = static_cast<float>(dir.z());
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = INFINITY;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_.top(), &context, &rh);
+    ++acc.rays;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return EmbreeHit{rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
   }
 
   const RayScene& scene_;
@@ -125,6 +164,7 @@ void validate(const Vec3& sun_B, const TraceSettings& s) {
   if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");
   if (!(s.pitch_m > 0.0) || !std::isfinite(s.pitch_m)) throw std::invalid_argument("the pitch must be positive");
   if (s.bounces < 0) throw std::invalid_argument("the bounce count must not be negative");
+  if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
   if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
 }
 
@@ -177,8 +217,12 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   r.rays = total.rays;
   for (std::size_t c = 0; c < nComponents; ++c)
     r.components.push_back({craft_.components[c].name, total.components[c].force_N, total.components[c].torque_Nm,
-                            total.components[c].hits});
+                            total.components[c].hits, total.components[c].incident_W, total.components[c].absorbed_W});
   r.hits = std::move(total.hits);
+  r.incidentPower_W = static_cast<double>(total.hitsPerBounce[0]) * settings.flux_Wpm2 * pa.pixelArea_m2();
+  r.absorbedPower_W = total.absorbed_W;
+  r.escapedPower_W = total.escaped_W;
+  r.untracedPower_W = total.untraced_W;
   r.pitch_m = settings.pitch_m;
   r.bounces = settings.bounces;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

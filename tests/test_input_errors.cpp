@@ -50,7 +50,16 @@ const BadCase kCases[] = {
     {"articulation of unknown component", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - {name: a, box: {center: [0, 0, 0], size: [1, 1, 1]}, material: m}\narticulations:\n  - {components: [b], axis: [0, 1, 0], normal: [1, 0, 0], mode: sun_tracking}\n", 7, "no component is named 'b'"},
     {"articulation mode", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - {name: a, box: {center: [0, 0, 0], size: [1, 1, 1]}, material: m}\narticulations:\n  - {components: [a], axis: [0, 1, 0], normal: [1, 0, 0], mode: spinning}\n", 7, "mode must be"},
     {"normal along axis", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - {name: a, box: {center: [0, 0, 0], size: [1, 1, 1]}, material: m}\narticulations:\n  - {components: [a], axis: [0, 1, 0], normal: [0, 2, 0], mode: sun_tracking}\n", 7, "parallel to the axis"},
-    {"curved primitive not yet supported", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n", 5, "not supported"},
+    {"cylinder without height", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - cylinder: {base: [0, 0, 1], top: [0, 0, 1], radius: 1}\n    material: m\n", 5, "no height"},
+    {"cone radius", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - cone: {base: [0, 0, 0], apex: [0, 0, 1], radius: -1}\n    material: m\n", 5, "radius must be positive"},
+    {"paraboloid depth", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - paraboloid: {rim_center: [0, 0, 0], vertex: [0, 0, 0], radius: 1}\n    material: m\n", 5, "no depth"},
+    {"sphere radius missing", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0]}\n    material: m\n", 5, "needs 'radius'"},
+    {"facing", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1, facing: up}\n    material: m\n", 5, "facing must be"},
+    {"caps not boolean", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - cylinder: {base: [0, 0, 0], top: [0, 0, 1], radius: 1, caps: 2}\n    material: m\n", 5, "true or false"},
+    {"unknown cone key", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - cone: {base: [0, 0, 0], apex: [0, 0, 1], radius: 1, caps: true}\n    material: m\n", 5, "unknown key 'caps'"},
+    {"tessellate a box", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - box: {center: [0, 0, 0], size: [1, 1, 1]}\n    material: m\n    tessellate: 16\n", 7, "tessellate is for curved"},
+    {"tessellate too coarse", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 2\n", 7, "whole number of segments"},
+    {"tessellate fractional", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 12.5\n", 7, "whole number of segments"},
     {"empty file", "", 1, "empty"},
 };
 

@@ -22,6 +22,7 @@ struct Component {
   int backMaterial = -1;
   int articulation = -1;   // index into Spacecraft::articulations, -1 = fixed to the body
   int sourceLine = 0;      // line of the component in the spacecraft file
+  int tessellation = 0;    // segments of a curved primitive turned into triangles, 0 = native
 
   /// Material of the side of primitive `prim` that is lit (front when `front`).
   int materialOf(std::size_t prim, bool front) const {

@@ -11,7 +11,13 @@ namespace pixsrp {
 
 struct TraceSettings {
   double pitch_m = kDefaultPitch_m;     // pixel spacing
-  int bounces = kDefaultBounces;        // specular bounces after the first hit
+  int bounces = kDefaultBounces;        // reflections followed after the first hit
+  /// Cosine-distributed rays sent from a diffuse reflection on a pixel's own light path (its
+  /// primary hit and specular chain), sharing its diffusely reflected power; a diffuse reflection
+  /// of one of those rays sends one ray with all of its diffuse power. 0 = diffuse light is not
+  /// traced (it is still counted in the (2/3) term where it leaves). SPEC 1.
+  int diffuseRays = 0;
+  std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   int threads = 0;                      // 0 = every core
   bool recordHits = false;              // fill SrpResult::hits

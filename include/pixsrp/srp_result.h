@@ -21,6 +21,8 @@ struct ComponentResult {
   Vec3 force_N = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
   std::uint64_t hits = 0;         // all bounce levels
+  double incidentPower_W = 0.0;   // light arriving on it, every bounce level
+  double absorbedPower_W = 0.0;
 };
 
 /// SRP on the spacecraft for one Sun direction, at the irradiance of the settings (1 AU by default).
@@ -35,6 +37,12 @@ struct SrpResult {
   std::vector<std::uint64_t> hitsPerBounce;  // [0] primary hits, [1] secondary, ...
   std::vector<ComponentResult> components;
   std::vector<HitRecord> hits;            // only when asked for
+  // Power ledger: incident = absorbed + escaped + untraced, to rounding.
+  double incidentPower_W = 0.0;           // primary hits x pixel power
+  double absorbedPower_W = 0.0;           // at every hit
+  double escapedPower_W = 0.0;            // reflected rays traced until they left the spacecraft
+  double untracedPower_W = 0.0;           // reflected light not traced further: at the bounce limit,
+                                          // and diffuse light when diffuse rays are off
   double seconds = 0.0;                   // tracing time
   double pitch_m = 0.0;
   int bounces = 0;

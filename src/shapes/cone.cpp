@@ -1,0 +1,90 @@
+#include "pixsrp/shapes/cone.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "mesh_builder.h"
+#include "quadratic.h"
+
+namespace pixsrp {
+
+// With q = x - base, z = q.a along the axis towards the apex and k = R / h, the side is
+// |q_perp|^2 = k^2 (h - z)^2 for 0 <= z <= h (the range test drops the mirrored nappe beyond the
+// apex). Along the ray, z = oa + t da and q_perp = op + t dp:
+//   (dp.dp - k^2 da^2) t^2 + 2 (op.dp + k^2 (h - oa) da) t + op.op - k^2 (h - oa)^2 = 0.
+
+double Cone::slant_m() const { return std::hypot(radius_m, height_m()); }
+
+Bounds3 bounds(const Cone& c) {
+  Bounds3 b = detail::circleBounds(c.base_m, c.axis(), c.radius_m);
+  b.extend(c.apex_m);  // a cone is the convex hull of its base circle and its apex
+  return b;
+}
+
+double partArea_m2(const Cone& c, int part) {
+  return part == 0 ? std::numbers::pi * c.radius_m * c.slant_m() : std::numbers::pi * c.radius_m * c.radius_m;
+}
+
+double area_m2(const Cone& c) { return partArea_m2(c, 0) + (c.cap ? partArea_m2(c, 1) : 0.0); }
+
+Disc capDisc(const Cone& c) { return {c.base_m, sign(c.facing) * Vec3(-c.axis()), c.radius_m, 0.0}; }
+
+namespace {
+struct SideQuadric {
+  detail::AxialRay r;
+  double a, b, cc;
+  SideQuadric(const Cone& c, const Vec3& origin, const Vec3& dir) : r(detail::axial(origin, dir, c.base_m, c.axis())) {
+    const double h = c.height_m(), k = c.radius_m / h, k2 = k * k;
+    a = r.dp.squaredNorm() - k2 * r.da * r.da;
+    b = 2.0 * (r.op.dot(r.dp) + k2 * (h - r.oa) * r.da);
+    cc = r.op.squaredNorm() - k2 * (h - r.oa) * (h - r.oa);
+  }
+};
+}  // namespace
+
+std::optional<double> intersect(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
+  if (part != 0) return intersect(capDisc(c), 0, origin, dir, tMin, tMax);
+  const SideQuadric q(c, origin, dir);
+  const double h = c.height_m();
+  return detail::firstRoot(detail::solveQuadratic(q.a, q.b, q.cc), tMin, tMax, [&](double t) {
+    const double z = q.r.oa + t * q.r.da;
+    return z >= 0.0 && z <= h;
+  });
+}
+
+double refineHit(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
+  if (part != 0) return refineHit(capDisc(c), 0, origin, dir, tHint);
+  const SideQuadric q(c, origin, dir);
+  return detail::nearestRoot(q.a, q.b, q.cc, tHint);
+}
+
+Vec3 frontNormal(const Cone& c, int part, const Vec3& point) {
+  if (part != 0) return capDisc(c).normal;
+  // Outward normal: cos(alpha) e_rho + sin(alpha) a, with tan(alpha) = R / h the half-angle.
+  const Vec3 a = c.axis();
+  const Vec3 q = point - c.base_m;
+  const Vec3 radial = q - q.dot(a) * a;
+  const double len = radial.norm();
+  const Vec3 e = len > 0.0 ? Vec3(radial / len) : a.unitOrthogonal();
+  const double L = c.slant_m();
+  return sign(c.facing) * ((c.height_m() / L) * e + (c.radius_m / L) * a);
+}
+
+TriangleMesh tessellate(const Cone& c, int segments) {
+  detail::MeshBuilder b;
+  Vec3 e1, e2;
+  const Vec3 a = c.axis();
+  detail::perpendicularFrame(a, e1, e2);
+  const double L = c.slant_m();
+  const auto apex = b.vertex(c.apex_m);
+  for (int k = 0; k < segments; ++k) {
+    const double a0 = detail::turn(k, segments), a1 = detail::turn(k + 1, segments);
+    const Vec3 r0 = std::cos(a0) * e1 + std::sin(a0) * e2, r1 = std::cos(a1) * e1 + std::sin(a1) * e2;
+    const Vec3 front = sign(c.facing) * ((c.height_m() / L) * (r0 + r1).normalized() + (c.radius_m / L) * a);
+    b.triangle(apex, b.vertex(c.base_m + c.radius_m * r0), b.vertex(c.base_m + c.radius_m * r1), front);
+  }
+  if (c.cap) b.append(tessellate(capDisc(c), segments));
+  return b.take();
+}
+
+}  // namespace pixsrp

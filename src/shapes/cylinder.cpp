@@ -1,0 +1,89 @@
+#include "pixsrp/shapes/cylinder.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "mesh_builder.h"
+#include "quadratic.h"
+
+namespace pixsrp {
+
+// The side is |q_perp|^2 = r^2 for 0 <= q.a <= h, q = x - base: with the ray split along and
+// across the axis (oa + t da, op + t dp), |op + t dp|^2 = r^2 is a quadratic in t.
+
+Bounds3 bounds(const Cylinder& c) {
+  Bounds3 b = detail::circleBounds(c.base_m, c.axis(), c.radius_m);
+  b.extend(detail::circleBounds(c.top_m, c.axis(), c.radius_m));
+  return b;
+}
+
+double partArea_m2(const Cylinder& c, int part) {
+  return part == 0 ? 2.0 * std::numbers::pi * c.radius_m * c.height_m() : std::numbers::pi * c.radius_m * c.radius_m;
+}
+
+double area_m2(const Cylinder& c) {
+  double sum = 0.0;
+  for (int p = 0; p < partCount(c); ++p) sum += partArea_m2(c, p);
+  return sum;
+}
+
+Disc capDisc(const Cylinder& c, int part) {
+  const Vec3 outward = part == 1 ? Vec3(-c.axis()) : c.axis();
+  return {part == 1 ? c.base_m : c.top_m, sign(c.facing) * outward, c.radius_m, 0.0};
+}
+
+namespace {
+struct SideQuadric {
+  detail::AxialRay r;
+  double a, b, cc;
+  SideQuadric(const Cylinder& c, const Vec3& origin, const Vec3& dir) : r(detail::axial(origin, dir, c.base_m, c.axis())) {
+    a = r.dp.squaredNorm();
+    b = 2.0 * r.op.dot(r.dp);
+    cc = r.op.squaredNorm() - c.radius_m * c.radius_m;
+  }
+};
+}  // namespace
+
+std::optional<double> intersect(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
+  if (part != 0) return intersect(capDisc(c, part), 0, origin, dir, tMin, tMax);
+  const SideQuadric q(c, origin, dir);
+  const double h = c.height_m();
+  return detail::firstRoot(detail::solveQuadratic(q.a, q.b, q.cc), tMin, tMax, [&](double t) {
+    const double z = q.r.oa + t * q.r.da;
+    return z >= 0.0 && z <= h;
+  });
+}
+
+double refineHit(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
+  if (part != 0) return refineHit(capDisc(c, part), 0, origin, dir, tHint);
+  const SideQuadric q(c, origin, dir);
+  return detail::nearestRoot(q.a, q.b, q.cc, tHint);
+}
+
+Vec3 frontNormal(const Cylinder& c, int part, const Vec3& point) {
+  if (part != 0) return capDisc(c, part).normal;
+  const Vec3 a = c.axis();
+  const Vec3 q = point - c.base_m;
+  const Vec3 radial = q - q.dot(a) * a;
+  const double len = radial.norm();
+  return len > 0.0 ? Vec3(sign(c.facing) * radial / len) : Vec3(sign(c.facing) * a.unitOrthogonal());
+}
+
+TriangleMesh tessellate(const Cylinder& c, int segments) {
+  detail::MeshBuilder b;
+  Vec3 e1, e2;
+  const Vec3 a = c.axis();
+  detail::perpendicularFrame(a, e1, e2);
+  auto radial = [&](int k) { return Vec3(std::cos(detail::turn(k, segments)) * e1 + std::sin(detail::turn(k, segments)) * e2); };
+  for (int k = 0; k < segments; ++k) {
+    const Vec3 r0 = radial(k), r1 = radial(k + 1);
+    const auto p0 = b.vertex(c.base_m + c.radius_m * r0), p1 = b.vertex(c.base_m + c.radius_m * r1);
+    const auto p2 = b.vertex(c.top_m + c.radius_m * r1), p3 = b.vertex(c.top_m + c.radius_m * r0);
+    b.quad(p0, p1, p2, p3, sign(c.facing) * (r0 + r1));
+  }
+  if (c.caps)
+    for (int part = 1; part <= 2; ++part) b.append(tessellate(capDisc(c, part), segments));
+  return b.take();
+}
+
+}  // namespace pixsrp

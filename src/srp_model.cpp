@@ -72,14 +72,18 @@ class TileTracer {
       const int u = pu + lane % kPacket, v = pv + lane / kPacket;
       PixelRng rng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
       followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, pa_.center_m(u, v),
-                pa_.dir, pixelPower_W_, 0, settings_.diffuseRays, rng, acc);
+                pa_.dir, pixelPower_W_, 0, true, rng, acc);
     }
   }
 
-  /// Applies the force kernel at a hit and follows what it reflects up to the bounce limit: the
-  /// specular ray in this loop, and when diffuse rays are on, `diffuseRays` cosine-distributed
-  /// rays sharing the diffuse power, each followed by a recursive call that splits no further.
-  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, int bounce, int diffuseRays, PixelRng& rng,
+  /// Applies the force kernel at a hit and follows what it reflects up to the bounce limit.
+  /// On a pixel's own path (`pixelPath`: its primary hit and specular chain) the specular ray is
+  /// followed in this loop and, when diffuse rays are on, `diffuseRays` cosine-distributed rays
+  /// share the diffuse power, each followed by a recursive call. A scattered ray's path does not
+  /// branch again: at each hit it goes on as one ray with all the reflected power nu W, specular
+  /// with probability mu and diffuse otherwise. That keeps the cost linear in the ray count and
+  /// the expected force and power exact, and every path's own power ledger closes exactly.
+  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, int bounce, bool pixelPath, PixelRng& rng,
                  Accumulator& acc) const {
     for (;; ++bounce) {
       const unsigned geomID = hit.geomID, primID = hit.primID;
@@ -94,37 +98,39 @@ class TileTracer {
       if (settings_.recordHits) acc.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(geomID)});
 
       const bool last = bounce >= settings_.bounces;
-      const Vec3 launch = h.point_B + scene_.launchOffset_m() * normalLit;
-      const double diffuse_W = power_W * optics.diffuse();
-      if (diffuse_W > 0.0) {
-        if (last || diffuseRays == 0) {
-          acc.untraced_W += diffuse_W;
-        } else {
-          const double share_W = diffuse_W / diffuseRays;
-          for (int k = 0; k < diffuseRays; ++k) {
-            const double u1 = rng.uniform(), u2 = rng.uniform();
-            const Vec3 scattered = detail::cosineDirection(normalLit, u1, u2);
-            if (const auto next = cast(launch, scattered, acc))
-              followRay(*next, launch, scattered, share_W, bounce + 1, 1, rng, acc);
-            else acc.escaped_W += share_W;
-          }
-        }
+      origin = h.point_B + scene_.launchOffset_m() * normalLit;
+      if (pixelPath) {
+        const double diffuse_W = power_W * optics.diffuse();
+        if (diffuse_W > 0.0 && (last || settings_.diffuseRays == 0)) acc.untraced_W += diffuse_W;
+        else if (diffuse_W > 0.0) scatter(origin, normalLit, diffuse_W, bounce, rng, acc);
+        power_W = out.reflectedPower_W;
+        dir = out.reflectedDir.normalized();
+      } else {
+        power_W *= optics.reflectivity;
+        dir = rng.uniform() < optics.specularity ? out.reflectedDir.normalized() : detail::cosineDirection(normalLit, rng.uniform(), rng.uniform());
       }
-
-      if (out.reflectedPower_W <= 0.0) return;
+      if (power_W <= 0.0) return;
       if (last) {
-        acc.untraced_W += out.reflectedPower_W;  // its momentum is already counted as leaving
+        acc.untraced_W += power_W;  // its momentum is already counted as leaving
         return;
       }
-      origin = launch;
-      dir = out.reflectedDir.normalized();
-      power_W = out.reflectedPower_W;
       const auto next = cast(origin, dir, acc);
       if (!next) {
         acc.escaped_W += power_W;
         return;
       }
       hit = *next;
+    }
+  }
+
+  /// The diffuse light of a pixel path's hit as `diffuseRays` cosine-distributed rays.
+  void scatter(const Vec3& origin, const Vec3& normalLit, double diffuse_W, int bounce, PixelRng& rng, Accumulator& acc) const {
+    const double share_W = diffuse_W / settings_.diffuseRays;
+    for (int k = 0; k < settings_.diffuseRays; ++k) {
+      const double u1 = rng.uniform(), u2 = rng.uniform();
+      const Vec3 dir = detail::cosineDirection(normalLit, u1, u2);
+      if (const auto next = cast(origin, dir, acc)) followRay(*next, origin, dir, share_W, bounce + 1, false, rng, acc);
+      else acc.escaped_W += share_W;
     }
   }
 

@@ -15,6 +15,13 @@ add_executable(pixsrp_tests
   test_threads.cpp
   test_units_sun.cpp
   test_hit_cloud.cpp
+  test_sphere.cpp
+  test_cylinder.cpp
+  test_cone_dish.cpp
+  test_energy.cpp
+  test_tessellation.cpp
+  test_diffuse.cpp
+  test_curved_scene.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE

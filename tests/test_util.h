@@ -41,7 +41,9 @@ inline Spacecraft craftOf(std::vector<Shape> shapes, std::vector<Optics> optics,
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     Component comp;
     comp.name = "c" + std::to_string(i);
-    comp.kind = std::holds_alternative<Disc>(shapes[i]) ? "disc" : "polygon";
+    static const char* const kKinds[] = {"polygon", "disc", "cylinder", "cone", "paraboloid", "sphere"};
+    static_assert(std::variant_size_v<Shape> == std::size(kKinds));
+    comp.kind = kKinds[shapes[i].index()];
     comp.shape = std::move(shapes[i]);
     comp.frontMaterial = sides[i].first;
     comp.backMaterial = sides[i].second;

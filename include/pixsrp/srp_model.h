@@ -12,10 +12,11 @@ namespace pixsrp {
 struct TraceSettings {
   double pitch_m = kDefaultPitch_m;     // pixel spacing
   int bounces = kDefaultBounces;        // reflections followed after the first hit
-  /// Cosine-distributed rays sent from a diffuse reflection on a pixel's own light path (its
-  /// primary hit and specular chain), sharing its diffusely reflected power; a diffuse reflection
-  /// of one of those rays sends one ray with all of its diffuse power. 0 = diffuse light is not
-  /// traced (it is still counted in the (2/3) term where it leaves). SPEC 1.
+  /// Cosine-distributed rays sent from each diffuse reflection on a pixel's own light path (its
+  /// primary hit and specular chain), sharing its diffusely reflected power. Each such ray then
+  /// goes on as one ray carrying all the light reflected where it strikes, specularly with
+  /// probability mu, diffusely otherwise. 0 = diffuse light is not traced (it is still counted in
+  /// the (2/3) term where it leaves). SPEC 1.
   int diffuseRays = 0;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E

@@ -2,3 +2,8 @@
 add_executable(pixsrp_bench pixsrp_bench.cpp)
 target_link_libraries(pixsrp_bench PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# Native curved primitives against their tessellations (issue 3).
+add_executable(pixsrp_bench_curved native_vs_tessellated.cpp)
+target_link_libraries(pixsrp_bench_curved PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_compile_definitions(pixsrp_bench_curved PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

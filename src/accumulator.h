@@ -8,7 +8,8 @@
 
 namespace pixsrp::detail {
 
-struct Accumulator {
+/// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
+struct alignas(64) Accumulator {
   struct PerComponent {
     Vec3 force_N = Vec3::Zero();
     Vec3 torque_Nm = Vec3::Zero();

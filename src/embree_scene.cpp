@@ -126,19 +126,13 @@ std::vector<TrianglePlane> planesOf(const Shape& shape) {
   return planes;
 }
 
-struct Refine {
-  const std::vector<TrianglePlane>& planes;
+/// An analytic hit redone in double: the shape's own solve seeded with Embree's t, and its normal there.
+struct RefineAnalytic {
   unsigned primID;
   double tHint;
   const Vec3& origin;
   const Vec3& dir;
-  SurfaceHit operator()(const TriangleMesh&) const {
-    const TrianglePlane& p = planes[primID];
-    SurfaceHit h;
-    h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
-    h.frontNormal_B = p.normal;
-    return h;
-  }
+  SurfaceHit operator()(const TriangleMesh&) const { return {}; }  // not reached: triangles take the plane path
   template <class S>
   SurfaceHit operator()(const S& shape) const {
     const int part = static_cast<int>(primID);
@@ -219,11 +213,22 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   device_.check("committing the scene");
 }
 
+SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {
+  const Shape& shape = craft_.components[geomID].shape;
+  if (std::holds_alternative<TriangleMesh>(shape)) {  // the common case: one dot product and a division
+    const TrianglePlane& p = planes_[geomID][primID];
+    SurfaceHit h;
+    h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
+    h.frontNormal_B = p.normal;
+    return h;
+  }
+  return std::visit(RefineAnalytic{primID, tHint, origin, dir}, shape);
+}
+
 SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
                             const Vec3& dir_B) const {
-  const Shape& shape = craft_.components[geomID].shape;
   if (instID == RTC_INVALID_GEOMETRY_ID) {
-    SurfaceHit h = std::visit(Refine{planes_[geomID], primID, tHint, origin_B, dir_B}, shape);
+    SurfaceHit h = refineLocal(geomID, primID, tHint, origin_B, dir_B);
     h.point_B = origin_B + h.t * dir_B;
     return h;
   }
@@ -231,7 +236,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, d
   const Rigid3& xf = bodyFromGroup_[k];
   const Vec3 origin = groupFromBody_[k] * origin_B;
   const Vec3 dir = xf.linear().transpose() * dir_B;
-  SurfaceHit h = std::visit(Refine{planes_[geomID], primID, tHint, origin, dir}, shape);
+  SurfaceHit h = refineLocal(geomID, primID, tHint, origin, dir);
   h.point_B = origin_B + h.t * dir_B;
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
   return h;

@@ -88,6 +88,8 @@ class RayScene {
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);
+  /// refine() in the frame the component is written in.
+  SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
 
   const Spacecraft& craft_;
   EmbreeDevice device_;

@@ -72,48 +72,52 @@ class TileTracer {
       const int u = pu + lane % kPacket, v = pv + lane / kPacket;
       PixelRng rng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
       followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, pa_.center_m(u, v),
-                pa_.dir, pixelPower_W_, 0, true, rng, acc);
+                pa_.dir, pixelPower_W_, rng, acc);
     }
   }
 
-  /// Applies the force kernel at a hit and follows what it reflects up to the bounce limit.
-  /// On a pixel's own path (`pixelPath`: its primary hit and specular chain) the specular ray is
-  /// followed in this loop and, when diffuse rays are on, `diffuseRays` cosine-distributed rays
-  /// share the diffuse power, each followed by a recursive call. A scattered ray's path does not
-  /// branch again: at each hit it goes on as one ray with all the reflected power nu W, specular
-  /// with probability mu and diffuse otherwise. That keeps the cost linear in the ray count and
-  /// the expected force and power exact, and every path's own power ledger closes exactly.
-  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, int bounce, bool pixelPath, PixelRng& rng,
-                 Accumulator& acc) const {
-    for (;; ++bounce) {
-      const unsigned geomID = hit.geomID, primID = hit.primID;
-      const SurfaceHit h = scene_.refine(hit.instID, geomID, primID, hit.t, origin, dir);
-      const Component& component = craft_.components[geomID];
-      const bool front = dir.dot(h.frontNormal_B) < 0.0;
-      const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
-      const Optics& optics = optics_[component.materialOf(primID, front)];
-      const Interaction out = interact(optics, normalLit, dir, power_W);
-      const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
-      acc.addHit(static_cast<int>(geomID), bounce, out.force_N, torque, power_W, power_W * optics.absorbed());
-      if (settings_.recordHits) acc.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(geomID)});
+  /// What the force kernel did at one hit, for the caller to follow the reflected light.
+  struct Struck {
+    Vec3 launch_B;     // just off the surface on the lit side
+    Vec3 normalLit_B;
+    const Optics* optics;
+    Interaction out;
+  };
 
+  /// Refines the hit in double, applies the force kernel of SPEC 1 and books force, torque, power.
+  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, Accumulator& acc) const {
+    const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
+    const Component& component = craft_.components[hit.geomID];
+    const bool front = dir.dot(h.frontNormal_B) < 0.0;
+    const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
+    const Optics& optics = optics_[component.materialOf(hit.primID, front)];
+    const Interaction out = interact(optics, normalLit, dir, power_W);
+    const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
+    acc.addHit(static_cast<int>(hit.geomID), bounce, out.force_N, torque, power_W, power_W * optics.absorbed());
+    if (settings_.recordHits) acc.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
+    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};
+  }
+
+  /// A pixel's own light path: its primary hit and the chain of specular reflections, up to the
+  /// bounce limit. With diffuse rays on, each hit's diffuse light leaves as `diffuseRays`
+  /// cosine-distributed rays (scatter).
+  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, PixelRng& rng, Accumulator& acc) const {
+    for (int bounce = 0;; ++bounce) {
+      const Struck s = strike(hit, origin, dir, power_W, bounce, acc);
       const bool last = bounce >= settings_.bounces;
-      origin = h.point_B + scene_.launchOffset_m() * normalLit;
-      if (pixelPath) {
-        const double diffuse_W = power_W * optics.diffuse();
-        if (diffuse_W > 0.0 && (last || settings_.diffuseRays == 0)) acc.untraced_W += diffuse_W;
-        else if (diffuse_W > 0.0) scatter(origin, normalLit, diffuse_W, bounce, rng, acc);
-        power_W = out.reflectedPower_W;
-        dir = out.reflectedDir.normalized();
-      } else {
-        power_W *= optics.reflectivity;
-        dir = rng.uniform() < optics.specularity ? out.reflectedDir.normalized() : detail::cosineDirection(normalLit, rng.uniform(), rng.uniform());
+      const double diffuse_W = power_W * s.optics->diffuse();
+      if (diffuse_W > 0.0) {
+        if (last || settings_.diffuseRays == 0) acc.untraced_W += diffuse_W;
+        else scatter(s.launch_B, s.normalLit_B, diffuse_W, bounce, rng, acc);
       }
+      power_W = s.out.reflectedPower_W;
       if (power_W <= 0.0) return;
       if (last) {
         acc.untraced_W += power_W;  // its momentum is already counted as leaving
         return;
       }
+      origin = s.launch_B;
+      dir = s.out.reflectedDir.normalized();
       const auto next = cast(origin, dir, acc);
       if (!next) {
         acc.escaped_W += power_W;
@@ -123,14 +127,38 @@ class TileTracer {
     }
   }
 
-  /// The diffuse light of a pixel path's hit as `diffuseRays` cosine-distributed rays.
-  void scatter(const Vec3& origin, const Vec3& normalLit, double diffuse_W, int bounce, PixelRng& rng, Accumulator& acc) const {
+  /// The diffuse light of a hit on a pixel path as `diffuseRays` rays sharing its power. A
+  /// scattered ray does not branch again: at each hit it goes on as one ray with all the
+  /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
+  /// linear in the ray count, the expected force and power are exact, and each ray's own power
+  /// ledger closes exactly.
+  void scatter(const Vec3& launch, const Vec3& normalLit, double diffuse_W, int fromBounce, PixelRng& rng, Accumulator& acc) const {
     const double share_W = diffuse_W / settings_.diffuseRays;
     for (int k = 0; k < settings_.diffuseRays; ++k) {
+      Vec3 origin = launch;
       const double u1 = rng.uniform(), u2 = rng.uniform();
-      const Vec3 dir = detail::cosineDirection(normalLit, u1, u2);
-      if (const auto next = cast(origin, dir, acc)) followRay(*next, origin, dir, share_W, bounce + 1, false, rng, acc);
-      else acc.escaped_W += share_W;
+      Vec3 dir = detail::cosineDirection(normalLit, u1, u2);
+      double power_W = share_W;
+      for (int bounce = fromBounce + 1;; ++bounce) {
+        const auto next = cast(origin, dir, acc);
+        if (!next) {
+          acc.escaped_W += power_W;
+          break;
+        }
+        const Struck s = strike(*next, origin, dir, power_W, bounce, acc);
+        power_W *= s.optics->reflectivity;
+        if (power_W <= 0.0) break;
+        if (bounce >= settings_.bounces) {
+          acc.untraced_W += power_W;
+          break;
+        }
+        origin = s.launch_B;
+        if (rng.uniform() < s.optics->specularity) dir = s.out.reflectedDir.normalized();
+        else {
+          const double v1 = rng.uniform(), v2 = rng.uniform();
+          dir = detail::cosineDirection(s.normalLit_B, v1, v2);
+        }
+      }
     }
   }
 
@@ -202,11 +230,18 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
 
   for (std::size_t first = 0; first < tileCount; first += kTilesPerBatch) {
     const std::size_t count = std::min(kTilesPerBatch, tileCount - first);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t tile = first + k;
-      partial[k].reset(nComponents, settings.bounces);
-      tracer.trace(static_cast<int>(tile % tilesU), static_cast<int>(tile / tilesU), partial[k]);
+#pragma omp parallel num_threads(threads)
+    {
+      // Each thread sums a tile into its own accumulator and hands the result over once: the
+      // per-hit updates never touch memory another thread is writing (no false sharing).
+      Accumulator local;
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t tile = first + k;
+        local.reset(nComponents, settings.bounces);
+        tracer.trace(static_cast<int>(tile % tilesU), static_cast<int>(tile / tilesU), local);
+        partial[k] = local;
+      }
     }
     for (std::size_t k = 0; k < count; ++k) total.add(partial[k]);  // fixed order: thread-count independent
     if (settings.progress) settings.progress(pa.size() * (first + count) / tileCount, pa.size());

@@ -44,6 +44,16 @@ expect_bad "unreadable mesh" "^$work/badmesh.yaml:5: error: .*assimp cannot read
 expect_bad "bad pitch" "^--pitch: error:" force "$work/badmat.yaml" --sun 1,0,0 --pitch 2parsecs
 expect_bad "bad sun" "^--sun: error:" force "$work/badmat.yaml" --sun 1,zero,0
 expect_bad "two directions" "error: give exactly one of" force "$work/badmat.yaml" --sun 1,0,0 --eps 3
+cat >"$work/badcurve.yaml" <<'YAML'
+mass: 10
+materials:
+  m: {specular: 0.1}
+components:
+  - paraboloid: {rim_center: [0, 0, 1], vertex: [0, 0, 0], radius: 1, facing: sideways}
+    material: m
+YAML
+expect_bad "bad facing" "^$work/badcurve.yaml:5: error: .*facing must be" force "$work/badcurve.yaml" --sun 0,0,1 --hits "$work/hits.ply"
+expect_bad "negative diffuse rays" "diffuse-rays" force "$work/badmat.yaml" --sun 1,0,0 --diffuse-rays -1
 expect_bad "unknown option" "" force "$work/badmat.yaml" --sun 1,0,0 --frobnicate
 
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi

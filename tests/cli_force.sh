@@ -13,5 +13,8 @@ head -c 200 "$work/hits.ply" | grep -q "element vertex" || { echo "FAIL: no PLY 
 "$pixsrp" force "$models/gnss_boxwing.yaml" --latlon 10,20 --pitch 2cm --bounces 1 | grep -q "^force_N: "
 "$pixsrp" force "$models/gnss_boxwing.yaml" --eps 90 --perturb-deg 5 --pitch 2cm | grep -q "^torque_Nm: "
 "$pixsrp" check "$models/gnss_boxwing.yaml" | grep -q "^warnings: 0"
+"$pixsrp" check "$models/probe_curved.yaml" | grep -q "^warnings: 0"
+"$pixsrp" force "$models/probe_curved.yaml" --sun 0.3,0.4,0.8 --pitch 2cm --diffuse-rays 4 --json --quiet >"$work/curved.json"
+grep -q '"power_W"' "$work/curved.json" || { echo "FAIL: power_W missing"; cat "$work/curved.json"; exit 1; }
 "$pixsrp" --version | grep -q "^pixsrp "
 echo "cli force/check: ok"

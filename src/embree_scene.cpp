@@ -58,10 +58,12 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
     const auto t = intersect(shape, part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
     if (!t) continue;
     RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
-    const Vec3 ng = frontNormal(shape, part, o + *t * d);
-    RTCHitN_Ng_x(hit, n, i) = static_cast<float>(ng.x());
-    RTCHitN_Ng_y(hit, n, i) = static_cast<float>(ng.y());
-    RTCHitN_Ng_z(hit, n, i) = static_cast<float>(ng.z());
+    // The tracer takes the normal from its own double-precision refinement, never from Embree, so
+    // Ng is only a placeholder facing the ray: no normal is computed for the many hits that a
+    // nearer one later replaces.
+    RTCHitN_Ng_x(hit, n, i) = -static_cast<float>(d.x());
+    RTCHitN_Ng_y(hit, n, i) = -static_cast<float>(d.y());
+    RTCHitN_Ng_z(hit, n, i) = -static_cast<float>(d.z());
     RTCHitN_u(hit, n, i) = 0.0f;
     RTCHitN_v(hit, n, i) = 0.0f;
     RTCHitN_primID(hit, n, i) = args->primID;

@@ -55,6 +55,7 @@ TEST(Cone, CappedConeErrorShrinksWithPitch) {
       Vec3 want = coneSideForce(cone.radius_m, h, a, sun, o);
       if (sun.dot(a) < 0.0) want += flatPlateForce(std::numbers::pi * cone.radius_m * cone.radius_m, -a, sun, o);
       const auto e = errorsByPitch(model, sun, want);
+      printErrors(fmt::format("capped cone, nu {} mu {}, theta {}, 8/4/1 mm", o.reflectivity, o.specularity, theta), e);
       SCOPED_TRACE(fmt::format("nu {} mu {} theta {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, theta, e[0], e[1], e[2]));
       EXPECT_LT(e[2], 2e-4);
       EXPECT_LT(e[2], 0.5 * e[0]);
@@ -84,6 +85,7 @@ TEST(Dish, FrontLitAlongItsAxisErrorShrinksWithPitch) {
   for (const Optics& o : {Optics{0.0, 0.0}, Optics{1.0, 1.0}, Optics{1.0, 0.0}, Optics{0.6, 0.3}}) {
     const SrpModel model(craftOf({dish}, {o}, {{0, 0}}));
     const auto e = errorsByPitch(model, a, dishAxialForce(1.0, 0.2, a, o));
+    printErrors(fmt::format("dish front, on axis, nu {} mu {}, 8/4/1 mm", o.reflectivity, o.specularity), e);
     SCOPED_TRACE(fmt::format("nu {} mu {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, e[0], e[1], e[2]));
     EXPECT_LT(e[2], 2e-4);
     EXPECT_LT(e[2], 0.5 * e[0]);
@@ -102,6 +104,7 @@ TEST(Dish, BackLitObliquelyErrorShrinksWithPitch) {
   for (double theta : {140.0, 110.0}) {  // fully lit back; lit on part of it
     const Vec3 sun = sunAt(a, theta);
     const auto e = errorsByPitch(model, sun, dishBackForce(1.0, 0.3, a, sun, back), 0);
+    printErrors(fmt::format("dish back, theta {}, 8/4/1 mm", theta), e);
     SCOPED_TRACE(fmt::format("theta {}: {:.2e} {:.2e} {:.2e}", theta, e[0], e[1], e[2]));
     EXPECT_LT(e[2], 2e-4);
     EXPECT_LT(e[2], 0.5 * e[0]);

@@ -56,6 +56,7 @@ TEST(Cylinder, ClosedCylinderErrorShrinksWithPitch) {
         s.pitch_m = pitch;
         errors.push_back(relErr(model.compute(sun, s).force_N, want));
       }
+      printErrors(fmt::format("closed cylinder, nu {} mu {}, gamma {}, 8/4/1 mm", o.reflectivity, o.specularity, gamma_deg), errors);
       SCOPED_TRACE(fmt::format("nu {} mu {} gamma {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, gamma_deg, errors[0],
                                errors[1], errors[2]));
       EXPECT_LT(errors[2], 2e-4);

@@ -22,6 +22,7 @@ TEST(Sphere, ErrorShrinksWithPitchForEveryOptics) {
       s.pitch_m = pitch;
       errors.push_back(relErr(model.compute(sun, s).force_N, sphereForce(1.0, sun, o)));
     }
+    printErrors(fmt::format("sphere r 1 m, nu {} mu {}, 8/4/1 mm", o.reflectivity, o.specularity), errors);
     SCOPED_TRACE(fmt::format("nu {} mu {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, errors[0], errors[1], errors[2]));
     EXPECT_LT(errors[2], 2e-4);
     EXPECT_LT(errors[2], 0.5 * errors[0]);

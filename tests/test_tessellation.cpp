@@ -74,6 +74,7 @@ TEST(Tessellation, ForceTendsToTheNativeForce) {
     const Vec3 native = SrpModel(craftOf({shape}, {o}, {{0, 0}})).compute(sun, s).force_N;
     std::vector<double> gaps;
     for (int n : {8, 16, 32}) gaps.push_back(relErr(SrpModel(craftOf({tessellate(shape, n)}, {o}, {{0, 0}})).compute(sun, s).force_N, native));
+    printErrors(fmt::format("tessellated vs native, shape {}, N 8/16/32", shape.index()), gaps);
     SCOPED_TRACE(fmt::format("shape {}: {:.2e} {:.2e} {:.2e}", shape.index(), gaps[0], gaps[1], gaps[2]));
     EXPECT_LT(gaps[1], 0.5 * gaps[0]);
     EXPECT_LT(gaps[2], 0.5 * gaps[1]);

@@ -2,7 +2,10 @@
 // Shared helpers of the test suite: small spacecraft built in code, and the closed forms.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "pixsrp/constants.h"
@@ -58,6 +61,13 @@ inline Vec3 flatPlateForce(double area_m2, const Vec3& normalLit, const Vec3& su
   const Vec3 d = -sun_B;
   const double c = sun_B.dot(normalLit);
   return pressure * area_m2 * c * ((1.0 - o.specular()) * d - (2.0 * o.specular() * c + (2.0 / 3.0) * o.diffuse()) * normalLit);
+}
+
+/// Prints a line of figures to the test log (`ctest -V`), for the README's accuracy table.
+inline void printErrors(const std::string& label, const std::vector<double>& errors) {
+  std::string line = "[ figures  ] " + label + ":";
+  for (double e : errors) line += fmt::format(" {:.1e}", e);
+  std::puts(line.c_str());
 }
 
 inline Spacecraft loadTestYaml(const std::string& yaml, const std::string& name = "test.yaml") {

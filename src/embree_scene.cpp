@@ -33,10 +33,8 @@ namespace {
 
 // ---- Analytic surfaces as Embree user geometry: intersected in double from the float ray. ----
 
-template <class S>
 void boundsOf(const RTCBoundsFunctionArguments* args) {
-  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
-  const Bounds3 b = bounds(shape);  // every part inside the whole shape's bounds: conservative
+  const Bounds3& b = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID].bounds;
   const double pad = 1e-6 * (b.diagonal().norm() + b.hi.cwiseAbs().maxCoeff() + b.lo.cwiseAbs().maxCoeff());
   RTCBounds* out = args->bounds_o;
   out->lower_x = static_cast<float>(b.lo.x() - pad), out->lower_y = static_cast<float>(b.lo.y() - pad);
@@ -44,9 +42,13 @@ void boundsOf(const RTCBoundsFunctionArguments* args) {
   out->upper_y = static_cast<float>(b.hi.y() + pad), out->upper_z = static_cast<float>(b.hi.z() + pad);
 }
 
-template <class S>
+std::optional<double> intersectPart(const PreparedPart& part, const Vec3& o, const Vec3& d, double tMin, double tMax) {
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) return intersect(*q, o, d, tMin, tMax);
+  return intersect(std::get<Disc>(part.surface), 0, o, d, tMin, tMax);
+}
+
 void intersectN(const RTCIntersectFunctionNArguments* args) {
-  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
+  const PreparedPart& part = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID];
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const unsigned n = args->N;
@@ -54,8 +56,7 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
     if (args->valid[i] == 0) continue;
     const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
     const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    const int part = static_cast<int>(args->primID);
-    const auto t = intersect(shape, part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    const auto t = intersectPart(part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
     if (!t) continue;
     RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
     // The tracer takes the normal from its own double-precision refinement, never from Embree, so
@@ -72,17 +73,37 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-template <class S>
 void occludedN(const RTCOccludedFunctionNArguments* args) {
-  const auto& shape = *static_cast<const S*>(args->geometryUserPtr);
+  const PreparedPart& part = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID];
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] == 0) continue;
     const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
-    if (intersect(shape, static_cast<int>(args->primID), o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
+    if (intersectPart(part, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
       RTCRayN_tfar(args->ray, n, i) = -INFINITY;
   }
+}
+
+/// Every part of an analytic shape made ready for the callbacks: sides as axial quadrics with
+/// their axis and coefficients worked out, caps and discs as discs.
+std::vector<PreparedPart> preparedParts(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> std::vector<PreparedPart> {
+        using S = std::decay_t<decltype(s)>;
+        std::vector<PreparedPart> parts;
+        if constexpr (std::is_same_v<S, Disc>) {
+          parts.push_back({s, bounds(s)});
+        } else if constexpr (!std::is_same_v<S, TriangleMesh>) {
+          parts.push_back({sideQuadric(s), partBounds(s, 0)});
+          for (int p = 1; p < partCount(s); ++p) {
+            if constexpr (std::is_same_v<S, Cylinder>) parts.push_back({capDisc(s, p), partBounds(s, p)});
+            if constexpr (std::is_same_v<S, Cone>) parts.push_back({capDisc(s), partBounds(s, p)});
+          }
+        }
+        return parts;
+      },
+      shape);
 }
 
 RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
@@ -98,23 +119,15 @@ RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
   return geom;
 }
 
-template <class S>
-RTCGeometry makeUser(RTCDevice device, const S& shape) {
+RTCGeometry makeUser(RTCDevice device, const std::vector<PreparedPart>& parts) {
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(partCount(shape)));
-  rtcSetGeometryUserData(geom, const_cast<S*>(&shape));
-  rtcSetGeometryBoundsFunction(geom, &boundsOf<S>, nullptr);
-  rtcSetGeometryIntersectFunction(geom, &intersectN<S>);
-  rtcSetGeometryOccludedFunction(geom, &occludedN<S>);
+  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(parts.size()));
+  rtcSetGeometryUserData(geom, const_cast<PreparedPart*>(parts.data()));
+  rtcSetGeometryBoundsFunction(geom, &boundsOf, nullptr);
+  rtcSetGeometryIntersectFunction(geom, &intersectN);
+  rtcSetGeometryOccludedFunction(geom, &occludedN);
   return geom;
 }
-
-struct MakeGeometry {
-  RTCDevice device;
-  RTCGeometry operator()(const TriangleMesh& mesh) const { return makeTriangles(device, mesh); }
-  template <class S>
-  RTCGeometry operator()(const S& shape) const { return makeUser(device, shape); }
-};
 
 /// Unit front normal and offset (n . x = offset) of every triangle, so that refining a hit costs
 /// one dot product and a division.
@@ -154,7 +167,9 @@ void commit(RTCScene scene) {
 }  // namespace
 
 void RayScene::addGeometry(RTCScene scene, int c) {
-  RTCGeometry geom = std::visit(MakeGeometry{device_.get()}, craft_.components[c].shape);
+  const Shape& shape = craft_.components[c].shape;
+  RTCGeometry geom = std::holds_alternative<TriangleMesh>(shape) ? makeTriangles(device_.get(), std::get<TriangleMesh>(shape))
+                                                                 : makeUser(device_.get(), parts_[c]);
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene, geom, static_cast<unsigned>(c));
   rtcReleaseGeometry(geom);
@@ -162,7 +177,10 @@ void RayScene::addGeometry(RTCScene scene, int c) {
 
 RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
   const int nComponents = static_cast<int>(craft.components.size());
-  for (const auto& c : craft.components) planes_.push_back(planesOf(c.shape));
+  for (const auto& c : craft.components) {
+    planes_.push_back(planesOf(c.shape));
+    parts_.push_back(preparedParts(c.shape));  // complete before Embree is handed pointers into it
+  }
   for (int c = 0; c < nComponents; ++c)
     if (craft.components[c].articulation < 0) {
       addGeometry(top_.get(), c);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pixsrp/spacecraft.h"
+#include "shapes/axial_quadric.h"
 
 namespace pixsrp::detail {
 
@@ -60,6 +61,12 @@ struct TrianglePlane {
   double offset;  // normal . x on the plane
 };
 
+/// One part of an analytic surface as Embree's traversal callbacks test it, with its bounds.
+struct PreparedPart {
+  std::variant<AxialQuadric, Disc> surface;
+  Bounds3 bounds;
+};
+
 /// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
 /// components fixed to the body and in the group's child scene for articulated ones; articulation
 /// k is instance `components.size() + k` of the top scene.
@@ -100,6 +107,7 @@ class RayScene {
   std::vector<Rigid3> groupFromBody_;
   std::vector<Bounds3> groupBounds_;
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
+  std::vector<std::vector<PreparedPart>> parts_;    // per component, per part of an analytic shape
   Bounds3 staticBounds_;
   Bounds3 posedBounds_;
   double launchOffset_m_ = 0.0;

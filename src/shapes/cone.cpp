@@ -4,14 +4,13 @@
 #include <numbers>
 
 #include "mesh_builder.h"
-#include "quadratic.h"
+#include "axial_quadric.h"
 
 namespace pixsrp {
 
 // With q = x - base, z = q.a along the axis towards the apex and k = R / h, the side is
-// |q_perp|^2 = k^2 (h - z)^2 for 0 <= z <= h (the range test drops the mirrored nappe beyond the
-// apex). Along the ray, z = oa + t da and q_perp = op + t dp:
-//   (dp.dp - k^2 da^2) t^2 + 2 (op.dp + k^2 (h - oa) da) t + op.op - k^2 (h - oa)^2 = 0.
+// |q_perp|^2 = k^2 (h - z)^2 for 0 <= z <= h (axial_quadric.h); the range test drops the mirrored
+// nappe beyond the apex.
 
 double Cone::slant_m() const { return std::hypot(radius_m, height_m()); }
 
@@ -29,33 +28,21 @@ double area_m2(const Cone& c) { return partArea_m2(c, 0) + (c.cap ? partArea_m2(
 
 Disc capDisc(const Cone& c) { return {c.base_m, sign(c.facing) * Vec3(-c.axis()), c.radius_m, 0.0}; }
 
-namespace {
-struct SideQuadric {
-  detail::AxialRay r;
-  double a, b, cc;
-  SideQuadric(const Cone& c, const Vec3& origin, const Vec3& dir) : r(detail::axial(origin, dir, c.base_m, c.axis())) {
-    const double h = c.height_m(), k = c.radius_m / h, k2 = k * k;
-    a = r.dp.squaredNorm() - k2 * r.da * r.da;
-    b = 2.0 * (r.op.dot(r.dp) + k2 * (h - r.oa) * r.da);
-    cc = r.op.squaredNorm() - k2 * (h - r.oa) * (h - r.oa);
-  }
-};
-}  // namespace
+namespace detail {
+AxialQuadric sideQuadric(const Cone& c) {
+  const double h = c.height_m(), k2 = (c.radius_m / h) * (c.radius_m / h);
+  return {c.base_m, c.axis(), k2 * h * h, -2.0 * k2 * h, k2, 0.0, h};
+}
+}  // namespace detail
 
 std::optional<double> intersect(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
   if (part != 0) return intersect(capDisc(c), 0, origin, dir, tMin, tMax);
-  const SideQuadric q(c, origin, dir);
-  const double h = c.height_m();
-  return detail::firstRoot(detail::solveQuadratic(q.a, q.b, q.cc), tMin, tMax, [&](double t) {
-    const double z = q.r.oa + t * q.r.da;
-    return z >= 0.0 && z <= h;
-  });
+  return detail::intersect(detail::sideQuadric(c), origin, dir, tMin, tMax);
 }
 
 double refineHit(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
   if (part != 0) return refineHit(capDisc(c), 0, origin, dir, tHint);
-  const SideQuadric q(c, origin, dir);
-  return detail::nearestRoot(q.a, q.b, q.cc, tHint);
+  return detail::refineHit(detail::sideQuadric(c), origin, dir, tHint);
 }
 
 Vec3 frontNormal(const Cone& c, int part, const Vec3& point) {

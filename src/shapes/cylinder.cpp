@@ -4,12 +4,11 @@
 #include <numbers>
 
 #include "mesh_builder.h"
-#include "quadratic.h"
+#include "axial_quadric.h"
 
 namespace pixsrp {
 
-// The side is |q_perp|^2 = r^2 for 0 <= q.a <= h, q = x - base: with the ray split along and
-// across the axis (oa + t da, op + t dp), |op + t dp|^2 = r^2 is a quadratic in t.
+// The side is |q_perp|^2 = r^2 for 0 <= q.a <= h, q = x - base (axial_quadric.h).
 
 Bounds3 bounds(const Cylinder& c) {
   Bounds3 b = detail::circleBounds(c.base_m, c.axis(), c.radius_m);
@@ -32,32 +31,18 @@ Disc capDisc(const Cylinder& c, int part) {
   return {part == 1 ? c.base_m : c.top_m, sign(c.facing) * outward, c.radius_m, 0.0};
 }
 
-namespace {
-struct SideQuadric {
-  detail::AxialRay r;
-  double a, b, cc;
-  SideQuadric(const Cylinder& c, const Vec3& origin, const Vec3& dir) : r(detail::axial(origin, dir, c.base_m, c.axis())) {
-    a = r.dp.squaredNorm();
-    b = 2.0 * r.op.dot(r.dp);
-    cc = r.op.squaredNorm() - c.radius_m * c.radius_m;
-  }
-};
-}  // namespace
+namespace detail {
+AxialQuadric sideQuadric(const Cylinder& c) { return {c.base_m, c.axis(), c.radius_m * c.radius_m, 0.0, 0.0, 0.0, c.height_m()}; }
+}  // namespace detail
 
 std::optional<double> intersect(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
   if (part != 0) return intersect(capDisc(c, part), 0, origin, dir, tMin, tMax);
-  const SideQuadric q(c, origin, dir);
-  const double h = c.height_m();
-  return detail::firstRoot(detail::solveQuadratic(q.a, q.b, q.cc), tMin, tMax, [&](double t) {
-    const double z = q.r.oa + t * q.r.da;
-    return z >= 0.0 && z <= h;
-  });
+  return detail::intersect(detail::sideQuadric(c), origin, dir, tMin, tMax);
 }
 
 double refineHit(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
   if (part != 0) return refineHit(capDisc(c, part), 0, origin, dir, tHint);
-  const SideQuadric q(c, origin, dir);
-  return detail::nearestRoot(q.a, q.b, q.cc, tHint);
+  return detail::refineHit(detail::sideQuadric(c), origin, dir, tHint);
 }
 
 Vec3 frontNormal(const Cylinder& c, int part, const Vec3& point) {

@@ -5,27 +5,17 @@
 #include <numbers>
 
 #include "mesh_builder.h"
-#include "quadratic.h"
+#include "axial_quadric.h"
 
 namespace pixsrp {
 
-// With q = x - vertex, z = q.a and K = R^2 / h, the dish is |q_perp|^2 = K z for 0 <= z <= h.
-// Along the ray: dp.dp t^2 + (2 op.dp - K da) t + op.op - K oa = 0, linear when the ray is
-// parallel to the axis. The gradient 2 q_perp - K a points to the convex (outer) side.
+// With q = x - vertex, z = q.a and K = R^2 / h, the dish is |q_perp|^2 = K z for 0 <= z <= h
+// (axial_quadric.h): linear in t when the ray is parallel to the axis. The gradient 2 q_perp - K a
+// points to the convex (outer) side.
 
 namespace {
 double focalParameter(const Paraboloid& p) { return p.radius_m * p.radius_m / p.depth_m(); }  // K = 4 f
 
-struct DishQuadric {
-  detail::AxialRay r;
-  double a, b, cc;
-  DishQuadric(const Paraboloid& p, const Vec3& origin, const Vec3& dir) : r(detail::axial(origin, dir, p.vertex_m, p.axis())) {
-    const double K = focalParameter(p);
-    a = r.dp.squaredNorm();
-    b = 2.0 * r.op.dot(r.dp) - K * r.da;
-    cc = r.op.squaredNorm() - K * r.oa;
-  }
-};
 }  // namespace
 
 Bounds3 bounds(const Paraboloid& p) {
@@ -58,18 +48,16 @@ double area_m2(const Paraboloid& p) {
   return std::numbers::pi * R / (6.0 * h * h) * (std::pow(R * R + 4.0 * h * h, 1.5) - R * R * R);
 }
 
+namespace detail {
+AxialQuadric sideQuadric(const Paraboloid& p) { return {p.vertex_m, p.axis(), 0.0, focalParameter(p), 0.0, 0.0, p.depth_m()}; }
+}  // namespace detail
+
 std::optional<double> intersect(const Paraboloid& p, int, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  const DishQuadric q(p, origin, dir);
-  const double h = p.depth_m();
-  return detail::firstRoot(detail::solveQuadratic(q.a, q.b, q.cc), tMin, tMax, [&](double t) {
-    const double z = q.r.oa + t * q.r.da;
-    return z >= 0.0 && z <= h;
-  });
+  return detail::intersect(detail::sideQuadric(p), origin, dir, tMin, tMax);
 }
 
 double refineHit(const Paraboloid& p, int, const Vec3& origin, const Vec3& dir, double tHint) {
-  const DishQuadric q(p, origin, dir);
-  return detail::nearestRoot(q.a, q.b, q.cc, tHint);
+  return detail::refineHit(detail::sideQuadric(p), origin, dir, tHint);
 }
 
 Vec3 frontNormal(const Paraboloid& p, int, const Vec3& point) {

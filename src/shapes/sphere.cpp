@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "mesh_builder.h"
-#include "quadratic.h"
+#include "axial_quadric.h"
 
 namespace pixsrp {
 
@@ -13,16 +13,17 @@ Bounds3 bounds(const Sphere& s) { return {s.center_m - Vec3::Constant(s.radius_m
 
 double area_m2(const Sphere& s) { return 4.0 * std::numbers::pi * s.radius_m * s.radius_m; }
 
-// |o + t d - c|^2 = r^2.
+namespace detail {
+// |x - c|^2 = r^2 as rho^2 = r^2 - z^2 about any axis through the centre, with no range test.
+AxialQuadric sideQuadric(const Sphere& s) { return {s.center_m, Vec3::UnitZ(), s.radius_m * s.radius_m, 0.0, -1.0}; }
+}  // namespace detail
+
 std::optional<double> intersect(const Sphere& s, int, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  const Vec3 o = origin - s.center_m;
-  return detail::firstRoot(detail::solveQuadratic(dir.squaredNorm(), 2.0 * o.dot(dir), o.squaredNorm() - s.radius_m * s.radius_m),
-                           tMin, tMax, [](double) { return true; });
+  return detail::intersect(detail::sideQuadric(s), origin, dir, tMin, tMax);
 }
 
 double refineHit(const Sphere& s, int, const Vec3& origin, const Vec3& dir, double tHint) {
-  const Vec3 o = origin - s.center_m;
-  return detail::nearestRoot(dir.squaredNorm(), 2.0 * o.dot(dir), o.squaredNorm() - s.radius_m * s.radius_m, tHint);
+  return detail::refineHit(detail::sideQuadric(s), origin, dir, tHint);
 }
 
 Vec3 frontNormal(const Sphere& s, int, const Vec3& point) { return sign(s.facing) * (point - s.center_m).normalized(); }

@@ -26,6 +26,8 @@ double area_m2(const Cylinder& c);
 double partArea_m2(const Cylinder& c, int part);
 /// Cap `part` (1 = base, 2 = top) as a disc whose normal is that cap's front normal.
 Disc capDisc(const Cylinder& c, int part);
+/// Bounds of one part (Embree's per-primitive bounds): a cap's are a flat disc's.
+inline Bounds3 partBounds(const Cylinder& c, int part) { return part == 0 ? bounds(c) : bounds(capDisc(c, part)); }
 std::optional<double> intersect(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
 double refineHit(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tHint);
 /// Unit front normal at a point of part `part`.

@@ -21,6 +21,7 @@ inline int partCount(const Disc&) { return 1; }
 Bounds3 bounds(const Disc& disc);
 double area_m2(const Disc& disc);
 inline double partArea_m2(const Disc& disc, int) { return area_m2(disc); }
+inline Bounds3 partBounds(const Disc& disc, int) { return bounds(disc); }
 
 /// Ray parameter t in (tMin, tMax) where the ray meets the disc or ring, if it does.
 std::optional<double> intersect(const Disc& disc, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);

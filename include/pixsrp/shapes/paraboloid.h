@@ -24,6 +24,7 @@ inline int partCount(const Paraboloid&) { return 1; }
 Bounds3 bounds(const Paraboloid& p);
 double area_m2(const Paraboloid& p);
 inline double partArea_m2(const Paraboloid& p, int) { return area_m2(p); }
+inline Bounds3 partBounds(const Paraboloid& p, int) { return bounds(p); }
 std::optional<double> intersect(const Paraboloid& p, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
 double refineHit(const Paraboloid& p, int part, const Vec3& origin, const Vec3& dir, double tHint);
 Vec3 frontNormal(const Paraboloid& p, int part, const Vec3& point);

@@ -95,7 +95,7 @@ std::vector<PreparedPart> preparedParts(const Shape& shape) {
         if constexpr (std::is_same_v<S, Disc>) {
           parts.push_back({s, bounds(s)});
         } else if constexpr (!std::is_same_v<S, TriangleMesh>) {
-          parts.push_back({sideQuadric(s), partBounds(s, 0)});
+          parts.push_back({sideQuadric(s), partBounds(s, 0), sign(s.facing)});
           for (int p = 1; p < partCount(s); ++p) {
             if constexpr (std::is_same_v<S, Cylinder>) parts.push_back({capDisc(s, p), partBounds(s, p)});
             if constexpr (std::is_same_v<S, Cone>) parts.push_back({capDisc(s), partBounds(s, p)});
@@ -140,23 +140,6 @@ std::vector<TrianglePlane> planesOf(const Shape& shape) {
     }
   return planes;
 }
-
-/// An analytic hit redone in double: the shape's own solve seeded with Embree's t, and its normal there.
-struct RefineAnalytic {
-  unsigned primID;
-  double tHint;
-  const Vec3& origin;
-  const Vec3& dir;
-  SurfaceHit operator()(const TriangleMesh&) const { return {}; }  // not reached: triangles take the plane path
-  template <class S>
-  SurfaceHit operator()(const S& shape) const {
-    const int part = static_cast<int>(primID);
-    SurfaceHit h;
-    h.t = refineHit(shape, part, origin, dir, tHint);
-    h.frontNormal_B = frontNormal(shape, part, origin + h.t * dir);
-    return h;
-  }
-};
 
 void commit(RTCScene scene) {
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
@@ -242,7 +225,17 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
     h.frontNormal_B = p.normal;
     return h;
   }
-  return std::visit(RefineAnalytic{primID, tHint, origin, dir}, shape);
+  const PreparedPart& part = parts_[geomID][primID];
+  SurfaceHit h;
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) {
+    h.t = refineHit(*q, origin, dir, tHint);
+    h.frontNormal_B = part.frontSign * outwardNormal(*q, origin + h.t * dir);
+  } else {
+    const Disc& disc = std::get<Disc>(part.surface);
+    h.t = refineHit(disc, 0, origin, dir, tHint);
+    h.frontNormal_B = disc.normal;
+  }
+  return h;
 }
 
 SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,

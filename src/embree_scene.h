@@ -65,6 +65,7 @@ struct TrianglePlane {
 struct PreparedPart {
   std::variant<AxialQuadric, Disc> surface;
   Bounds3 bounds;
+  double frontSign = 1.0;  // front normal = frontSign x outwardNormal on a side; a disc's own normal
 };
 
 /// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for

@@ -50,6 +50,17 @@ inline double refineHit(const AxialQuadric& q, const Vec3& o, const Vec3& d, dou
   return nearestRoot(k.a, k.b, k.c, tHint);
 }
 
+/// Unit normal at a point of the surface on the side away from the axis (the convex side of a dish,
+/// the outside of a sphere): the gradient 2 q_perp - (c1 + 2 c2 z) a of rho^2 - c0 - c1 z - c2 z^2.
+/// At a cone's apex, where it vanishes, the axis.
+inline Vec3 outwardNormal(const AxialQuadric& q, const Vec3& point) {
+  const Vec3 r = point - q.origin;
+  const double z = r.dot(q.axis);
+  const Vec3 g = 2.0 * (r - z * q.axis) - (q.c1 + 2.0 * q.c2 * z) * q.axis;
+  const double len = g.norm();
+  return len > 0.0 ? Vec3(g / len) : q.axis;
+}
+
 AxialQuadric sideQuadric(const Cylinder& c);
 AxialQuadric sideQuadric(const Cone& c);
 AxialQuadric sideQuadric(const Paraboloid& p);

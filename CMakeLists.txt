@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 of the model file in table metadata
 
 # Warnings for our own targets only.
 add_library(pixsrp_warnings INTERFACE)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -15,6 +16,8 @@
 #include "pixsrp/spacecraft_loader.h"
 #include "pixsrp/srp_model.h"
 #include "pixsrp/sun.h"
+#include "pixsrp/sweep.h"
+#include "pixsrp/table_csv.h"
 #include "pixsrp/units.h"
 #include "pixsrp/version.h"
 #include "progress_bar.h"
@@ -118,6 +121,43 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
   return 0;
 }
 
+/// What the sweep commands share: the table file and its format.
+struct TableOptions {
+  std::string output;
+  std::string format = "csv";
+  void addTo(CLI::App& cmd) {
+    cmd.add_option("-o,--output", output, "Table file to write")->required();
+    cmd.add_option("--format", format, "Table format: csv")->capture_default_str();
+  }
+};
+
+int runSweepCommand(const std::string& modelPath, const CommonOptions& common, const TableOptions& table, SweepKind kind,
+                    double step_deg, const std::vector<SweepDirection>& directions, const std::string& commandLine) {
+  if (table.format != "csv")
+    throw InputError("--format", 0,
+                     fmt::format("'{}' tables are not written by this version of pixsrp; use csv", table.format));
+  const TraceSettings settings = common.settings();
+  const SrpModel model(loadSpacecraft(modelPath), common.threads);
+  app::ProgressBar bar(common.quiet, "dirs/s", 1.0);
+  SrpTable result = runSweep(model, kind, step_deg, directions, settings,
+                             [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+  bar.finish();
+  result.metadata.modelFile = modelPath;
+  result.metadata.modelSha256 = sha256OfFile(modelPath);
+  result.metadata.commandLine = commandLine;
+  writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
+  if (!common.quiet) std::cerr << fmt::format("pixsrp: wrote {} rows to {}\n", result.rows.size(), table.output);
+  return 0;
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -142,6 +182,29 @@ int main(int argc, char** argv) {
   force->add_option("--hits", hitsPath, "Write the hit point cloud (PLY)");
   common.addTo(*force);
 
+  TableOptions table;
+  double step = 1.0;
+  CLI::App* epsCmd = app.add_subcommand("eps", "EPS sweep 0..180 deg of a yaw-steered spacecraft, sun-tracking arrays");
+  epsCmd->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+  epsCmd->add_option("--step", step, "EPS step [deg]; must divide 180")->capture_default_str();
+  epsCmd->add_option("--perturb-deg", perturb, "Non-nominal attitude: perturbation angle [deg]");
+  table.addTo(*epsCmd);
+  common.addTo(*epsCmd);
+
+  double gridStep = 2.5;
+  CLI::App* gridCmd = app.add_subcommand("grid", "Lat/lon grid of Sun directions: lon -180..180, lat -90..90, ends included");
+  gridCmd->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+  gridCmd->add_option("--step", gridStep, "Grid step [deg]; must divide 180")->capture_default_str();
+  table.addTo(*gridCmd);
+  common.addTo(*gridCmd);
+
+  std::string dirsInput;
+  CLI::App* dirsCmd = app.add_subcommand("dirs", "Any list of Sun directions from a CSV file");
+  dirsCmd->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+  dirsCmd->add_option("--input", dirsInput, "CSV of directions: header lat_deg,lon_deg or sun_x,sun_y,sun_z")->required();
+  table.addTo(*dirsCmd);
+  common.addTo(*dirsCmd);
+
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
   check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
 
@@ -154,6 +217,18 @@ int main(int argc, char** argv) {
   }
   try {
     if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
+    std::string commandLine;
+    for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
+    try {
+      if (epsCmd->parsed())
+        return runSweepCommand(modelPath, common, table, SweepKind::Eps, step, epsSweep(step, perturb.value_or(0.0)), commandLine);
+      if (gridCmd->parsed()) return runSweepCommand(modelPath, common, table, SweepKind::LatLonGrid, gridStep, latLonGrid(gridStep), commandLine);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--step", 0, e.what());
+    }
+    if (dirsCmd->parsed())
+      return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(readTextFile(dirsInput), dirsInput),
+                             commandLine);
     if (check->parsed()) {
       std::cout << checkReportText(checkSpacecraft(loadSpacecraft(modelPath)));
       return 0;

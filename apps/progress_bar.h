@@ -10,7 +10,9 @@ namespace pixsrp::app {
 
 class ProgressBar {
  public:
-  explicit ProgressBar(bool quiet) : enabled_(!quiet && ::isatty(STDERR_FILENO)) {}
+  /// `unit` and `scale` label the rate: rays as Mrays/s by default, directions as dirs/s for sweeps.
+  explicit ProgressBar(bool quiet, const char* unit = "Mrays/s", double scale = 1e-6)
+      : enabled_(!quiet && ::isatty(STDERR_FILENO)), unit_(unit), scale_(scale) {}
   ~ProgressBar() { finish(); }
 
   void update(std::uint64_t done, std::uint64_t total) {
@@ -21,8 +23,8 @@ class ProgressBar {
     const int filled = static_cast<int>(fraction * 30.0);
     const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
     const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
-    std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %.2f Mrays/s  ETA %.0f s ", filled, "##############################", 30 - filled, "",
-                 100.0 * fraction, rate * 1e-6, eta);
+    std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %.2f %s  ETA %.0f s ", filled, "##############################", 30 - filled, "",
+                 100.0 * fraction, rate * scale_, unit_, eta);
     std::fflush(stderr);
     shown_ = true;
   }
@@ -33,6 +35,8 @@ class ProgressBar {
 
  private:
   bool enabled_;
+  const char* unit_;
+  double scale_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };

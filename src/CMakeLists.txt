@@ -19,6 +19,8 @@ add_library(pixsrp SHARED
   spacecraft_loader.cpp
   srp_model.cpp
   sun.cpp
+  sweep.cpp
+  table_csv.cpp
   units.cpp
 )
 add_library(pixsrp::pixsrp ALIAS pixsrp)
@@ -29,7 +31,7 @@ target_include_directories(pixsrp PUBLIC
 target_compile_features(pixsrp PUBLIC cxx_std_20)
 target_link_libraries(pixsrp
   PUBLIC Eigen3::Eigen
-  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto
           $<BUILD_INTERFACE:pixsrp_warnings>)
 set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS pixsrp EXPORT pixsrpTargets

@@ -22,6 +22,7 @@ add_executable(pixsrp_tests
   test_tessellation.cpp
   test_diffuse.cpp
   test_curved_scene.cpp
+  test_sweep.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE

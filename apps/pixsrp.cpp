@@ -16,6 +16,9 @@
 #include "pixsrp/spacecraft_loader.h"
 #include "pixsrp/srp_model.h"
 #include "pixsrp/sun.h"
+#include "pixsrp/eval/srp_lookup.h"
+#include "pixsrp/eval/table_file.h"
+#include "pixsrp/fourier.h"
 #include "pixsrp/sweep.h"
 #include "pixsrp/table_csv.h"
 #include "pixsrp/units.h"
@@ -131,8 +134,28 @@ struct TableOptions {
   }
 };
 
+/// `TABLE.csv` -> `TABLE.fourier.json`: where `pixsrp eps` puts its fit.
+std::string fourierPathFor(const std::string& tablePath) {
+  const std::string stem = tablePath.size() > 4 && tablePath.ends_with(".csv") ? tablePath.substr(0, tablePath.size() - 4) : tablePath;
+  return stem + ".fourier.json";
+}
+
+void writeFit(const FourierModel& fit, const std::string& path, bool quiet) {
+  writeFileAtomically(path, [&](std::ostream& out) { writeFourierJson(out, fit); });
+  if (!quiet)
+    std::cerr << fmt::format("pixsrp: Fourier order {} fitted to {} EPS angles: RMS [{:.3e}, {:.3e}, {:.3e}] m/s^2, largest residual "
+                             "[{:.3e}, {:.3e}, {:.3e}] m/s^2; wrote {}\n",
+                             fit.order, fit.points, fit.rms_mps2.x(), fit.rms_mps2.y(), fit.rms_mps2.z(), fit.maxResidual_mps2.x(),
+                             fit.maxResidual_mps2.y(), fit.maxResidual_mps2.z(), path);
+}
+
 int runSweepCommand(const std::string& modelPath, const CommonOptions& common, const TableOptions& table, SweepKind kind,
-                    double step_deg, const std::vector<SweepDirection>& directions, const std::string& commandLine) {
+                    double step_deg, const std::vector<SweepDirection>& directions, const std::string& commandLine,
+                    std::optional<int> fourierOrder = std::nullopt) {
+  if (fourierOrder && 2 * static_cast<std::size_t>(*fourierOrder) + 1 > directions.size())
+    throw InputError("--fourier-order", 0,
+                     fmt::format("order {} needs at least {} EPS angles; this sweep has {}", *fourierOrder, 2 * *fourierOrder + 1,
+                                 directions.size()));
   if (table.format != "csv")
     throw InputError("--format", 0,
                      fmt::format("'{}' tables are not written by this version of pixsrp; use csv", table.format));
@@ -147,6 +170,69 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
   result.metadata.commandLine = commandLine;
   writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
   if (!common.quiet) std::cerr << fmt::format("pixsrp: wrote {} rows to {}\n", result.rows.size(), table.output);
+  if (kind == SweepKind::Eps)
+    writeFit(fitFourier(result, fourierOrder.value_or(defaultFourierOrder(result.rows.size()))), fourierPathFor(table.output), common.quiet);
+  return 0;
+}
+
+/// `pixsrp fit`: the Fourier fit of an EPS table read back from its CSV.
+int runFit(const std::string& tablePath, int order, const std::string& output, bool quiet) {
+  const eval::TableFile t = eval::parseCsvTable(eval::readFile(tablePath), tablePath);
+  if (t.kind != "eps") throw InputError(tablePath, 0, fmt::format("a Fourier fit needs an eps table, not a '{}' table", t.kind));
+  std::vector<double> eps;
+  std::vector<Vec3> accel;
+  for (const auto& r : t.rows) eps.push_back(r.label0 * M_PI / 180.0), accel.push_back(r.accel_mps2);
+  FourierModel fit;
+  try {
+    fit = fitFourier(eps, accel, order);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(tablePath, 0, e.what());
+  }
+  fit.perturb_deg = t.rows.front().label1;
+  auto meta = [&](const char* key) {
+    const auto it = t.metadata.find(key);
+    return it == t.metadata.end() ? std::string() : it->second;
+  };
+  fit.metadata.version = meta("pixsrp_version");
+  fit.metadata.modelFile = meta("model_file");
+  fit.metadata.modelSha256 = meta("model_sha256");
+  fit.metadata.mass_kg = t.mass_kg;
+  fit.metadata.commandLine = meta("command_line");
+  fit.metadata.utcTime = meta("utc_time");
+  fit.metadata.flux_Wpm2 = std::atof(meta("flux_Wpm2").c_str());
+  fit.metadata.pitch_m = std::atof(meta("pitch_m").c_str());
+  fit.metadata.bounces = std::atoi(meta("bounces").c_str());
+  fit.metadata.diffuseRays = std::atoi(meta("diffuse_rays").c_str());
+  writeFit(fit, output, quiet);
+  return 0;
+}
+
+/// `pixsrp eval`: a table evaluated as an orbit-determination code would.
+int runEval(const std::string& tablePath, const std::optional<std::string>& sunText, const std::optional<double>& eps,
+            double distance_au, const std::optional<double>& mass, bool json) {
+  if ((sunText ? 1 : 0) + (eps ? 1 : 0) != 1) throw InputError("eval", 0, "give exactly one of --sun and --eps");
+  if (!(distance_au > 0.0) || !std::isfinite(distance_au)) throw InputError("--distance-au", 0, "the Sun distance must be positive");
+  if (mass && !(*mass > 0.0)) throw InputError("--mass", 0, "the mass must be positive");
+  const eval::SrpLookup lookup = eval::SrpLookup::load(tablePath);
+  const double r_m = distance_au * kAstronomicalUnit_m, m = mass.value_or(0.0);
+  eval::SrpValue v;
+  if (sunText) {
+    const auto s = parseNumbers(*sunText, 3, "--sun");
+    const Vec3 sun(s[0], s[1], s[2]);
+    if (sun.norm() < 1e-12) throw InputError("--sun", 0, "the Sun vector must not be zero");
+    v = lookup.atSun(sun, r_m, m);
+  } else {
+    v = lookup.atEps(*eps, r_m, m);
+  }
+  auto three = [](const Vec3& x) { return fmt::format("[{:.9e}, {:.9e}, {:.9e}]", x.x(), x.y(), x.z()); };
+  if (json) {
+    std::cout << "{\"accel_mps2\": " << three(v.accel_mps2) << ", \"force_N\": " << three(v.force_N);
+    if (v.hasTorque) std::cout << ", \"torque_Nm\": " << three(v.torque_Nm);
+    std::cout << "}\n";
+  } else {
+    std::cout << "accel_mps2: " << three(v.accel_mps2) << "\nforce_N: " << three(v.force_N) << "\n";
+    if (v.hasTorque) std::cout << "torque_Nm: " << three(v.torque_Nm) << "\n";
+  }
   return 0;
 }
 
@@ -188,6 +274,9 @@ int main(int argc, char** argv) {
   epsCmd->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
   epsCmd->add_option("--step", step, "EPS step [deg]; must divide 180")->capture_default_str();
   epsCmd->add_option("--perturb-deg", perturb, "Non-nominal attitude: perturbation angle [deg]");
+  std::optional<int> fourierOrder;
+  epsCmd->add_option("--fourier-order", fourierOrder, "Order of the Fourier fit written beside the table (default: 8, or what the sweep supports)")
+      ->check(CLI::NonNegativeNumber);
   table.addTo(*epsCmd);
   common.addTo(*epsCmd);
 
@@ -205,6 +294,27 @@ int main(int argc, char** argv) {
   table.addTo(*dirsCmd);
   common.addTo(*dirsCmd);
 
+  std::string tablePath, fitOutput;
+  int fitOrder = 8;
+  CLI::App* fitCmd = app.add_subcommand("fit", "Least-squares Fourier fit of an existing eps table");
+  fitCmd->add_option("TABLE", tablePath, "EPS table (CSV) written by pixsrp eps")->required();
+  fitCmd->add_option("--fourier-order", fitOrder, "Order N of the series")->capture_default_str()->check(CLI::NonNegativeNumber);
+  fitCmd->add_option("-o,--output", fitOutput, "Fourier model to write (JSON)")->required();
+  bool fitQuiet = false;
+  fitCmd->add_flag("--quiet", fitQuiet, "No report on stderr");
+
+  std::optional<std::string> evalSun;
+  std::optional<double> evalEps, evalMass;
+  double distanceAu = 1.0;
+  bool evalJson = false;
+  CLI::App* evalCmd = app.add_subcommand("eval", "Evaluate a table or Fourier model as an orbit-determination code would");
+  evalCmd->add_option("TABLE", tablePath, "Grid or eps table (CSV), or Fourier model (JSON)")->required();
+  evalCmd->add_option("--sun", evalSun, "Sun direction in B: X,Y,Z (grids)");
+  evalCmd->add_option("--eps", evalEps, "EPS angle [deg] (eps tables and Fourier models)");
+  evalCmd->add_option("--distance-au", distanceAu, "Sun distance [AU]")->capture_default_str();
+  evalCmd->add_option("--mass", evalMass, "Spacecraft mass [kg] (default: the table's)");
+  evalCmd->add_flag("--json", evalJson, "Print one JSON object");
+
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
   check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
 
@@ -221,11 +331,14 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
     try {
       if (epsCmd->parsed())
-        return runSweepCommand(modelPath, common, table, SweepKind::Eps, step, epsSweep(step, perturb.value_or(0.0)), commandLine);
+        return runSweepCommand(modelPath, common, table, SweepKind::Eps, step, epsSweep(step, perturb.value_or(0.0)), commandLine,
+                               fourierOrder);
       if (gridCmd->parsed()) return runSweepCommand(modelPath, common, table, SweepKind::LatLonGrid, gridStep, latLonGrid(gridStep), commandLine);
     } catch (const std::invalid_argument& e) {
       throw InputError("--step", 0, e.what());
     }
+    if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
+    if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
     if (dirsCmd->parsed())
       return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(readTextFile(dirsInput), dirsInput),
                              commandLine);

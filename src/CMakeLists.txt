@@ -2,6 +2,7 @@ add_library(pixsrp SHARED
   articulation.cpp
   atomic_file.cpp
   embree_scene.cpp
+  fourier.cpp
   hit_cloud.cpp
   mesh_import.cpp
   model_check.cpp
@@ -35,6 +36,25 @@ target_link_libraries(pixsrp
           $<BUILD_INTERFACE:pixsrp_warnings>)
 set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS pixsrp EXPORT pixsrpTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# pixsrp::eval: reading and evaluating tables, for orbit-determination codes. Eigen only in its
+# interface; no Embree, assimp, yaml-cpp or OpenSSL anywhere in it.
+add_library(pixsrp_eval SHARED
+  eval/srp_lookup.cpp
+  eval/table_file.cpp
+)
+add_library(pixsrp::eval ALIAS pixsrp_eval)
+set_target_properties(pixsrp_eval PROPERTIES EXPORT_NAME eval VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(pixsrp_eval PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(pixsrp_eval PUBLIC cxx_std_20)
+target_link_libraries(pixsrp_eval PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pixsrp_warnings>)
+install(TARGETS pixsrp_eval EXPORT pixsrpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -23,8 +23,10 @@ add_executable(pixsrp_tests
   test_diffuse.cpp
   test_curved_scene.cpp
   test_sweep.cpp
+  test_fourier.cpp
+  test_eval.cpp
 )
-target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp GTest::gtest_main fmt::fmt pixsrp_warnings)
+target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

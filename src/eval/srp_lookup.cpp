@@ -1,0 +1,127 @@
+#include "pixsrp/eval/srp_lookup.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pixsrp/error.h"
+#include "pixsrp/eval/table_file.h"
+
+namespace pixsrp::eval {
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+}
+
+SrpLookup SrpLookup::load(const std::string& path) {
+  const std::string text = readFile(path);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') return fromFourierJson(text, path);
+  return fromCsv(text, path);
+}
+
+SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileName) {
+  const TableFile t = parseCsvTable(text, fileName);
+  SrpLookup l;
+  l.source_ = fileName;
+  l.mass_kg_ = t.mass_kg;
+  if (t.kind == "latlon_grid") {
+    l.kind_ = Kind::LatLonGrid;
+    l.step_deg_ = t.step_deg;
+    const double cells = t.step_deg > 0.0 ? 180.0 / t.step_deg : 0.0;
+    l.nLat_ = static_cast<int>(std::lround(cells));
+    l.nLon_ = 2 * l.nLat_;
+    const std::size_t nodes = static_cast<std::size_t>(l.nLon_ + 1) * static_cast<std::size_t>(l.nLat_ + 1);
+    if (l.nLat_ < 1 || std::abs(cells - l.nLat_) > 1e-9 || t.rows.size() != nodes)
+      throw InputError(fileName, 0, fmt::format("a grid of step {} deg must have {} rows, not {}", t.step_deg, nodes, t.rows.size()));
+    for (std::size_t k = 0; k < nodes; ++k) {
+      const auto& r = t.rows[k];
+      const int i = static_cast<int>(k) / (l.nLat_ + 1), j = static_cast<int>(k) % (l.nLat_ + 1);
+      if (std::abs(r.label1 - (-180.0 + i * l.step_deg_)) > 1e-9 || std::abs(r.label0 - (-90.0 + j * l.step_deg_)) > 1e-9)
+        throw InputError(fileName, 0,
+                         fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
+                                     r.label0, r.label1));
+      l.force_N_.push_back(r.force_N);
+      l.torque_Nm_.push_back(r.torque_Nm);
+    }
+  } else if (t.kind == "eps") {
+    l.kind_ = Kind::Eps;
+    for (const auto& r : t.rows) {
+      if (!l.eps_deg_.empty() && !(r.label0 > l.eps_deg_.back()))
+        throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");
+      l.eps_deg_.push_back(r.label0);
+      l.force_N_.push_back(r.force_N);
+      l.torque_Nm_.push_back(r.torque_Nm);
+    }
+  } else {
+    throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", t.kind));
+  }
+  return l;
+}
+
+SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string& fileName) {
+  const FourierFile f = parseFourierJson(text, fileName);
+  SrpLookup l;
+  l.source_ = fileName;
+  l.kind_ = Kind::Fourier;
+  l.mass_kg_ = f.mass_kg;
+  l.order_ = f.order;
+  l.fourier_.push_back(f.a0);
+  for (int k = 0; k < f.order; ++k) l.fourier_.push_back(f.a[k]), l.fourier_.push_back(f.b[k]);
+  return l;
+}
+
+SrpValue SrpLookup::finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const {
+  const double mass = mass_kg > 0.0 ? mass_kg : mass_kg_;
+  if (!(mass > 0.0)) throw InputError(source_, 0, "the table holds no mass: give one (--mass)");
+  if (!(distance_m > 0.0)) throw std::invalid_argument("the Sun distance must be positive");
+  const double scale = (kAstronomicalUnit_m / distance_m) * (kAstronomicalUnit_m / distance_m);
+  SrpValue v;
+  v.force_N = scale * force_N;
+  v.torque_Nm = scale * torque_Nm;
+  v.accel_mps2 = v.force_N / mass;
+  v.hasTorque = hasTorque;
+  return v;
+}
+
+SrpValue SrpLookup::atSun(const Vec3& sun_B, double distance_m, double mass_kg) const {
+  const Vec3 s = sun_B.normalized();
+  return atLatLon(std::asin(std::clamp(s.z(), -1.0, 1.0)) / kDeg, std::atan2(s.y(), s.x()) / kDeg, distance_m, mass_kg);
+}
+
+SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, double mass_kg) const {
+  if (kind_ != Kind::LatLonGrid) throw InputError(source_, 0, "an EPS table or Fourier model is evaluated at an EPS angle (--eps)");
+  // Cell (i, j) and the fractions (fu, fv) within it; the last node row and column are reached
+  // with a fraction of exactly 1, so the wrap at lon = +-180 and the poles need no special case:
+  // the table holds both lon = -180 and 180, and a pole row holds one value.
+  const double u = std::clamp((lon_deg + 180.0) / step_deg_, 0.0, static_cast<double>(nLon_));
+  const double v = std::clamp((lat_deg + 90.0) / step_deg_, 0.0, static_cast<double>(nLat_));
+  const int i = std::min(static_cast<int>(u), nLon_ - 1), j = std::min(static_cast<int>(v), nLat_ - 1);
+  const double fu = u - i, fv = v - j;
+  const auto node = [this](int ii, int jj) { return static_cast<std::size_t>(ii) * static_cast<std::size_t>(nLat_ + 1) + static_cast<std::size_t>(jj); };
+  const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
+  const Vec3 f = w00 * force_N_[node(i, j)] + w10 * force_N_[node(i + 1, j)] + w01 * force_N_[node(i, j + 1)] + w11 * force_N_[node(i + 1, j + 1)];
+  const Vec3 t = w00 * torque_Nm_[node(i, j)] + w10 * torque_Nm_[node(i + 1, j)] + w01 * torque_Nm_[node(i, j + 1)] +
+                 w11 * torque_Nm_[node(i + 1, j + 1)];
+  return finish(f, t, true, distance_m, mass_kg);
+}
+
+SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) const {
+  if (kind_ == Kind::LatLonGrid) throw InputError(source_, 0, "a lat/lon grid is evaluated for a Sun direction (--sun)");
+  if (kind_ == Kind::Fourier) {
+    const double e = eps_deg * kDeg;
+    Vec3 a = fourier_[0];
+    for (int k = 1; k <= order_; ++k) a += std::cos(k * e) * fourier_[2 * k - 1] + std::sin(k * e) * fourier_[2 * k];
+    if (!(mass_kg_ > 0.0)) throw InputError(source_, 0, "the Fourier model holds no mass in its metadata");
+    return finish(a * mass_kg_, Vec3::Zero(), false, distance_m, mass_kg);
+  }
+  if (eps_deg < eps_deg_.front() || eps_deg > eps_deg_.back())
+    throw std::invalid_argument(fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));
+  const auto it = std::upper_bound(eps_deg_.begin(), eps_deg_.end(), eps_deg);
+  const std::size_t hi = std::min<std::size_t>(static_cast<std::size_t>(it - eps_deg_.begin()), eps_deg_.size() - 1), lo = hi - 1;
+  const double f = (eps_deg - eps_deg_[lo]) / (eps_deg_[hi] - eps_deg_[lo]);
+  return finish((1 - f) * force_N_[lo] + f * force_N_[hi], (1 - f) * torque_Nm_[lo] + f * torque_Nm_[hi], true, distance_m, mass_kg);
+}
+
+}  // namespace pixsrp::eval

@@ -1,0 +1,126 @@
+#include "pixsrp/eval/table_file.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pixsrp/error.h"
+
+namespace pixsrp::eval {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+double toNumber(const std::string& cell, const std::string& fileName, int line) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(cell, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != cell.size() || !std::isfinite(v)) throw InputError(fileName, line, fmt::format("'{}' is not a number", cell));
+  return v;
+}
+
+}  // namespace
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TableFile parseCsvTable(const std::string& text, const std::string& fileName) {
+  static const char* const kTail[] = {"sun_x", "sun_y", "sun_z", "fx_N", "fy_N", "fz_N", "ax_mps2", "ay_mps2",
+                                      "az_mps2", "tx_Nm", "ty_Nm", "tz_Nm"};
+  TableFile t;
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (trim(line).empty()) continue;
+    if (line[0] == '#') {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) t.metadata[trim(line.substr(1, colon - 1))] = trim(line.substr(colon + 1));
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+    if (!header) {
+      bool ok = cells.size() == 14 && ((cells[0] == "lat_deg" && cells[1] == "lon_deg") || (cells[0] == "eps_deg" && cells[1] == "perturb_deg"));
+      for (int i = 0; ok && i < 12; ++i) ok = cells[2 + i] == kTail[i];
+      if (!ok)
+        throw InputError(fileName, lineNo,
+                         "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm (SPEC 4.1)");
+      header = true;
+      continue;
+    }
+    if (cells.size() != 14) throw InputError(fileName, lineNo, fmt::format("expected 14 values, found {}", cells.size()));
+    double v[14];
+    for (int i = 0; i < 14; ++i) v[i] = toNumber(cells[i], fileName, lineNo);
+    TableFile::Row r;
+    r.label0 = v[0], r.label1 = v[1];
+    r.sun_B = Vec3(v[2], v[3], v[4]);
+    r.force_N = Vec3(v[5], v[6], v[7]);
+    r.accel_mps2 = Vec3(v[8], v[9], v[10]);
+    r.torque_Nm = Vec3(v[11], v[12], v[13]);
+    t.rows.push_back(r);
+  }
+  if (!header) throw InputError(fileName, lineNo, "not a pixsrp table: no header row");
+  if (t.rows.empty()) throw InputError(fileName, lineNo, "the table has no rows");
+  auto meta = [&](const char* key) -> const std::string* {
+    const auto it = t.metadata.find(key);
+    return it == t.metadata.end() ? nullptr : &it->second;
+  };
+  t.kind = meta("table") ? *meta("table") : "directions";
+  if (const auto* step = meta("step_deg")) t.step_deg = toNumber(*step, fileName, 0);
+  if (const auto* mass = meta("mass_kg")) t.mass_kg = toNumber(*mass, fileName, 0);
+  return t;
+}
+
+FourierFile parseFourierJson(const std::string& text, const std::string& fileName) {
+  using nlohmann::json;
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(fileName, 0, fmt::format("not valid JSON: {}", e.what()));
+  }
+  try {
+    if (j.value("format", std::string()) != "pixsrp-fourier") throw InputError(fileName, 0, "not a pixsrp Fourier model (format must be 'pixsrp-fourier')");
+    FourierFile f;
+    f.order = j.at("order").get<int>();
+    if (f.order < 0) throw InputError(fileName, 0, "the order must not be negative");
+    const char* axes[] = {"x", "y", "z"};
+    f.a.assign(f.order, Vec3::Zero());
+    f.b.assign(f.order, Vec3::Zero());
+    for (int c = 0; c < 3; ++c) {
+      const json& axis = j.at(axes[c]);
+      f.a0[c] = axis.at("a0").get<double>();
+      const auto a = axis.at("a").get<std::vector<double>>(), b = axis.at("b").get<std::vector<double>>();
+      if (static_cast<int>(a.size()) != f.order || static_cast<int>(b.size()) != f.order)
+        throw InputError(fileName, 0, fmt::format("axis {}: a and b must have {} coefficients each", axes[c], f.order));
+      for (int k = 0; k < f.order; ++k) f.a[k][c] = a[k], f.b[k][c] = b[k];
+    }
+    f.perturb_deg = j.value("perturb_deg", 0.0);
+    if (j.contains("metadata")) f.mass_kg = j["metadata"].value("mass_kg", 0.0);
+    return f;
+  } catch (const json::exception& e) {
+    throw InputError(fileName, 0, fmt::format("Fourier model: {}", e.what()));
+  }
+}
+
+}  // namespace pixsrp::eval

@@ -21,6 +21,7 @@
 #include "pixsrp/fourier.h"
 #include "pixsrp/sweep.h"
 #include "pixsrp/table_csv.h"
+#include "pixsrp/table_formats.h"
 #include "pixsrp/units.h"
 #include "pixsrp/version.h"
 #include "progress_bar.h"
@@ -130,7 +131,8 @@ struct TableOptions {
   std::string format = "csv";
   void addTo(CLI::App& cmd) {
     cmd.add_option("-o,--output", output, "Table file to write")->required();
-    cmd.add_option("--format", format, "Table format: csv")->capture_default_str();
+    cmd.add_option("--format", format, "Table format: csv, spad (GMAT/STK), basilisk (XML) or surfer (three DSAA grids)")
+        ->capture_default_str();
   }
 };
 
@@ -156,9 +158,13 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
     throw InputError("--fourier-order", 0,
                      fmt::format("order {} needs at least {} EPS angles; this sweep has {}", *fourierOrder, 2 * *fourierOrder + 1,
                                  directions.size()));
-  if (table.format != "csv")
-    throw InputError("--format", 0,
-                     fmt::format("'{}' tables are not written by this version of pixsrp; use csv", table.format));
+  const std::string& format = table.format;
+  if (format != "csv" && format != "spad" && format != "basilisk" && format != "surfer")
+    throw InputError("--format", 0, fmt::format("unknown table format '{}' (csv, spad, basilisk or surfer)", format));
+  if ((format == "spad" || format == "surfer") && kind != SweepKind::LatLonGrid)
+    throw InputError("--format", 0, fmt::format("{} files hold lat/lon grids: use pixsrp grid", format));
+  if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
+    throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
   const TraceSettings settings = common.settings();
   const SrpModel model(loadSpacecraft(modelPath), common.threads);
   app::ProgressBar bar(common.quiet, "dirs/s", 1.0);
@@ -168,8 +174,14 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
   result.metadata.modelFile = modelPath;
   result.metadata.modelSha256 = sha256OfFile(modelPath);
   result.metadata.commandLine = commandLine;
-  writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
-  if (!common.quiet) std::cerr << fmt::format("pixsrp: wrote {} rows to {}\n", result.rows.size(), table.output);
+  if (format == "csv") writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
+  if (format == "spad")
+    writeFileAtomically(table.output, [&](std::ostream& out) { writeSpad(out, result, model.spacecraft().name); });
+  if (format == "basilisk") writeFileAtomically(table.output, [&](std::ostream& out) { writeBasiliskXml(out, result); });
+  if (format == "surfer")
+    for (int axis = 0; axis < 3; ++axis)
+      writeFileAtomically(surferPathFor(table.output, axis), [&](std::ostream& out) { writeSurferGrid(out, result, axis); });
+  if (!common.quiet) std::cerr << fmt::format("pixsrp: wrote {} rows to {} ({})\n", result.rows.size(), table.output, format);
   if (kind == SweepKind::Eps)
     writeFit(fitFourier(result, fourierOrder.value_or(defaultFourierOrder(result.rows.size()))), fourierPathFor(table.output), common.quiet);
   return 0;

@@ -22,6 +22,7 @@ add_library(pixsrp SHARED
   sun.cpp
   sweep.cpp
   table_csv.cpp
+  table_formats.cpp
   units.cpp
 )
 add_library(pixsrp::pixsrp ALIAS pixsrp)
@@ -44,6 +45,7 @@ install(TARGETS pixsrp EXPORT pixsrpTargets
 # pixsrp::eval: reading and evaluating tables, for orbit-determination codes. Eigen only in its
 # interface; no Embree, assimp, yaml-cpp or OpenSSL anywhere in it.
 add_library(pixsrp_eval SHARED
+  eval/spad_file.cpp
   eval/srp_lookup.cpp
   eval/table_file.cpp
 )

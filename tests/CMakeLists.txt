@@ -25,11 +25,13 @@ add_executable(pixsrp_tests
   test_sweep.cpp
   test_fourier.cpp
   test_eval.cpp
+  test_table_formats.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+  PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"
+  PIXSRP_SHARED_DATA="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit status 2 and no output file on bad input.

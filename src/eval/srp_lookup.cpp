@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "pixsrp/error.h"
+#include "pixsrp/eval/spad_file.h"
 #include "pixsrp/eval/table_file.h"
 
 namespace pixsrp::eval {
@@ -18,6 +19,7 @@ SrpLookup SrpLookup::load(const std::string& path) {
   const std::string text = readFile(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return fromFourierJson(text, path);
+  if (text.find("Analysis Type") != std::string::npos && text.find("Motion") != std::string::npos) return fromSpad(text, path);
   return fromCsv(text, path);
 }
 
@@ -28,7 +30,7 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
   l.mass_kg_ = t.mass_kg;
   if (t.kind == "latlon_grid") {
     l.kind_ = Kind::LatLonGrid;
-    l.step_deg_ = t.step_deg;
+    l.lonStep_deg_ = l.latStep_deg_ = t.step_deg;
     const double cells = t.step_deg > 0.0 ? 180.0 / t.step_deg : 0.0;
     l.nLat_ = static_cast<int>(std::lround(cells));
     l.nLon_ = 2 * l.nLat_;
@@ -38,7 +40,7 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
     for (std::size_t k = 0; k < nodes; ++k) {
       const auto& r = t.rows[k];
       const int i = static_cast<int>(k) / (l.nLat_ + 1), j = static_cast<int>(k) % (l.nLat_ + 1);
-      if (std::abs(r.label1 - (-180.0 + i * l.step_deg_)) > 1e-9 || std::abs(r.label0 - (-90.0 + j * l.step_deg_)) > 1e-9)
+      if (std::abs(r.label1 - (-180.0 + i * l.lonStep_deg_)) > 1e-9 || std::abs(r.label0 - (-90.0 + j * l.latStep_deg_)) > 1e-9)
         throw InputError(fileName, 0,
                          fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
                                      r.label0, r.label1));
@@ -56,6 +58,24 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
     }
   } else {
     throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", t.kind));
+  }
+  return l;
+}
+
+SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName) {
+  const SpadFile f = parseSpad(text, fileName);
+  SrpLookup l;
+  l.source_ = fileName;
+  l.kind_ = Kind::LatLonGrid;
+  l.lonStep_deg_ = f.azimuthStep_deg;
+  l.latStep_deg_ = f.elevationStep_deg;
+  l.nLat_ = 180 / f.elevationStep_deg;
+  l.nLon_ = 360 / f.azimuthStep_deg;
+  l.hasTorque_ = f.hasTorque;
+  const double pressure = kDefaultFlux_Wpm2 / kSpeedOfLight_mps;
+  for (const auto& r : f.records) {
+    l.force_N_.push_back(pressure * r.area_m2);
+    l.torque_Nm_.push_back(pressure * r.arm_m3);
   }
   return l;
 }
@@ -95,8 +115,8 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
   // Cell (i, j) and the fractions (fu, fv) within it; the last node row and column are reached
   // with a fraction of exactly 1, so the wrap at lon = +-180 and the poles need no special case:
   // the table holds both lon = -180 and 180, and a pole row holds one value.
-  const double u = std::clamp((lon_deg + 180.0) / step_deg_, 0.0, static_cast<double>(nLon_));
-  const double v = std::clamp((lat_deg + 90.0) / step_deg_, 0.0, static_cast<double>(nLat_));
+  const double u = std::clamp((lon_deg + 180.0) / lonStep_deg_, 0.0, static_cast<double>(nLon_));
+  const double v = std::clamp((lat_deg + 90.0) / latStep_deg_, 0.0, static_cast<double>(nLat_));
   const int i = std::min(static_cast<int>(u), nLon_ - 1), j = std::min(static_cast<int>(v), nLat_ - 1);
   const double fu = u - i, fv = v - j;
   const auto node = [this](int ii, int jj) { return static_cast<std::size_t>(ii) * static_cast<std::size_t>(nLat_ + 1) + static_cast<std::size_t>(jj); };
@@ -104,7 +124,7 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
   const Vec3 f = w00 * force_N_[node(i, j)] + w10 * force_N_[node(i + 1, j)] + w01 * force_N_[node(i, j + 1)] + w11 * force_N_[node(i + 1, j + 1)];
   const Vec3 t = w00 * torque_Nm_[node(i, j)] + w10 * torque_Nm_[node(i + 1, j)] + w01 * torque_Nm_[node(i, j + 1)] +
                  w11 * torque_Nm_[node(i + 1, j + 1)];
-  return finish(f, t, true, distance_m, mass_kg);
+  return finish(f, t, hasTorque_, distance_m, mass_kg);
 }
 
 SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) const {

@@ -26,6 +26,9 @@ class SrpLookup {
   static SrpLookup load(const std::string& path);
   static SrpLookup fromCsv(const std::string& text, const std::string& fileName);
   static SrpLookup fromFourierJson(const std::string& text, const std::string& fileName);
+  /// A SPAD file holds area vectors F / P; forces are taken at 1 AU with P = 1361 W/m^2 / c, and
+  /// the mass must be given at evaluation (SPAD files hold none).
+  static SrpLookup fromSpad(const std::string& text, const std::string& fileName);
 
   Kind kind() const { return kind_; }
   /// The table's own mass [kg], 0 if it has none.
@@ -45,8 +48,9 @@ class SrpLookup {
   SrpValue finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const;
   Kind kind_ = Kind::LatLonGrid;
   double mass_kg_ = 0.0;
-  double step_deg_ = 0.0;
+  double lonStep_deg_ = 0.0, latStep_deg_ = 0.0;
   int nLat_ = 0, nLon_ = 0;              // grid cells: nodes are (nLon_ + 1) x (nLat_ + 1)
+  bool hasTorque_ = true;
   std::vector<Vec3> force_N_, torque_Nm_;  // grid nodes lon-major, or EPS rows
   std::vector<double> eps_deg_;
   // Fourier (accelerations at 1 AU; force = accel x table mass)

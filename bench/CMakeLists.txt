@@ -7,3 +7,8 @@ target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_
 add_executable(pixsrp_bench_curved native_vs_tessellated.cpp)
 target_link_libraries(pixsrp_bench_curved PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_curved PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# Sweep rate of a lat/lon grid (issue 4).
+add_executable(pixsrp_bench_grid grid_rate.cpp)
+target_link_libraries(pixsrp_bench_grid PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_compile_definitions(pixsrp_bench_grid PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

@@ -1,5 +1,6 @@
 # A GNSS-class box-wing spacecraft, loosely GPS IIR-like: a box bus, an Earth-facing antenna
-# panel, and two sun-tracking solar wings on the +Y and -Y yokes. Body frame as in Ziebart 2004:
+# panel carrying a cylindrical L-band antenna array, and two sun-tracking solar wings on the +Y
+# and -Y yokes. Body frame as in Ziebart 2004:
 # +Z to the Earth (antenna boresight), +Y along the solar-array axis, X completing the set.
 name: GNSS box-wing (GPS IIR-like)
 units: m
@@ -23,6 +24,9 @@ components:
     material: radiator
   - name: earth_panel
     box: {center: [0, 0, 1.05], size: [1.4, 1.2, 0.1]}
+    material: antenna
+  - name: lband_antenna
+    cylinder: {base: [0, 0, 1.1], top: [0, 0, 1.35], radius: 0.45, facing: outward, caps: true}
     material: antenna
   - name: wing_py
     polygon: [[0, 1.5, -1.0], [0, 5.3, -1.0], [0, 5.3, 1.0], [0, 1.5, 1.0]]   # front +X at angle 0

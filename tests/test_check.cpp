@@ -15,11 +15,14 @@ const char* kHead = "mass: 10\ncenter_of_mass: [0, 0, 0]\nmaterials:\n  a: {spec
 
 TEST(Check, SummaryOfTheBundledModel) {
   const ModelSummary s = checkSpacecraft(loadSpacecraft(std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml"));
-  EXPECT_EQ(s.components.size(), 6u);
+  EXPECT_EQ(s.components.size(), 7u);
   EXPECT_EQ(s.triangles, 32u);
   EXPECT_NEAR(s.mass_kg, 1080.0, 1e-12);
   EXPECT_NEAR(s.components[0].area_m2, 2 * (1.9 * 1.7 + 1.7 * 2.0 + 1.9 * 2.0), 1e-12);
-  EXPECT_EQ(s.components[4].articulation, "solar_arrays");
+  EXPECT_EQ(s.components[4].kind, "cylinder");  // the L-band antenna, capped: side and two caps
+  EXPECT_EQ(s.components[4].primitives, 3u);
+  EXPECT_NEAR(s.components[4].area_m2, 2 * M_PI * 0.45 * 0.25 + 2 * M_PI * 0.45 * 0.45, 1e-12);
+  EXPECT_EQ(s.components[5].articulation, "solar_arrays");
   EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().message;  // panels back to back are contact, not overlap
 }
 

@@ -248,13 +248,6 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
   return 0;
 }
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 }  // namespace
 
@@ -352,7 +345,7 @@ int main(int argc, char** argv) {
     if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
     if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
     if (dirsCmd->parsed())
-      return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(readTextFile(dirsInput), dirsInput),
+      return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(eval::readFile(dirsInput), dirsInput),
                              commandLine);
     if (check->parsed()) {
       std::cout << checkReportText(checkSpacecraft(loadSpacecraft(modelPath)));

@@ -15,6 +15,7 @@
 #include "pixsrp/error.h"
 #include "pixsrp/sun.h"
 #include "pixsrp/version.h"
+#include "text_fields.h"
 
 namespace pixsrp {
 namespace {
@@ -71,20 +72,10 @@ std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std
   int lineNo = 0;
   std::vector<std::string> header;
   std::vector<SweepDirection> out;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> cells;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-      cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
-    }
-    return cells;
-  };
   while (std::getline(in, line)) {
     ++lineNo;
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const auto cells = split(line);
+    const auto cells = detail::csvCells(line);
     if (header.empty()) {
       header = cells;
       if (header != std::vector<std::string>{"lat_deg", "lon_deg"} && header != std::vector<std::string>{"sun_x", "sun_y", "sun_z"})
@@ -94,17 +85,7 @@ std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std
     if (cells.size() != header.size())
       throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", header.size(), cells.size()));
     std::vector<double> v;
-    for (const auto& c : cells) {
-      std::size_t used = 0;
-      double x = 0.0;
-      try {
-        x = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != c.size() || !std::isfinite(x)) throw InputError(fileName, lineNo, fmt::format("'{}' is not a number", c));
-      v.push_back(x);
-    }
+    for (const auto& c : cells) v.push_back(detail::parseNumber(c, fileName, lineNo));
     SweepDirection d;
     if (v.size() == 2) {
       if (std::abs(v[0]) > 90.0) throw InputError(fileName, lineNo, fmt::format("latitude {} is outside [-90, 90]", v[0]));

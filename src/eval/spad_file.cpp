@@ -7,15 +7,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "../text_fields.h"
 #include "pixsrp/error.h"
 
 namespace pixsrp::eval {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
 
 bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -29,15 +25,7 @@ double areaUnit(const std::string& unit, const std::string& file, int line) {
 }
 
 double number(const std::string& s, const std::string& file, int line, const char* what) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size() || !std::isfinite(v)) throw InputError(file, line, fmt::format("{} '{}' is not a number", what, s));
-  return v;
+  return detail::parseNumber(s, file, line, what);
 }
 
 }  // namespace
@@ -59,7 +47,7 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    const std::string t = trim(line);
+    const std::string t = detail::trim(line);
     if (t.empty()) continue;
     if (state == Data && t.find_first_not_of("- ") == std::string::npos) continue;  // dashed rule
     if (state != Data && startsWith(t, "Azimuth")) {
@@ -106,7 +94,7 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
     const auto colon = t.find(':');
     if (colon == std::string::npos || t.find(':', colon + 1) != std::string::npos)
       throw InputError(file, lineNo, fmt::format("expected one 'key : value' pair, found '{}'", t));
-    const std::string key = trim(t.substr(0, colon)), value = trim(t.substr(colon + 1));
+    const std::string key = detail::trim(t.substr(0, colon)), value = detail::trim(t.substr(colon + 1));
     if (state == Header) {
       if (key == "Analysis Type") {
         if (value != "Area") throw InputError(file, lineNo, fmt::format("Analysis Type must be Area, not '{}'", value));

@@ -7,27 +7,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../text_fields.h"
 #include "pixsrp/error.h"
 
 namespace pixsrp::eval {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
+using detail::trim;
 
-double toNumber(const std::string& cell, const std::string& fileName, int line) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(cell, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != cell.size() || !std::isfinite(v)) throw InputError(fileName, line, fmt::format("'{}' is not a number", cell));
-  return v;
-}
+double toNumber(const std::string& cell, const std::string& fileName, int line) { return detail::parseNumber(cell, fileName, line); }
 
 }  // namespace
 
@@ -55,10 +43,7 @@ TableFile parseCsvTable(const std::string& text, const std::string& fileName) {
       if (colon != std::string::npos) t.metadata[trim(line.substr(1, colon - 1))] = trim(line.substr(colon + 1));
       continue;
     }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+    const std::vector<std::string> cells = detail::csvCells(line);
     if (!header) {
       bool ok = cells.size() == 14 && ((cells[0] == "lat_deg" && cells[1] == "lon_deg") || (cells[0] == "eps_deg" && cells[1] == "perturb_deg"));
       for (int i = 0; ok && i < 12; ++i) ok = cells[2 + i] == kTail[i];

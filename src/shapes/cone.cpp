@@ -35,26 +35,10 @@ AxialQuadric sideQuadric(const Cone& c) {
 }
 }  // namespace detail
 
-std::optional<double> intersect(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  if (part != 0) return intersect(capDisc(c), 0, origin, dir, tMin, tMax);
-  return detail::intersect(detail::sideQuadric(c), origin, dir, tMin, tMax);
-}
-
-double refineHit(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
-  if (part != 0) return refineHit(capDisc(c), 0, origin, dir, tHint);
-  return detail::refineHit(detail::sideQuadric(c), origin, dir, tHint);
-}
-
 Vec3 frontNormal(const Cone& c, int part, const Vec3& point) {
   if (part != 0) return capDisc(c).normal;
-  // Outward normal: cos(alpha) e_rho + sin(alpha) a, with tan(alpha) = R / h the half-angle.
-  const Vec3 a = c.axis();
-  const Vec3 q = point - c.base_m;
-  const Vec3 radial = q - q.dot(a) * a;
-  const double len = radial.norm();
-  const Vec3 e = len > 0.0 ? Vec3(radial / len) : a.unitOrthogonal();
-  const double L = c.slant_m();
-  return sign(c.facing) * ((c.height_m() / L) * e + (c.radius_m / L) * a);
+  // The gradient is cos(alpha) e_rho + sin(alpha) a on the surface, tan(alpha) = R / h.
+  return sign(c.facing) * detail::outwardNormal(detail::sideQuadric(c), point);
 }
 
 TriangleMesh tessellate(const Cone& c, int segments) {

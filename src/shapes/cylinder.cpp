@@ -35,23 +35,9 @@ namespace detail {
 AxialQuadric sideQuadric(const Cylinder& c) { return {c.base_m, c.axis(), c.radius_m * c.radius_m, 0.0, 0.0, 0.0, c.height_m()}; }
 }  // namespace detail
 
-std::optional<double> intersect(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  if (part != 0) return intersect(capDisc(c, part), 0, origin, dir, tMin, tMax);
-  return detail::intersect(detail::sideQuadric(c), origin, dir, tMin, tMax);
-}
-
-double refineHit(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tHint) {
-  if (part != 0) return refineHit(capDisc(c, part), 0, origin, dir, tHint);
-  return detail::refineHit(detail::sideQuadric(c), origin, dir, tHint);
-}
-
 Vec3 frontNormal(const Cylinder& c, int part, const Vec3& point) {
   if (part != 0) return capDisc(c, part).normal;
-  const Vec3 a = c.axis();
-  const Vec3 q = point - c.base_m;
-  const Vec3 radial = q - q.dot(a) * a;
-  const double len = radial.norm();
-  return len > 0.0 ? Vec3(sign(c.facing) * radial / len) : Vec3(sign(c.facing) * a.unitOrthogonal());
+  return sign(c.facing) * detail::outwardNormal(detail::sideQuadric(c), point);
 }
 
 TriangleMesh tessellate(const Cylinder& c, int segments) {

@@ -52,19 +52,8 @@ namespace detail {
 AxialQuadric sideQuadric(const Paraboloid& p) { return {p.vertex_m, p.axis(), 0.0, focalParameter(p), 0.0, 0.0, p.depth_m()}; }
 }  // namespace detail
 
-std::optional<double> intersect(const Paraboloid& p, int, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  return detail::intersect(detail::sideQuadric(p), origin, dir, tMin, tMax);
-}
-
-double refineHit(const Paraboloid& p, int, const Vec3& origin, const Vec3& dir, double tHint) {
-  return detail::refineHit(detail::sideQuadric(p), origin, dir, tHint);
-}
-
 Vec3 frontNormal(const Paraboloid& p, int, const Vec3& point) {
-  const Vec3 a = p.axis();
-  const Vec3 q = point - p.vertex_m;
-  const Vec3 outer = 2.0 * (q - q.dot(a) * a) - focalParameter(p) * a;
-  return sign(p.facing) * outer.normalized();
+  return sign(p.facing) * detail::outwardNormal(detail::sideQuadric(p), point);
 }
 
 TriangleMesh tessellate(const Paraboloid& p, int segments) {

@@ -18,15 +18,7 @@ namespace detail {
 AxialQuadric sideQuadric(const Sphere& s) { return {s.center_m, Vec3::UnitZ(), s.radius_m * s.radius_m, 0.0, -1.0}; }
 }  // namespace detail
 
-std::optional<double> intersect(const Sphere& s, int, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
-  return detail::intersect(detail::sideQuadric(s), origin, dir, tMin, tMax);
-}
-
-double refineHit(const Sphere& s, int, const Vec3& origin, const Vec3& dir, double tHint) {
-  return detail::refineHit(detail::sideQuadric(s), origin, dir, tHint);
-}
-
-Vec3 frontNormal(const Sphere& s, int, const Vec3& point) { return sign(s.facing) * (point - s.center_m).normalized(); }
+Vec3 frontNormal(const Sphere& s, int, const Vec3& point) { return sign(s.facing) * detail::outwardNormal(detail::sideQuadric(s), point); }
 
 TriangleMesh tessellate(const Sphere& s, int segments) {
   detail::MeshBuilder b;

@@ -1,6 +1,4 @@
 #pragma once
-#include <optional>
-
 #include "pixsrp/shapes/disc.h"
 #include "pixsrp/shapes/facing.h"
 
@@ -26,8 +24,6 @@ double area_m2(const Cone& c);
 double partArea_m2(const Cone& c, int part);
 Disc capDisc(const Cone& c);
 inline Bounds3 partBounds(const Cone& c, int part) { return part == 0 ? bounds(c) : bounds(capDisc(c)); }
-std::optional<double> intersect(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
-double refineHit(const Cone& c, int part, const Vec3& origin, const Vec3& dir, double tHint);
 Vec3 frontNormal(const Cone& c, int part, const Vec3& point);
 TriangleMesh tessellate(const Cone& c, int segments);
 

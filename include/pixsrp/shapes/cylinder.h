@@ -1,6 +1,4 @@
 #pragma once
-#include <optional>
-
 #include "pixsrp/shapes/disc.h"
 #include "pixsrp/shapes/facing.h"
 
@@ -28,8 +26,6 @@ double partArea_m2(const Cylinder& c, int part);
 Disc capDisc(const Cylinder& c, int part);
 /// Bounds of one part (Embree's per-primitive bounds): a cap's are a flat disc's.
 inline Bounds3 partBounds(const Cylinder& c, int part) { return part == 0 ? bounds(c) : bounds(capDisc(c, part)); }
-std::optional<double> intersect(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
-double refineHit(const Cylinder& c, int part, const Vec3& origin, const Vec3& dir, double tHint);
 /// Unit front normal at a point of part `part`.
 Vec3 frontNormal(const Cylinder& c, int part, const Vec3& point);
 /// `segments` facets around, vertices on the true surface.

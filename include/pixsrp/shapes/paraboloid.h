@@ -1,6 +1,4 @@
 #pragma once
-#include <optional>
-
 #include "pixsrp/shapes/facing.h"
 #include "pixsrp/shapes/triangle_mesh.h"
 
@@ -25,8 +23,6 @@ Bounds3 bounds(const Paraboloid& p);
 double area_m2(const Paraboloid& p);
 inline double partArea_m2(const Paraboloid& p, int) { return area_m2(p); }
 inline Bounds3 partBounds(const Paraboloid& p, int) { return bounds(p); }
-std::optional<double> intersect(const Paraboloid& p, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
-double refineHit(const Paraboloid& p, int part, const Vec3& origin, const Vec3& dir, double tHint);
 Vec3 frontNormal(const Paraboloid& p, int part, const Vec3& point);
 /// `segments` facets around and segments / 4 (at least 2) rings from the vertex to the rim.
 TriangleMesh tessellate(const Paraboloid& p, int segments);

@@ -1,6 +1,4 @@
 #pragma once
-#include <optional>
-
 #include "pixsrp/shapes/facing.h"
 #include "pixsrp/shapes/triangle_mesh.h"
 
@@ -18,8 +16,6 @@ Bounds3 bounds(const Sphere& s);
 double area_m2(const Sphere& s);
 inline double partArea_m2(const Sphere& s, int) { return area_m2(s); }
 inline Bounds3 partBounds(const Sphere& s, int) { return bounds(s); }
-std::optional<double> intersect(const Sphere& s, int part, const Vec3& origin, const Vec3& dir, double tMin, double tMax);
-double refineHit(const Sphere& s, int part, const Vec3& origin, const Vec3& dir, double tHint);
 Vec3 frontNormal(const Sphere& s, int part, const Vec3& point);
 /// `segments` facets around and segments / 2 (at least 2) bands from pole to pole.
 TriangleMesh tessellate(const Sphere& s, int segments);

@@ -37,16 +37,7 @@ printf 'lat_deg,lon_deg\n10,20\n-45,170\n' >"$work/dirs.csv"
 run "$pixsrp" dirs "$model" --input "$work/dirs.csv" --pitch 5cm -o "$work/dirs_out.csv" --quiet
 [ "$(grep -vc '^#' "$work/dirs_out.csv")" -eq 3 ] || { echo "FAIL: dirs rows"; fail=1; }
 
-expect_bad() {  # expect_bad DESCRIPTION PATTERN OUTPUT ARGS...
-  local what=$1 pattern=$2 output=$3
-  shift 3
-  "$pixsrp" "$@" >"$work/out" 2>"$work/err"
-  local rc=$?
-  if [ "$rc" -ne 2 ]; then echo "FAIL $what: exit status $rc, expected 2"; fail=1; fi
-  if [ "$(wc -l <"$work/err")" -ne 1 ]; then echo "FAIL $what: stderr is not one line:"; cat "$work/err"; fail=1; fi
-  if ! grep -qE "$pattern" "$work/err"; then echo "FAIL $what: stderr does not match '$pattern':"; cat "$work/err"; fail=1; fi
-  if [ -e "$output" ]; then echo "FAIL $what: an output file was written"; fail=1; rm -f "$output"; fi
-}
+. "$(dirname "$0")/cli_common.sh"
 expect_bad "grid step" "^--step: error: .*does not divide" "$work/bad.csv" grid "$model" --step 7 -o "$work/bad.csv"
 expect_bad "spad step" "whole-degree" "$work/bad.spo" grid "$model" --step 2.5 --format spad -o "$work/bad.spo"
 expect_bad "format" "unknown table format" "$work/bad.csv" grid "$model" --step 30 --format xlsx -o "$work/bad.csv"

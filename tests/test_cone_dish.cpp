@@ -18,17 +18,6 @@ Vec3 sunAt(const Vec3& axis, double theta_deg) {
   return (std::cos(t) * a + std::sin(t) * across).normalized();
 }
 
-std::vector<double> errorsByPitch(const SrpModel& model, const Vec3& sun, const Vec3& want, int bounces = 3) {
-  std::vector<double> errors;
-  for (double pitch : {8e-3, 4e-3, 1e-3}) {
-    TraceSettings s;
-    s.pitch_m = pitch;
-    s.bounces = bounces;
-    errors.push_back(relErr(model.compute(sun, s).force_N, want));
-  }
-  return errors;
-}
-
 TEST(Cone, QuadratureConvergedAndEqualsAxialClosedForm) {
   const Optics o{0.6, 0.3};
   const Vec3 axis = Vec3(0.1, 0.3, 1.0).normalized();

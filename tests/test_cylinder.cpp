@@ -50,12 +50,7 @@ TEST(Cylinder, ClosedCylinderErrorShrinksWithPitch) {
       const double g = gamma_deg * std::numbers::pi / 180.0;
       const Vec3 sun = (std::cos(g) * a + std::sin(g) * across).normalized();
       const Vec3 want = closedCylinderForce(cyl, sun, o);
-      std::vector<double> errors;
-      for (double pitch : {8e-3, 4e-3, 1e-3}) {
-        TraceSettings s;
-        s.pitch_m = pitch;
-        errors.push_back(relErr(model.compute(sun, s).force_N, want));
-      }
+      const std::vector<double> errors = errorsByPitch(model, sun, want);
       printErrors(fmt::format("closed cylinder, nu {} mu {}, gamma {}, 8/4/1 mm", o.reflectivity, o.specularity, gamma_deg), errors);
       SCOPED_TRACE(fmt::format("nu {} mu {} gamma {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, gamma_deg, errors[0],
                                errors[1], errors[2]));

@@ -78,8 +78,9 @@ TEST(Diffuse, PlateToPlateMatchesHottelAndErrorFallsAsOneOverRootK) {
     logRms.push_back(std::log(rms));
   }
   // Least-squares slope of log(rms) against log(K): -1/2 for a Monte Carlo error.
+  const double n = static_cast<double>(logK.size());
   double mx = 0, my = 0;
-  for (std::size_t i = 0; i < logK.size(); ++i) mx += logK[i] / logK.size(), my += logRms[i] / logK.size();
+  for (std::size_t i = 0; i < logK.size(); ++i) mx += logK[i] / n, my += logRms[i] / n;
   double sxy = 0, sxx = 0;
   for (std::size_t i = 0; i < logK.size(); ++i) sxy += (logK[i] - mx) * (logRms[i] - my), sxx += (logK[i] - mx) * (logK[i] - mx);
   const double slope = sxy / sxx;

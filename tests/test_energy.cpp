@@ -25,7 +25,9 @@ void expectLedgerCloses(const Spacecraft& craft, const Vec3& sun, int diffuseRay
     double perComponent = 0.0;
     for (const auto& c : r.components) perComponent += c.absorbedPower_W;
     EXPECT_LT(std::abs(perComponent - r.absorbedPower_W), 1e-9 * r.incidentPower_W);
-    if (bounces == 0) EXPECT_EQ(r.escapedPower_W, 0.0);
+    if (bounces == 0) {
+      EXPECT_EQ(r.escapedPower_W, 0.0);
+    }
     if (bounces == 20) {
       EXPECT_GT(r.hitsPerBounce[5], 0u) << "light must bounce many times inside";
       EXPECT_LT(r.untracedPower_W, 1e-3 * r.incidentPower_W + (diffuseRays == 0 ? r.incidentPower_W : 0.0));

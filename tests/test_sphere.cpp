@@ -16,12 +16,7 @@ TEST(Sphere, ErrorShrinksWithPitchForEveryOptics) {
   const Vec3 sun = Vec3(0.3, -0.5, 0.8).normalized();
   for (const Optics& o : {Optics{0.0, 0.0}, Optics{1.0, 1.0}, Optics{1.0, 0.0}, Optics{0.6, 0.3}}) {
     const SrpModel model(craftOf({sphere}, {o}, {{0, 0}}));
-    std::vector<double> errors;
-    for (double pitch : {8e-3, 4e-3, 1e-3}) {
-      TraceSettings s;
-      s.pitch_m = pitch;
-      errors.push_back(relErr(model.compute(sun, s).force_N, sphereForce(1.0, sun, o)));
-    }
+    const std::vector<double> errors = errorsByPitch(model, sun, sphereForce(1.0, sun, o));
     printErrors(fmt::format("sphere r 1 m, nu {} mu {}, 8/4/1 mm", o.reflectivity, o.specularity), errors);
     SCOPED_TRACE(fmt::format("nu {} mu {}: {:.2e} {:.2e} {:.2e}", o.reflectivity, o.specularity, errors[0], errors[1], errors[2]));
     EXPECT_LT(errors[2], 2e-4);

@@ -24,8 +24,12 @@ TEST(Sweep, GridIsLonMajorLatAscendingWithBothEnds) {
   EXPECT_EQ(grid.back().lat_deg, 90.0);
   for (const auto& d : grid) {
     EXPECT_NEAR(d.sun_B.norm(), 1.0, 1e-15);
-    if (d.lat_deg == 90.0) EXPECT_EQ(d.sun_B, Vec3(0, 0, 1));  // every pole row is the same direction
-    if (d.lat_deg == -90.0) EXPECT_EQ(d.sun_B, Vec3(0, 0, -1));
+    if (d.lat_deg == 90.0) {
+      EXPECT_EQ(d.sun_B, Vec3(0, 0, 1));  // every pole row is the same direction
+    }
+    if (d.lat_deg == -90.0) {
+      EXPECT_EQ(d.sun_B, Vec3(0, 0, -1));
+    }
   }
   EXPECT_THROW(latLonGrid(7.0), std::invalid_argument);
   EXPECT_THROW(epsSweep(0.0), std::invalid_argument);

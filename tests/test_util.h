@@ -11,6 +11,7 @@
 #include "pixsrp/constants.h"
 #include "pixsrp/spacecraft.h"
 #include "pixsrp/spacecraft_loader.h"
+#include "pixsrp/srp_model.h"
 
 namespace pixsrp::test {
 
@@ -61,6 +62,18 @@ inline Vec3 flatPlateForce(double area_m2, const Vec3& normalLit, const Vec3& su
   const Vec3 d = -sun_B;
   const double c = sun_B.dot(normalLit);
   return pressure * area_m2 * c * ((1.0 - o.specular()) * d - (2.0 * o.specular() * c + (2.0 / 3.0) * o.diffuse()) * normalLit);
+}
+
+/// Relative force error against `want` at the pitches 8, 4 and 1 mm, in that order.
+inline std::vector<double> errorsByPitch(const SrpModel& model, const Vec3& sun, const Vec3& want, int bounces = kDefaultBounces) {
+  std::vector<double> errors;
+  for (double pitch : {8e-3, 4e-3, 1e-3}) {
+    TraceSettings s;
+    s.pitch_m = pitch;
+    s.bounces = bounces;
+    errors.push_back(relErr(model.compute(sun, s).force_N, want));
+  }
+  return errors;
 }
 
 /// Prints a line of figures to the test log (`ctest -V`), for the README's accuracy table.

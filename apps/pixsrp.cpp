@@ -171,8 +171,6 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
   SrpTable result = runSweep(model, kind, step_deg, directions, settings,
                              [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
   bar.finish();
-  result.metadata.modelFile = modelPath;
-  result.metadata.modelSha256 = sha256OfFile(modelPath);
   result.metadata.commandLine = commandLine;
   if (format == "csv") writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
   if (format == "spad")

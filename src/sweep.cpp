@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -145,6 +146,8 @@ TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings) 
   m.bounces = settings.bounces;
   m.diffuseRays = settings.diffuseRays;
   m.modelFile = model.spacecraft().sourceFile;
+  // A model parsed from text in memory names a file that need not exist: no checksum then.
+  if (!m.modelFile.empty() && std::filesystem::is_regular_file(m.modelFile)) m.modelSha256 = sha256OfFile(m.modelFile);
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm utc{};
   gmtime_r(&now, &utc);

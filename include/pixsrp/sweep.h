@@ -69,8 +69,8 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
                   const TraceSettings& settings,
                   const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
-/// Metadata of a table traced from `model` (version, mass, centre of mass, settings, UTC now);
-/// the caller fills in the model file, its checksum and the command line.
+/// Metadata of a table traced from `model` (version, model file and its SHA-256 when the file is
+/// there to read, mass, centre of mass, settings, UTC now); the caller fills in the command line.
 TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
 
 /// SHA-256 of a file's bytes, in hex. Throws std::runtime_error if it cannot be read.

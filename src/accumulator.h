@@ -51,6 +51,14 @@ struct alignas(64) Accumulator {
     ++c.hits;
   }
 
+  /// Becomes a copy of `o`'s sums and takes its hit records without copying them.
+  void takeFrom(Accumulator& o) {
+    std::vector<HitRecord> records = std::move(o.hits);
+    o.hits.clear();
+    *this = o;
+    hits = std::move(records);
+  }
+
   void add(const Accumulator& o) {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;

@@ -240,7 +240,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
         const std::size_t tile = first + k;
         local.reset(nComponents, settings.bounces);
         tracer.trace(static_cast<int>(tile % tilesU), static_cast<int>(tile / tilesU), local);
-        partial[k] = local;
+        partial[k].takeFrom(local);
       }
     }
     for (std::size_t k = 0; k < count; ++k) total.add(partial[k]);  // fixed order: thread-count independent

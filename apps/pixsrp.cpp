@@ -38,6 +38,7 @@ struct CommonOptions {
   double flux = kDefaultFlux_Wpm2;
   int threads = 0;
   bool quiet = false;
+  bool uniform = false;
 
   void addTo(CLI::App& cmd) {
     cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
@@ -50,6 +51,8 @@ struct CommonOptions {
     cmd.add_option("--flux", flux, "Solar irradiance E [W/m^2]")->capture_default_str();
     cmd.add_option("--threads", threads, "Threads (0 = every core)")->capture_default_str()->check(CLI::NonNegativeNumber);
     cmd.add_flag("--quiet", quiet, "No progress bar");
+    cmd.add_flag("--uniform", uniform,
+                 "Trace every pixel of the array (Ziebart's uniform array) instead of refining adaptively");
   }
 
   TraceSettings settings() const {
@@ -65,6 +68,7 @@ struct CommonOptions {
     s.seed = seed;
     s.flux_Wpm2 = flux;
     s.threads = threads;
+    s.adaptive = !uniform;
     return s;
   }
 };

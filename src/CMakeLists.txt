@@ -1,12 +1,15 @@
 add_library(pixsrp SHARED
   articulation.cpp
+  block_tracer.cpp
   atomic_file.cpp
   embree_scene.cpp
+  footprint.cpp
   fourier.cpp
   hit_cloud.cpp
   mesh_import.cpp
   model_check.cpp
   optics.cpp
+  outline.cpp
   pixel_array.cpp
   polygon.cpp
   report.cpp

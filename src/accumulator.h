@@ -21,6 +21,7 @@ struct alignas(64) Accumulator {
   Vec3 force_N = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();
   std::uint64_t rays = 0;
+  std::uint64_t primaryRays = 0;
   std::vector<std::uint64_t> hitsPerBounce;
   std::vector<PerComponent> components;
   std::vector<HitRecord> hits;
@@ -32,23 +33,39 @@ struct alignas(64) Accumulator {
     force_N.setZero();
     torque_Nm.setZero();
     rays = 0;
+    primaryRays = 0;
     absorbed_W = escaped_W = untraced_W = 0.0;
     hitsPerBounce.assign(static_cast<std::size_t>(bounces) + 1, 0);
     components.assign(componentCount, {});
     hits.clear();
   }
 
-  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque, double incident_W, double absorbedHere_W) {
+  /// One hit, or `count` pixels' worth of the same hit when an adaptive block adds a sample in.
+  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque, double incident_W, double absorbedHere_W,
+              std::uint64_t count = 1) {
     force_N += force;
     torque_Nm += torque;
     absorbed_W += absorbedHere_W;
-    ++hitsPerBounce[bounce];
+    hitsPerBounce[bounce] += count;
     auto& c = components[component];
     c.force_N += force;
     c.torque_Nm += torque;
     c.incident_W += incident_W;
     c.absorbed_W += absorbedHere_W;
-    ++c.hits;
+    c.hits += count;
+  }
+
+  // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
+  static constexpr bool kRecordsHits = true;
+  void hit(unsigned, unsigned geomID, unsigned, bool, bool, int bounce, const Vec3& force, const Vec3& torque, double incident_W,
+           double absorbedHere_W) {
+    addHit(static_cast<int>(geomID), bounce, force, torque, incident_W, absorbedHere_W);
+  }
+  void escaped(double w) { escaped_W += w; }
+  void untraced(double w) { untraced_W += w; }
+  void ray(bool primary) {
+    ++rays;
+    if (primary) ++primaryRays;
   }
 
   /// Becomes a copy of `o`'s sums and takes its hit records without copying them.
@@ -63,6 +80,7 @@ struct alignas(64) Accumulator {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;
     rays += o.rays;
+    primaryRays += o.primaryRays;
     absorbed_W += o.absorbed_W;
     escaped_W += o.escaped_W;
     untraced_W += o.untraced_W;

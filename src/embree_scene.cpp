@@ -214,6 +214,9 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   }
   commit(top_.get());
   device_.check("committing the scene");
+  bodyFromComponent_.clear();
+  for (const auto& c : craft_.components)
+    bodyFromComponent_.push_back(c.articulation < 0 ? Rigid3::Identity() : bodyFromGroup[static_cast<std::size_t>(c.articulation)]);
 }
 
 SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {

@@ -83,6 +83,8 @@ class RayScene {
 
   RTCScene top() const { return top_.get(); }
   const Spacecraft& craft() const { return craft_; }
+  /// Where each component's own frame is in B for the present pose.
+  const std::vector<Rigid3>& bodyFromComponent() const { return bodyFromComponent_; }
   /// Bounds of the posed spacecraft in B.
   const Bounds3& posedBounds() const { return posedBounds_; }
   /// Distance a secondary ray's origin is pushed off the surface: above the float error of
@@ -106,6 +108,7 @@ class RayScene {
   std::vector<RTCGeometry> instances_;
   std::vector<Rigid3> bodyFromGroup_;
   std::vector<Rigid3> groupFromBody_;
+  std::vector<Rigid3> bodyFromComponent_;
   std::vector<Bounds3> groupBounds_;
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
   std::vector<std::vector<PreparedPart>> parts_;    // per component, per part of an analytic shape

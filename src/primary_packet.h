@@ -1,6 +1,7 @@
 #pragma once
-// The 4 x 4-pixel packet of primary rays (internal), shared by the tracer and the bench's
-// bare-Embree baseline so that both cast exactly the same rays.
+// Packets of 16 parallel primary rays (internal): the 4 x 4-pixel packet shared by the tracer and
+// the bench's bare-Embree baseline, so that both cast exactly the same rays, and the packets of
+// sample points of the adaptive array.
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -12,17 +13,13 @@ namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
 
-/// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond
-/// (u1, v1) are invalid lanes.
-inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, int* valid, RTCRayHit16& rh) {
+/// Fills `rh` with rays along the array's direction from origin[0 .. 15].
+inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, RTCRayHit16& rh) {
   const float dx = static_cast<float>(pa.dir.x()), dy = static_cast<float>(pa.dir.y()), dz = static_cast<float>(pa.dir.z());
   for (int lane = 0; lane < 16; ++lane) {
-    const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
-    valid[lane] = (i < u1 && j < v1) ? -1 : 0;
-    const Vec3 o = pa.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
-    rh.ray.org_x[lane] = static_cast<float>(o.x());
-    rh.ray.org_y[lane] = static_cast<float>(o.y());
-    rh.ray.org_z[lane] = static_cast<float>(o.z());
+    rh.ray.org_x[lane] = static_cast<float>(origin[lane].x());
+    rh.ray.org_y[lane] = static_cast<float>(origin[lane].y());
+    rh.ray.org_z[lane] = static_cast<float>(origin[lane].z());
     rh.ray.dir_x[lane] = dx, rh.ray.dir_y[lane] = dy, rh.ray.dir_z[lane] = dz;
     rh.ray.tnear[lane] = 0.0f;
     rh.ray.tfar[lane] = INFINITY;
@@ -33,6 +30,18 @@ inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int 
     rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
   }
+}
+
+/// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond
+/// (u1, v1) are invalid lanes.
+inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, int* valid, RTCRayHit16& rh) {
+  Vec3 origin[16];
+  for (int lane = 0; lane < 16; ++lane) {
+    const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
+    valid[lane] = (i < u1 && j < v1) ? -1 : 0;
+    origin[lane] = pa.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
+  }
+  fillParallelPacket(pa, origin, rh);
 }
 
 }  // namespace pixsrp::detail

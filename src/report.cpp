@@ -23,6 +23,8 @@ std::string forceReportJson(const SrpResult& r) {
   j["intercepted_area_m2"] = r.interceptedArea_m2;
   j["rays"] = r.rays;
   j["primary_rays"] = r.primaryRays;
+  j["pixels"] = r.pixels;
+  j["array"] = r.adaptive ? "adaptive" : "uniform";
   j["hits_per_bounce"] = r.hitsPerBounce;
   j["seconds"] = r.seconds;
   j["pitch_m"] = r.pitch_m;
@@ -52,7 +54,8 @@ std::string forceReportText(const SrpResult& r) {
   out += fmt::format("accel_mps2: {}\n", text3(r.accel_mps2));
   out += fmt::format("torque_Nm: {}\n", text3(r.torque_Nm));
   out += fmt::format("intercepted_area_m2: {:.9f}\n", r.interceptedArea_m2);
-  out += fmt::format("rays: {}\nprimary_rays: {}\n", r.rays, r.primaryRays);
+  out += fmt::format("rays: {}\nprimary_rays: {}\npixels: {}\narray: {}\n", r.rays, r.primaryRays, r.pixels,
+                     r.adaptive ? "adaptive" : "uniform");
   out += fmt::format("hits_per_bounce: [{}]\n", fmt::join(r.hitsPerBounce, ", "));
   out += fmt::format("pitch_m: {}\nbounces: {}\nseconds: {:.3f}\n", r.pitch_m, r.bounces, r.seconds);
   out += fmt::format("power_W: {{incident: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n", r.incidentPower_W,

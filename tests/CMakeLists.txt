@@ -13,6 +13,7 @@ add_executable(pixsrp_tests
   test_input_errors.cpp
   test_check.cpp
   test_threads.cpp
+  test_adaptive.cpp
   test_units_sun.cpp
   test_hit_cloud.cpp
   test_sphere.cpp

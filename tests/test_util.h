@@ -64,14 +64,20 @@ inline Vec3 flatPlateForce(double area_m2, const Vec3& normalLit, const Vec3& su
   return pressure * area_m2 * c * ((1.0 - o.specular()) * d - (2.0 * o.specular() * c + (2.0 / 3.0) * o.diffuse()) * normalLit);
 }
 
-/// Relative force error against `want` at the pitches 8, 4 and 1 mm, in that order.
+/// Relative force error against `want` at the pitches 8, 4 and 1 mm, in that order: the larger of
+/// the adaptive array's and the uniform array's, so that a test's tolerance holds for both.
 inline std::vector<double> errorsByPitch(const SrpModel& model, const Vec3& sun, const Vec3& want, int bounces = kDefaultBounces) {
   std::vector<double> errors;
   for (double pitch : {8e-3, 4e-3, 1e-3}) {
     TraceSettings s;
     s.pitch_m = pitch;
     s.bounces = bounces;
-    errors.push_back(relErr(model.compute(sun, s).force_N, want));
+    double worst = 0.0;
+    for (bool adaptive : {true, false}) {
+      s.adaptive = adaptive;
+      worst = std::max(worst, relErr(model.compute(sun, s).force_N, want));
+    }
+    errors.push_back(worst);
   }
   return errors;
 }

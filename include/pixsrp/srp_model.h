@@ -22,6 +22,10 @@ struct TraceSettings {
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   int threads = 0;                      // 0 = every core
   bool recordHits = false;              // fill SrpResult::hits
+  /// Adaptive refinement of the pixel array (block_tracer.h): the uniform array's result where
+  /// anything changes inside a square, five samples where nothing does. Off = Ziebart's uniform
+  /// array. Used only with diffuse rays off and no hit cloud; otherwise the array is uniform.
+  bool adaptive = true;
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
 };

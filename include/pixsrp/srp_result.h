@@ -32,7 +32,10 @@ struct SrpResult {
   Vec3 accel_mps2 = Vec3::Zero();         // force / mass
   Vec3 torque_Nm = Vec3::Zero();          // about the centre of mass
   double interceptedArea_m2 = 0.0;        // primary hits x pixel area
-  std::uint64_t primaryRays = 0;          // pixels of the array
+  std::uint64_t pixels = 0;               // pixels of the array at the pitch
+  std::uint64_t primaryRays = 0;          // primary rays cast: the pixels of blocks that can hit
+                                          // anything (uniform), or the samples and refined pixels
+  bool adaptive = false;                  // traced with adaptive refinement
   std::uint64_t rays = 0;                 // every ray cast, primaries and reflections
   std::vector<std::uint64_t> hitsPerBounce;  // [0] primary hits, [1] secondary, ...
   std::vector<ComponentResult> components;

@@ -7,6 +7,7 @@ add_library(pixsrp SHARED
   fourier.cpp
   hit_cloud.cpp
   mesh_import.cpp
+  mirror_escape.cpp
   model_check.cpp
   optics.cpp
   outline.cpp

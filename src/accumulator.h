@@ -22,6 +22,7 @@ struct alignas(64) Accumulator {
   Vec3 torque_Nm = Vec3::Zero();
   std::uint64_t rays = 0;
   std::uint64_t primaryRays = 0;
+  std::uint64_t samples = 0;  // primary rays of adaptive samples (the rest are pixels)
   std::vector<std::uint64_t> hitsPerBounce;
   std::vector<PerComponent> components;
   std::vector<HitRecord> hits;
@@ -34,6 +35,7 @@ struct alignas(64) Accumulator {
     torque_Nm.setZero();
     rays = 0;
     primaryRays = 0;
+    samples = 0;
     absorbed_W = escaped_W = untraced_W = 0.0;
     hitsPerBounce.assign(static_cast<std::size_t>(bounces) + 1, 0);
     components.assign(componentCount, {});
@@ -81,6 +83,7 @@ struct alignas(64) Accumulator {
     torque_Nm += o.torque_Nm;
     rays += o.rays;
     primaryRays += o.primaryRays;
+    samples += o.samples;
     absorbed_W += o.absorbed_W;
     escaped_W += o.escaped_W;
     untraced_W += o.untraced_W;

@@ -39,7 +39,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
       const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
       tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k]);
     }
-    for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1;
+    for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
 
     next_.clear();
     for (const Square& q : squares_) {

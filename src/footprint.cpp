@@ -27,7 +27,7 @@ Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector
     for (std::size_t i = 0; i < o.vertices_m.size(); ++i) projected[i] = project(xf * o.vertices_m[i]);
     const double margin = o.margin_m / pa.pitch_m + kSlack_px;
     for (const auto& t : o.triangles) markTriangle(projected[t[0]], projected[t[1]], projected[t[2]], margin);
-    if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr);
+    if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr, nullptr);
   }
   if (withEdges) markMirrorImages(outlines, bodyFromComponent, pa);
 }
@@ -40,7 +40,7 @@ Vec3 Footprint::project(const Vec3& p_B) const {
 /// The outline edges of `o` as seen by light travelling against `toward` (the Sun, or the Sun seen
 /// in a mirror), given its vertices in pixels. `clip` limits the marks to a rectangle.
 void Footprint::markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vector<Vec3>& projected, const Vec3& toward,
-                          double margin, const std::array<double, 4>* clip) {
+                          double margin, const std::array<double, 4>* clip, const std::vector<char>* inFront) {
   // How much of each triangle's outward side faces the light.
   const Vec3 towardLocal = xf.linear().transpose() * toward;
   for (const auto& e : o.edges) {
@@ -52,7 +52,7 @@ void Footprint::markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vec
       // An edge of a closed surface between two sides facing away is behind the surface itself.
       if (o.closed && f0 < 0.0 && f1 < 0.0) mark = false;
     }
-    if (!mark) continue;
+    if (!mark || (inFront && !(*inFront)[e.a] && !(*inFront)[e.b])) continue;
     Vec3 a = projected[e.a], b = projected[e.b];
     if (clip && !clipSegment(a, b, *clip)) continue;
     markSegment(a, b, margin);
@@ -92,6 +92,7 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
   if (mirrors == 0 || static_cast<double>(mirrors) * static_cast<double>(edges) > kMirrorWork) return;
   const Vec3 sun = -pa.dir;
   std::vector<Vec3> projected;
+  std::vector<char> inFront;  // per vertex: on the lit side of the mirror's plane
   for (std::size_t cm = 0; cm < outlines.size(); ++cm)
     for (const auto& m : outlines[cm].mirrors) {
       const Rigid3& xfm = bodyFromComponent[cm];
@@ -112,11 +113,16 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
         const OutlineMesh& o = outlines[c];
         const Rigid3& xf = bodyFromComponent[c];
         projected.resize(o.vertices_m.size());
+        inFront.resize(o.vertices_m.size());
+        const double slack = 1e-9 * (std::abs(offset) + 1.0);
         for (std::size_t i = 0; i < o.vertices_m.size(); ++i) {
           const Vec3 p = xf * o.vertices_m[i];
-          projected[i] = project(p - 2.0 * (n.dot(p) - offset) * n);  // the mirror image, seen along the Sun line
+          const double height = n.dot(p) - offset;
+          inFront[i] = (facing > 0.0 ? height : -height) > slack + o.margin_m;
+          projected[i] = project(p - 2.0 * height * n);  // the mirror image, seen along the Sun line
         }
-        markEdges(o, xf, projected, -reflected, o.margin_m / pa.pitch_m + kSlack_px, &rect);
+        // Edges wholly behind the mirror, or in its plane, are not seen in it.
+        markEdges(o, xf, projected, -reflected, o.margin_m / pa.pitch_m + kSlack_px, &rect, &inFront);
       }
     }
 }

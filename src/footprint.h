@@ -43,7 +43,7 @@ class Footprint {
   Vec3 project(const Vec3& p_B) const;
   void markTriangle(const Vec3& a, const Vec3& b, const Vec3& d, double margin);
   void markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vector<Vec3>& projected, const Vec3& toward, double margin,
-                 const std::array<double, 4>* clip);
+                 const std::array<double, 4>* clip, const std::vector<char>* inFront);
   static bool clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& rect);
   void markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent, const PixelArray& pa);
   void markSegment(const Vec3& a, const Vec3& b, double margin);

@@ -196,6 +196,7 @@ void findClosure(OutlineMesh& out) {
 /// The mesh's flat facets with a specular side.
 void findMirrors(const Component& component, const std::vector<Optics>& optics, OutlineMesh& out) {
   std::unordered_map<std::uint32_t, std::size_t> byFacet;
+  out.mirrorOf.assign(out.triangles.size(), -1);
   for (std::size_t t = 0; t < out.triangles.size(); ++t) {
     if (out.normals[t].squaredNorm() == 0.0) continue;
     const bool front = optics[static_cast<std::size_t>(component.materialOf(t, true))].specular() > 0.0;
@@ -204,10 +205,33 @@ void findMirrors(const Component& component, const std::vector<Optics>& optics, 
     const auto [it, added] = byFacet.emplace(out.facetOf[t], out.mirrors.size());
     if (added) {
       const Vec3& n = out.normals[t];
-      out.mirrors.push_back({n, n.dot(out.vertices_m[out.triangles[t][0]]), front, back, Bounds3{}});
+      out.mirrors.push_back({n, n.dot(out.vertices_m[out.triangles[t][0]]), front, back, Bounds3{}, {}});
     }
-    for (int k = 0; k < 3; ++k) out.mirrors[it->second].bounds.extend(out.vertices_m[out.triangles[t][k]]);
+    for (int k = 0; k < 3; ++k) {
+      out.mirrors[it->second].bounds.extend(out.vertices_m[out.triangles[t][k]]);
+      out.mirrors[it->second].vertices.push_back(out.triangles[t][k]);
+    }
+    out.mirrorOf[t] = static_cast<std::int32_t>(it->second);
   }
+  for (auto& m : out.mirrors) {
+    std::sort(m.vertices.begin(), m.vertices.end());
+    m.vertices.erase(std::unique(m.vertices.begin(), m.vertices.end()), m.vertices.end());
+  }
+}
+
+/// Every vertex on or behind every triangle's outward plane.
+void findConvexity(OutlineMesh& out) {
+  if (!out.closed || out.triangles.size() > kConvexCheckTriangles) return;
+  double scale = 0.0;
+  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  const double tolerance = 1e-9 * (scale + 1e-9);
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    const Vec3 n = out.outwardSign * out.normals[t];
+    const Vec3& p = out.vertices_m[out.triangles[t][0]];
+    for (const auto& v : out.vertices_m)
+      if (n.dot(v - p) > tolerance) return;
+  }
+  out.convex = true;
 }
 
 }  // namespace
@@ -219,6 +243,7 @@ OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& opt
     buildEdges(out);
     findFacets(*mesh, component, out);
     findClosure(out);
+    findConvexity(out);
     findMirrors(component, optics, out);
     return out;
   }

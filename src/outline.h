@@ -41,9 +41,16 @@ struct OutlineMesh {
     double offset;  // normal . x on the plane
     bool frontSpecular, backSpecular;
     Bounds3 bounds;
+    std::vector<std::uint32_t> vertices;  // of its triangles, each once
   };
   std::vector<Mirror> mirrors;
+  std::vector<std::int32_t> mirrorOf;  // per triangle: its mirror, or -1
+  /// A closed convex mesh cannot be struck by light it reflects itself (checked up to
+  /// kConvexCheckTriangles triangles; larger meshes count as not convex).
+  bool convex = false;
 };
+
+inline constexpr std::size_t kConvexCheckTriangles = 2000;
 
 /// Segments around each circle of the tessellation a curved shape's outline is taken from.
 inline constexpr int kOutlineSegments = 128;

@@ -23,10 +23,13 @@ namespace pixsrp::detail {
 class PathTracer {
  public:
   /// `facets[c][t]`: the flat facet of triangle t of mesh component c (see OutlineMesh::facetOf).
+  /// `mirrorOf[c][t]`: the flat mirror of triangle t of component c (or -1), and `escapes[c][m]`
+  /// whether mirror m's first reflections of this direction's sunlight all leave (mirror_escape.h).
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<std::vector<std::uint32_t>>& facets,
+             const std::vector<std::vector<std::int32_t>>& mirrorOf, const std::vector<std::vector<char>>& escapes,
              const PixelArray& pa, const TraceSettings& settings)
-      : scene_(scene), craft_(scene.craft()), optics_(optics), facets_(facets), pa_(pa), settings_(settings),
-        pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
+      : scene_(scene), craft_(scene.craft()), optics_(optics), facets_(facets), mirrorOf_(mirrorOf), escapes_(escapes), pa_(pa),
+        settings_(settings), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
 
   const PixelArray& pixelArray() const { return pa_; }
 
@@ -133,6 +136,10 @@ class PathTracer {
         acc.untraced(power_W);  // its momentum is already counted as leaving
         return;
       }
+      if (bounce == 0 && firstReflectionEscapes(hit)) {
+        acc.escaped(power_W);
+        return;
+      }
       origin = s.launch_B;
       dir = s.out.reflectedDir.normalized();
       const auto next = cast(origin, dir, acc);
@@ -142,6 +149,13 @@ class PathTracer {
       }
       hit = *next;
     }
+  }
+
+  bool firstReflectionEscapes(const EmbreeHit& hit) const {
+    const auto& mirrors = mirrorOf_[hit.geomID];
+    if (mirrors.empty()) return false;
+    const std::int32_t m = mirrors[hit.primID];
+    return m >= 0 && escapes_[hit.geomID][static_cast<std::size_t>(m)] != 0;
   }
 
   /// The diffuse light of a hit on a pixel path as `diffuseRays` rays sharing its power. A
@@ -209,6 +223,8 @@ class PathTracer {
   const Spacecraft& craft_;
   const std::vector<Optics>& optics_;
   const std::vector<std::vector<std::uint32_t>>& facets_;
+  const std::vector<std::vector<std::int32_t>>& mirrorOf_;
+  const std::vector<std::vector<char>>& escapes_;
   const PixelArray& pa_;
   const TraceSettings& settings_;
   double pixelPower_W_;

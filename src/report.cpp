@@ -24,6 +24,7 @@ std::string forceReportJson(const SrpResult& r) {
   j["rays"] = r.rays;
   j["primary_rays"] = r.primaryRays;
   j["pixels"] = r.pixels;
+  j["samples"] = r.samples;
   j["array"] = r.adaptive ? "adaptive" : "uniform";
   j["hits_per_bounce"] = r.hitsPerBounce;
   j["seconds"] = r.seconds;

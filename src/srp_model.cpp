@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <mutex>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "block_tracer.h"
 #include "embree_scene.h"
 #include "footprint.h"
+#include "mirror_escape.h"
 #include "outline.h"
 #include "path_tracer.h"
 #include "pixsrp/articulation.h"
@@ -26,17 +29,29 @@ using detail::PathTracer;
 using detail::RayScene;
 
 struct SrpModel::Impl {
-  Impl(const Spacecraft& craft, int threads) : scene(craft, threads) {
+  Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads) {
+    scenes.push_back(std::make_unique<RayScene>(craft, threads));
     for (const auto& m : craft.materials) optics.push_back(m.optics);
     for (const auto& c : craft.components) {
       outlines.push_back(detail::outlineOf(c, optics));
       facets.push_back(outlines.back().facetOf);
+      mirrorOf.push_back(outlines.back().mirrorOf);
     }
   }
-  RayScene scene;
+  /// Scene k, built on first use: each direction traced at the same time needs its own pose.
+  RayScene& scene(std::size_t k) {
+    std::lock_guard<std::mutex> lock(mutex);
+    while (scenes.size() <= k) scenes.push_back(std::make_unique<RayScene>(craft, threads));
+    return *scenes[k];
+  }
+  const Spacecraft& craft;
+  int threads;
+  std::mutex mutex;
+  std::vector<std::unique_ptr<RayScene>> scenes;
   std::vector<Optics> optics;
   std::vector<detail::OutlineMesh> outlines;
   std::vector<std::vector<std::uint32_t>> facets;
+  std::vector<std::vector<std::int32_t>> mirrorOf;
 };
 
 namespace {
@@ -62,15 +77,64 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const TraceSettings& settings) co
 }
 
 SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const {
+  return computeOn(0, sun_B, articulationSun_B, settings);
+}
+
+std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                                            const std::function<void(std::size_t, std::size_t)>& progress) const {
+  for (const auto& d : directions) validate(d.first, settings);
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  std::vector<SrpResult> results(directions.size());
+  // Few directions: each is traced by every thread in turn. Many: each thread traces whole
+  // directions on a scene of its own, and nothing runs serially between them. A direction's
+  // result is the same either way (its blocks are summed in a fixed order).
+  if (directions.size() < 4 * static_cast<std::size_t>(threads) || threads == 1) {
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      results[i] = computeOn(0, directions[i].first, directions[i].second, settings);
+      if (progress) progress(i + 1, directions.size());
+    }
+    return results;
+  }
+  TraceSettings one = settings;
+  one.threads = 1;
+  one.progress = nullptr;
+  for (int k = 0; k < threads; ++k) impl_->scene(static_cast<std::size_t>(k));
+  std::size_t done = 0;
+  std::exception_ptr failure;
+#pragma omp parallel num_threads(threads)
+  {
+    const auto k = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      try {
+        results[i] = computeOn(k, directions[i].first, directions[i].second, one);
+      } catch (...) {
+#pragma omp critical(pixsrp_failure)
+        if (!failure) failure = std::current_exception();
+      }
+#pragma omp critical(pixsrp_progress)
+      {
+        ++done;
+        if (progress) progress(done, directions.size());
+      }
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B,
+                              const TraceSettings& settings) const {
   validate(sun_B, settings);
   const auto start = std::chrono::steady_clock::now();
-  RayScene& scene = impl_->scene;
+  RayScene& scene = impl_->scene(sceneIndex);
   scene.setPose(poseFor(craft_, articulationSun_B));
   const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
   // Refinement traces sample paths, which neither scatter diffuse rays nor make a uniform cloud.
   const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !settings.recordHits;
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), pa, adaptive);
-  const PathTracer tracer(scene, impl_->optics, impl_->facets, pa, settings);
+  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), sun_B);
+  const PathTracer tracer(scene, impl_->optics, impl_->facets, impl_->mirrorOf, escapes, pa, settings);
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 
   const std::size_t blockCount = footprint.blockCount();
@@ -116,6 +180,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   r.interceptedArea_m2 = static_cast<double>(total.hitsPerBounce[0]) * pa.pixelArea_m2();
   r.pixels = pa.size();
   r.primaryRays = total.primaryRays;
+  r.samples = total.samples;
   r.adaptive = adaptive;
   r.rays = total.rays;
   for (std::size_t c = 0; c < nComponents; ++c)

@@ -116,22 +116,25 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
   s.progress = nullptr;
   // Exact repeats (the grid's pole rows) are traced once: keyed by both Sun vectors' bits.
   std::map<std::array<double, 6>, std::size_t> traced;
+  std::vector<std::size_t> source(directions.size());
+  std::vector<std::pair<Vec3, Vec3>> unique;
   for (std::size_t i = 0; i < directions.size(); ++i) {
     const SweepDirection& d = directions[i];
     const std::array<double, 6> key{d.sun_B.x(), d.sun_B.y(), d.sun_B.z(), d.articulationSun_B.x(), d.articulationSun_B.y(),
                                     d.articulationSun_B.z()};
+    const auto [it, added] = traced.emplace(key, unique.size());
+    if (added) unique.emplace_back(d.sun_B, d.articulationSun_B);
+    source[i] = it->second;
+  }
+  const std::vector<SrpResult> results = model.computeAll(unique, s, [&](std::size_t done, std::size_t total) {
+    if (progress) progress(done * directions.size() / total, directions.size());
+  });
+  for (std::size_t i = 0; i < directions.size(); ++i) {
     SweepRow row;
-    row.direction = d;
-    if (auto it = traced.find(key); it != traced.end()) {
-      const SweepRow& first = table.rows[it->second];
-      row.force_N = first.force_N, row.accel_mps2 = first.accel_mps2, row.torque_Nm = first.torque_Nm;
-    } else {
-      const SrpResult r = model.compute(d.sun_B, d.articulationSun_B, s);
-      row.force_N = r.force_N, row.accel_mps2 = r.accel_mps2, row.torque_Nm = r.torque_Nm;
-      traced.emplace(key, i);
-    }
+    row.direction = directions[i];
+    const SrpResult& r = results[source[i]];
+    row.force_N = r.force_N, row.accel_mps2 = r.accel_mps2, row.torque_Nm = r.torque_Nm;
     table.rows.push_back(row);
-    if (progress) progress(i + 1, directions.size());
   }
   return table;
 }

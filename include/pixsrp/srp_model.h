@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "pixsrp/constants.h"
 #include "pixsrp/spacecraft.h"
@@ -49,7 +51,16 @@ class SrpModel {
   /// attitude, where arrays track the nominal Sun while the body is perturbed (SPEC 1).
   SrpResult compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;
 
+  /// Many directions (Sun, articulation Sun) at once, results in the same order; with many
+  /// directions each thread traces whole directions on a posed scene of its own (built once, kept).
+  /// Results are those of compute(), whatever the thread count. `progress(done, total)` is called
+  /// after each direction, one call at a time; `settings.progress` is not used.
+  std::vector<SrpResult> computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                                    const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr) const;
+
  private:
+  SrpResult computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;
+
   struct Impl;
   Spacecraft craft_;
   std::unique_ptr<Impl> impl_;

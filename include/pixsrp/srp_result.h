@@ -35,6 +35,7 @@ struct SrpResult {
   std::uint64_t pixels = 0;               // pixels of the array at the pitch
   std::uint64_t primaryRays = 0;          // primary rays cast: the pixels of blocks that can hit
                                           // anything (uniform), or the samples and refined pixels
+  std::uint64_t samples = 0;              // of the primary rays, adaptive samples (the rest: pixels)
   bool adaptive = false;                  // traced with adaptive refinement
   std::uint64_t rays = 0;                 // every ray cast, primaries and reflections
   std::vector<std::uint64_t> hitsPerBounce;  // [0] primary hits, [1] secondary, ...

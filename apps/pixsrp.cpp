@@ -203,20 +203,8 @@ int runFit(const std::string& tablePath, int order, const std::string& output, b
     throw InputError(tablePath, 0, e.what());
   }
   fit.perturb_deg = t.rows.front().label1;
-  auto meta = [&](const char* key) {
-    const auto it = t.metadata.find(key);
-    return it == t.metadata.end() ? std::string() : it->second;
-  };
-  fit.metadata.version = meta("pixsrp_version");
-  fit.metadata.modelFile = meta("model_file");
-  fit.metadata.modelSha256 = meta("model_sha256");
+  fit.metadata = tableMetadataFrom(t.metadata);
   fit.metadata.mass_kg = t.mass_kg;
-  fit.metadata.commandLine = meta("command_line");
-  fit.metadata.utcTime = meta("utc_time");
-  fit.metadata.flux_Wpm2 = std::atof(meta("flux_Wpm2").c_str());
-  fit.metadata.pitch_m = std::atof(meta("pitch_m").c_str());
-  fit.metadata.bounces = std::atoi(meta("bounces").c_str());
-  fit.metadata.diffuseRays = std::atoi(meta("diffuse_rays").c_str());
   writeFit(fit, output, quiet);
   return 0;
 }

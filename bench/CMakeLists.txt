@@ -12,3 +12,12 @@ target_compile_definitions(pixsrp_bench_curved PRIVATE PIXSRP_MODELS="${PROJECT_
 add_executable(pixsrp_bench_grid grid_rate.cpp)
 target_link_libraries(pixsrp_bench_grid PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_grid PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# Adaptive refinement against the uniform array and a fine reference (issue 5).
+add_executable(pixsrp_bench_adaptive adaptive_accuracy.cpp)
+target_link_libraries(pixsrp_bench_adaptive PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_warnings)
+target_compile_definitions(pixsrp_bench_adaptive PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# A two-million-triangle mesh: load and trace time, memory (issue 5).
+add_executable(pixsrp_bench_mesh large_mesh.cpp)
+target_link_libraries(pixsrp_bench_mesh PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_warnings)

@@ -1,5 +1,8 @@
 #include "pixsrp/table_csv.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -40,6 +43,29 @@ void writeTableCsv(std::ostream& out, const SrpTable& table) {
                z(r.accel_mps2.x()), z(r.accel_mps2.y()), z(r.accel_mps2.z()), z(r.torque_Nm.x()), z(r.torque_Nm.y()),
                z(r.torque_Nm.z()));
   }
+}
+
+TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header) {
+  auto text = [&](const char* key) {
+    const auto it = header.find(key);
+    return it == header.end() ? std::string() : it->second;
+  };
+  auto number = [&](const char* key) { return std::strtod(text(key).c_str(), nullptr); };
+  TableMetadata m;
+  m.version = text("pixsrp_version");
+  m.modelFile = text("model_file");
+  m.modelSha256 = text("model_sha256");
+  m.mass_kg = number("mass_kg");
+  double com[3] = {0.0, 0.0, 0.0};
+  if (std::sscanf(text("center_of_mass_m").c_str(), " [ %lf , %lf , %lf ]", &com[0], &com[1], &com[2]) == 3)
+    m.centerOfMass_m = Vec3(com[0], com[1], com[2]);
+  m.flux_Wpm2 = number("flux_Wpm2");
+  m.pitch_m = number("pitch_m");
+  m.bounces = static_cast<int>(number("bounces"));
+  m.diffuseRays = static_cast<int>(number("diffuse_rays"));
+  m.commandLine = text("command_line");
+  m.utcTime = text("utc_time");
+  return m;
 }
 
 }  // namespace pixsrp

@@ -57,6 +57,26 @@ TEST(Eval, CsvRoundTripReturnsWhatWasWritten) {
   }
 }
 
+TEST(Eval, CsvMetadataRoundTrips) {
+  SrpTable t = syntheticGrid(90.0);
+  TableMetadata& m = t.metadata;
+  m.version = "9.9.9", m.modelFile = "models/x.yaml", m.modelSha256 = "ab12", m.centerOfMass_m = Vec3(0.1, -0.25, 1.5);
+  m.flux_Wpm2 = 1361.0, m.pitch_m = 0.0025, m.bounces = 4, m.diffuseRays = 16, m.commandLine = "pixsrp grid x.yaml -o g.csv";
+  m.utcTime = "2026-12-14T04:00:00Z";
+  const TableMetadata back = tableMetadataFrom(eval::parseCsvTable(csvOf(t), "g.csv").metadata);
+  EXPECT_EQ(back.version, m.version);
+  EXPECT_EQ(back.modelFile, m.modelFile);
+  EXPECT_EQ(back.modelSha256, m.modelSha256);
+  EXPECT_EQ(back.mass_kg, m.mass_kg);
+  EXPECT_EQ(back.centerOfMass_m, m.centerOfMass_m);
+  EXPECT_EQ(back.flux_Wpm2, m.flux_Wpm2);
+  EXPECT_EQ(back.pitch_m, m.pitch_m);
+  EXPECT_EQ(back.bounces, m.bounces);
+  EXPECT_EQ(back.diffuseRays, m.diffuseRays);
+  EXPECT_EQ(back.commandLine, m.commandLine);
+  EXPECT_EQ(back.utcTime, m.utcTime);
+}
+
 TEST(Eval, NodesExactlyAndBilinearBetween) {
   const double step = 10.0;
   const SrpTable t = syntheticGrid(step);

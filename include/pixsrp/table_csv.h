@@ -1,5 +1,7 @@
 #pragma once
+#include <map>
 #include <ostream>
+#include <string>
 
 #include "pixsrp/sweep.h"
 
@@ -12,6 +14,10 @@ namespace pixsrp {
 /// with eps_deg,perturb_deg in place of lat_deg,lon_deg for EPS sweeps. Numbers are written in
 /// the shortest form that reads back to the same double.
 void writeTableCsv(std::ostream& out, const SrpTable& table);
+
+/// The metadata of a table read back from its `# key: value` lines (the inverse of the header
+/// writeTableCsv writes); keys that are missing leave their field at its default.
+TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header);
 
 /// "eps", "latlon_grid" or "directions".
 const char* tableKindName(SweepKind kind);

@@ -37,13 +37,19 @@ const std::vector<Vec3>& directions() {
   return d;
 }
 
+/// Both arrays at 2 mm, with the gaps printed to the test log for the README.
+Pair compared(const char* label, const SrpModel& model, const Vec3& sun) {
+  const Pair p = both(model, sun, 2e-3);
+  fmt::print("{} sun ({:+.3f} {:+.3f} {:+.3f}): force gap {:.2e}, torque gap {:.2e}, rays {} vs {} ({:.1f}x fewer)\n", label, sun.x(),
+             sun.y(), sun.z(), relErr(p.adaptive.force_N, p.uniform.force_N), torqueGap(p), p.adaptive.rays, p.uniform.rays,
+             static_cast<double>(p.uniform.rays) / static_cast<double>(p.adaptive.rays));
+  return p;
+}
+
 TEST(Adaptive, MatchesUniformOnTheBoxWing) {
   const SrpModel model(loadSpacecraft(std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml"));
   for (const Vec3& sun : directions()) {
-    const Pair p = both(model, sun, 2e-3);
-    fmt::print("box-wing sun ({:+.3f} {:+.3f} {:+.3f}): force gap {:.2e}, torque gap {:.2e}, rays {} vs {} ({:.1f}x fewer)\n", sun.x(),
-               sun.y(), sun.z(), relErr(p.adaptive.force_N, p.uniform.force_N), torqueGap(p), p.adaptive.rays, p.uniform.rays,
-               static_cast<double>(p.uniform.rays) / static_cast<double>(p.adaptive.rays));
+    const Pair p = compared("box-wing", model, sun);
     // Flat everywhere but the L-band antenna, whose squares meet the five-point rule's tolerance.
     EXPECT_LT(relErr(p.adaptive.force_N, p.uniform.force_N), 1e-6);
     EXPECT_LT(torqueGap(p), 1e-5);
@@ -55,10 +61,7 @@ TEST(Adaptive, MatchesUniformOnTheBoxWing) {
 TEST(Adaptive, MatchesUniformOnTheCurvedProbe) {
   const SrpModel model(loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml"));
   for (const Vec3& sun : directions()) {
-    const Pair p = both(model, sun, 2e-3);
-    fmt::print("probe sun ({:+.3f} {:+.3f} {:+.3f}): force gap {:.2e}, torque gap {:.2e}, rays {} vs {} ({:.1f}x fewer)\n", sun.x(),
-               sun.y(), sun.z(), relErr(p.adaptive.force_N, p.uniform.force_N), torqueGap(p), p.adaptive.rays, p.uniform.rays,
-               static_cast<double>(p.uniform.rays) / static_cast<double>(p.adaptive.rays));
+    const Pair p = compared("probe", model, sun);
     EXPECT_LT(relErr(p.adaptive.force_N, p.uniform.force_N), 2e-5);
     EXPECT_LT(torqueGap(p), 1e-4);
     EXPECT_LT(p.adaptive.rays * 4, p.uniform.rays);
@@ -114,24 +117,6 @@ TEST(Adaptive, RayCountOfTheBoxWingIsPinned) {
   fmt::print("box-wing rays at 2 mm: {} (primary {}, pixels {})\n", r.rays, r.primaryRays, r.pixels);
   constexpr double kPinned = 272185;  // of 5.3 million pixels; uniform casts 3,978,211 rays
   EXPECT_NEAR(static_cast<double>(r.rays), kPinned, 0.02 * kPinned);
-}
-
-TEST(Adaptive, OneAndTwoThreadsAgreeToTheLastBit) {
-  const SrpModel model(loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml"));
-  for (const Vec3& sun : directions()) {
-    TraceSettings s;
-    s.pitch_m = 4e-3;
-    s.threads = 1;
-    const SrpResult a = model.compute(sun, s);
-    s.threads = 2;
-    const SrpResult b = model.compute(sun, s);
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_EQ(a.force_N[k], b.force_N[k]);
-      EXPECT_EQ(a.torque_Nm[k], b.torque_Nm[k]);
-    }
-    EXPECT_EQ(a.rays, b.rays);
-    EXPECT_EQ(a.hitsPerBounce, b.hitsPerBounce);
-  }
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ struct SrpModel::Impl {
       outlines.push_back(detail::outlineOf(c, optics));
       facets.push_back(outlines.back().facetOf);
       mirrorOf.push_back(outlines.back().mirrorOf);
+      // Edges the footprint may mark: a mesh's creases and boundaries; a curved shape's rims and
+      // creases, and a contour of some two loops of its tessellation.
+      const auto& o = outlines.back();
+      outlineEdges += static_cast<std::size_t>(std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.always; }));
+      if (o.curved) outlineEdges += 4 * detail::kOutlineSegments;
     }
   }
   /// Scene k, built on first use: each direction traced at the same time needs its own pose.
@@ -52,6 +57,7 @@ struct SrpModel::Impl {
   std::vector<detail::OutlineMesh> outlines;
   std::vector<std::vector<std::uint32_t>> facets;
   std::vector<std::vector<std::int32_t>> mirrorOf;
+  std::size_t outlineEdges = 0;
 };
 
 namespace {
@@ -131,7 +137,10 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
   scene.setPose(poseFor(craft_, articulationSun_B));
   const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
   // Refinement traces sample paths, which neither scatter diffuse rays nor make a uniform cloud.
-  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !settings.recordHits;
+  // A mesh with more outline edges than one per 32 pixels (a dense mesh, whose every edge is a
+  // crease) is refined nearly everywhere, and the edge mask costs more than sampling saves.
+  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !settings.recordHits &&
+                        32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), sun_B);
   const PathTracer tracer(scene, impl_->optics, impl_->facets, impl_->mirrorOf, escapes, pa, settings);

@@ -16,5 +16,9 @@ head -c 200 "$work/hits.ply" | grep -q "element vertex" || { echo "FAIL: no PLY 
 "$pixsrp" check "$models/probe_curved.yaml" | grep -q "^warnings: 0"
 "$pixsrp" force "$models/probe_curved.yaml" --sun 0.3,0.4,0.8 --pitch 2cm --diffuse-rays 4 --json --quiet >"$work/curved.json"
 grep -q '"power_W"' "$work/curved.json" || { echo "FAIL: power_W missing"; cat "$work/curved.json"; exit 1; }
+# Adaptive by default, the uniform array on request; a hit cloud is always traced uniformly.
+grep -q '"array": "uniform"' "$work/out.json" || { echo "FAIL: a hit cloud run must be uniform"; exit 1; }
+"$pixsrp" force "$models/gnss_boxwing.yaml" --eps 30 --pitch 2cm | grep -q "^array: adaptive" || { echo "FAIL: not adaptive"; exit 1; }
+"$pixsrp" force "$models/gnss_boxwing.yaml" --eps 30 --pitch 2cm --uniform | grep -q "^array: uniform" || { echo "FAIL: --uniform"; exit 1; }
 "$pixsrp" --version | grep -q "^pixsrp "
 echo "cli force/check: ok"

@@ -26,7 +26,8 @@ struct TraceSettings {
   bool recordHits = false;              // fill SrpResult::hits
   /// Adaptive refinement of the pixel array (block_tracer.h): the uniform array's result where
   /// anything changes inside a square, five samples where nothing does. Off = Ziebart's uniform
-  /// array. Used only with diffuse rays off and no hit cloud; otherwise the array is uniform.
+  /// array. Used only with diffuse rays off, no hit cloud, and fewer outline edges than one per 32
+  /// pixels of the array (not a dense mesh); otherwise the array is uniform.
   bool adaptive = true;
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;

@@ -70,7 +70,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
 }
 
 void BlockTracer::request(int x, int y) {
-  int& slot = slot_[static_cast<std::size_t>((y / 2) * kSlots + x / 2)];
+  int& slot = slot_[slotIndex(x, y)];
   if (slot >= 0) return;
   slot = static_cast<int>(samples_.size());
   samples_.emplace_back();

@@ -41,7 +41,8 @@ class BlockTracer {
   };
   /// Queues the sample at lattice point (x, y) of the block unless it is traced or queued.
   void request(int x, int y);
-  std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[static_cast<std::size_t>((y / 2) * kSlots + x / 2)]); }
+  static std::size_t slotIndex(int x, int y) { return static_cast<std::size_t>((y / 2) * kSlots + x / 2); }
+  std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
   bool stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
   void tracePixels(int ou, int ov, int s, Accumulator& acc) const;
 

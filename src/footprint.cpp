@@ -6,17 +6,10 @@
 
 namespace pixsrp::detail {
 
-namespace {
-
-/// Slack on every mark, in pixels: rounding in the projection must never unmark a pixel.
-constexpr double kSlack_px = 1e-6;
-
-}  // namespace
-
-Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent, const PixelArray& pa,
-                     bool withEdges)
+Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                     const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges)
     : blocksU_((pa.countU + kBlock - 1) / kBlock), blocksV_((pa.countV + kBlock - 1) / kBlock), occupied_(blockCount(), 0),
-      corner_(pa.firstCenter_m - 0.5 * pa.pitch_m * (pa.u + pa.v)), u_(pa.u / pa.pitch_m), v_(pa.v / pa.pitch_m) {
+      corner_(pa.at_m(0.0, 0.0)), u_(pa.u / pa.pitch_m), v_(pa.v / pa.pitch_m) {
   if (withEdges) edgeRows_.assign(blockCount(), {});
   const Vec3 sun = -pa.dir;
   std::vector<Vec3> projected;  // per vertex: x, y in pixels from the array's corner
@@ -24,12 +17,12 @@ Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector
     const OutlineMesh& o = outlines[c];
     const Rigid3& xf = bodyFromComponent[c];
     projected.resize(o.vertices_m.size());
-    for (std::size_t i = 0; i < o.vertices_m.size(); ++i) projected[i] = project(xf * o.vertices_m[i]);
-    const double margin = o.margin_m / pa.pitch_m + kSlack_px;
+    for (std::size_t i = 0; i < o.vertices_m.size(); ++i) projected[i] = project(posed[c][i]);
+    const double margin = marginOf(o, pa);
     for (const auto& t : o.triangles) markTriangle(projected[t[0]], projected[t[1]], projected[t[2]], margin);
     if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr, nullptr);
   }
-  if (withEdges) markMirrorImages(outlines, bodyFromComponent, pa);
+  if (withEdges) markMirrorImages(outlines, bodyFromComponent, posed, pa);
 }
 
 Vec3 Footprint::project(const Vec3& p_B) const {
@@ -86,7 +79,7 @@ bool Footprint::clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& r) {
 /// later reflections and curved mirrors rest on the samples' paths. Skipped when mirrors x edges
 /// would exceed kMirrorWork (a dense mesh of mirrors), where the samples alone decide.
 void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                 const PixelArray& pa) {
+                                 const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa) {
   std::size_t mirrors = 0, edges = 0;
   for (const auto& o : outlines) mirrors += o.mirrors.size(), edges += o.edges.size();
   if (mirrors == 0 || static_cast<double>(mirrors) * static_cast<double>(edges) > kMirrorWork) return;
@@ -116,13 +109,13 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
         inFront.resize(o.vertices_m.size());
         const double slack = 1e-9 * (std::abs(offset) + 1.0);
         for (std::size_t i = 0; i < o.vertices_m.size(); ++i) {
-          const Vec3 p = xf * o.vertices_m[i];
+          const Vec3& p = posed[c][i];
           const double height = n.dot(p) - offset;
           inFront[i] = (facing > 0.0 ? height : -height) > slack + o.margin_m;
           projected[i] = project(p - 2.0 * height * n);  // the mirror image, seen along the Sun line
         }
         // Edges wholly behind the mirror, or in its plane, are not seen in it.
-        markEdges(o, xf, projected, -reflected, o.margin_m / pa.pitch_m + kSlack_px, &rect, &inFront);
+        markEdges(o, xf, projected, -reflected, marginOf(o, pa), &rect, &inFront);
       }
     }
 }

@@ -16,9 +16,10 @@ class Footprint {
  public:
   static constexpr int kBlock = 32;
 
-  /// `bodyFromComponent[c]` places component c's outline in B; `withEdges` builds the edge mask.
-  Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent, const PixelArray& pa,
-            bool withEdges);
+  /// `bodyFromComponent[c]` places component c's outline in B, and `posed[c]` are its vertices
+  /// there (posedVertices); `withEdges` builds the edge mask.
+  Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+            const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges);
 
   int blocksU() const { return blocksU_; }
   int blocksV() const { return blocksV_; }
@@ -27,7 +28,7 @@ class Footprint {
   /// Whether any pixel of the s x s square at (ou, ov) inside block (bu, bv) is near an edge.
   bool edgeNear(int bu, int bv, int ou, int ov, int s) const {
     const auto& rows = edgeRows_[index(bu, bv)];
-    const std::uint32_t mask = (s >= 32 ? ~0u : ((1u << s) - 1u)) << ou;
+    const std::uint32_t mask = (s >= kBlock ? ~0u : ((1u << s) - 1u)) << ou;
     for (int r = ov; r < ov + s; ++r)
       if (rows[static_cast<std::size_t>(r)] & mask) return true;
     return false;
@@ -45,7 +46,12 @@ class Footprint {
   void markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vector<Vec3>& projected, const Vec3& toward, double margin,
                  const std::array<double, 4>* clip, const std::vector<char>* inFront);
   static bool clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& rect);
-  void markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent, const PixelArray& pa);
+  void markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                        const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa);
+  /// An outline's margin in pixels, slack included.
+  static double marginOf(const OutlineMesh& o, const PixelArray& pa) { return o.margin_m / pa.pitch_m + kSlack_px; }
+  /// Slack on every mark, in pixels: rounding in the projection must never unmark a pixel.
+  static constexpr double kSlack_px = 1e-6;
   void markSegment(const Vec3& a, const Vec3& b, double margin);
 
   int blocksU_ = 0, blocksV_ = 0;

@@ -21,22 +21,18 @@ std::array<double, 4> rectangleOf(const Points& points, const Vec3& e1, const Ve
 
 }  // namespace
 
-std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines,
-                                                      const std::vector<Rigid3>& bodyFromComponent, const Vec3& sun_B) {
+std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B) {
   std::vector<std::vector<char>> escapes(outlines.size());
   std::size_t mirrors = 0, vertices = 0;
   for (std::size_t c = 0; c < outlines.size(); ++c) {
     escapes[c].assign(outlines[c].mirrors.size(), 0);
     mirrors += outlines[c].mirrors.size(), vertices += outlines[c].vertices_m.size();
   }
-  if (mirrors == 0 || static_cast<double>(mirrors) * static_cast<double>(vertices) > kWork) return escapes;  // cast them all
-  std::vector<std::vector<Vec3>> posed(outlines.size());
+  if (mirrors == 0 || static_cast<double>(mirrors) * static_cast<double>(vertices) > kMirrorEscapeWork) return escapes;  // cast them all
   double scale = 1e-9;
-  for (std::size_t c = 0; c < outlines.size(); ++c)
-    for (const auto& v : outlines[c].vertices_m) {
-      posed[c].push_back(bodyFromComponent[c] * v);
-      scale = std::max(scale, posed[c].back().cwiseAbs().maxCoeff());
-    }
+  for (const auto& points : posed)
+    for (const auto& p : points) scale = std::max(scale, p.cwiseAbs().maxCoeff());
   const double pad = 1e-6 * scale;
   std::vector<Vec3> facet;
   for (std::size_t cm = 0; cm < outlines.size(); ++cm)

@@ -11,10 +11,11 @@
 namespace pixsrp::detail {
 
 /// Most (mirrors x outline vertices) tested for one direction; beyond it every reflection is cast.
-inline constexpr double kWork = 4e6;
+inline constexpr double kMirrorEscapeWork = 4e6;
 
-/// [component][mirror]: the first reflections of sunlight arriving along -sun_B escape.
-std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines,
-                                                      const std::vector<Rigid3>& bodyFromComponent, const Vec3& sun_B);
+/// [component][mirror]: the first reflections of sunlight arriving along -sun_B escape. `posed`:
+/// the outlines' vertices in B (posedVertices).
+std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
 
 }  // namespace pixsrp::detail

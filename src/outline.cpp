@@ -236,6 +236,15 @@ void findConvexity(OutlineMesh& out) {
 
 }  // namespace
 
+std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent) {
+  std::vector<std::vector<Vec3>> posed(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    posed[c].reserve(outlines[c].vertices_m.size());
+    for (const auto& v : outlines[c].vertices_m) posed[c].push_back(bodyFromComponent[c] * v);
+  }
+  return posed;
+}
+
 OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& optics) {
   OutlineMesh out;
   if (const auto* mesh = std::get_if<TriangleMesh>(&component.shape)) {

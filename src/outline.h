@@ -55,6 +55,10 @@ inline constexpr std::size_t kConvexCheckTriangles = 2000;
 /// Segments around each circle of the tessellation a curved shape's outline is taken from.
 inline constexpr int kOutlineSegments = 128;
 
+/// Every outline's vertices placed in B (`bodyFromComponent[c]` for component c): computed once per
+/// direction for the footprint and the mirror test.
+std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent);
+
 /// `optics`: of the spacecraft's materials, by index, to find the mirrors.
 OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& optics);
 

@@ -55,8 +55,7 @@ class PathTracer {
     }
   }
 
-  /// Primary rays from up to 16 points (x[k], y[k]) of the array, in pixels from its corner
-  /// (pixel (i, j) spans [i, i+1) x [j, j+1)), as one packet, each carrying one pixel's power; path
+  /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
   /// k is recorded into paths[k], its steps appended to `pool` in lane order. Samples scatter no
   /// diffuse rays: refinement is used with diffuse rays off.
   void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths) const {
@@ -68,7 +67,7 @@ class PathTracer {
     Vec3 origin[16];
     for (int lane = 0; lane < 16; ++lane) {
       const int k = std::min(lane, n - 1);
-      origin[lane] = pa_.firstCenter_m + ((x[k] - 0.5) * pa_.pitch_m) * pa_.u + ((y[k] - 0.5) * pa_.pitch_m) * pa_.v;
+      origin[lane] = pa_.at_m(x[k], y[k]);
       valid[lane] = lane < n ? -1 : 0;
     }
     fillParallelPacket(pa_, origin, rh);
@@ -196,10 +195,10 @@ class PathTracer {
 
   /// One incoherent ray from a surface; nothing when it leaves the spacecraft.
   template <class Sink>
-  std::optional<EmbreeHit> cast(const Vec3& origin, const Vec3& dir, Sink& acc, bool primary = false) const {
+  std::optional<EmbreeHit> cast(const Vec3& origin, const Vec3& dir, Sink& acc) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    context.flags = primary ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     RTCRayHit rh;
     rh.ray.org_x = static_cast<float>(origin.x()), rh.ray.org_y = static_cast<float>(origin.y());
     rh.ray.org_z = static_cast<float>(origin.z());
@@ -214,7 +213,7 @@ class PathTracer {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_.top(), &context, &rh);
-    acc.ray(primary);
+    acc.ray(false);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     return EmbreeHit{rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
   }

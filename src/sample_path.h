@@ -12,7 +12,6 @@ namespace pixsrp::detail {
 struct PathStep {
   unsigned instID, geomID, surfaceID;  // surfaceID: flat facet of a mesh, or part of a curved shape
   bool front;
-  bool curved;
   int bounce;
   Vec3 force_N, torque_Nm;
   double incident_W, absorbed_W;
@@ -24,7 +23,7 @@ struct SamplePath {
   double escaped_W = 0.0, untraced_W = 0.0;
   std::uint32_t rays = 0;
   Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
-  bool curved = false;
+  bool curved = false;  // some step struck a curved surface
 };
 
 /// The sink the path tracer writes a sample into: steps go to a pool shared by the samples of
@@ -36,7 +35,7 @@ class PathRecorder {
   }
   void hit(unsigned instID, unsigned geomID, unsigned surfaceID, bool front, bool curved, int bounce, const Vec3& force,
            const Vec3& torque, double incident_W, double absorbed_W) {
-    pool_.push_back({instID, geomID, surfaceID, front, curved, bounce, force, torque, incident_W, absorbed_W});
+    pool_.push_back({instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W});
     ++path_.count;
     path_.force_N += force;
     path_.torque_Nm += torque;

@@ -141,8 +141,9 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
   // crease) is refined nearly everywhere, and the edge mask costs more than sampling saves.
   const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !settings.recordHits &&
                         32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
-  const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), pa, adaptive);
-  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), sun_B);
+  const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
+  const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
+  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
   const PathTracer tracer(scene, impl_->optics, impl_->facets, impl_->mirrorOf, escapes, pa, settings);
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 

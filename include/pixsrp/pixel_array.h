@@ -19,6 +19,8 @@ struct PixelArray {
   int countV = 0;
 
   Vec3 center_m(int i, int j) const { return firstCenter_m + (i * pitch_m) * u + (j * pitch_m) * v; }
+  /// The point (x, y) pixels from the array's corner: pixel (i, j) spans [i, i+1) x [j, j+1).
+  Vec3 at_m(double x, double y) const { return firstCenter_m + ((x - 0.5) * pitch_m) * u + ((y - 0.5) * pitch_m) * v; }
   std::size_t size() const { return static_cast<std::size_t>(countU) * static_cast<std::size_t>(countV); }
   double pixelArea_m2() const { return pitch_m * pitch_m; }
 };

@@ -11,6 +11,7 @@
 
 #include "accumulator.h"
 #include "embree_scene.h"
+#include "outline.h"
 #include "primary_packet.h"
 #include "random.h"
 #include "sample_path.h"
@@ -22,13 +23,12 @@ namespace pixsrp::detail {
 
 class PathTracer {
  public:
-  /// `facets[c][t]`: the flat facet of triangle t of mesh component c (see OutlineMesh::facetOf).
-  /// `mirrorOf[c][t]`: the flat mirror of triangle t of component c (or -1), and `escapes[c][m]`
-  /// whether mirror m's first reflections of this direction's sunlight all leave (mirror_escape.h).
-  PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<std::vector<std::uint32_t>>& facets,
-             const std::vector<std::vector<std::int32_t>>& mirrorOf, const std::vector<std::vector<char>>& escapes,
-             const PixelArray& pa, const TraceSettings& settings)
-      : scene_(scene), craft_(scene.craft()), optics_(optics), facets_(facets), mirrorOf_(mirrorOf), escapes_(escapes), pa_(pa),
+  /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
+  /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
+  /// (mirror_escape.h).
+  PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<OutlineMesh>& outlines,
+             const std::vector<std::vector<char>>& escapes, const PixelArray& pa, const TraceSettings& settings)
+      : scene_(scene), craft_(scene.craft()), optics_(optics), outlines_(outlines), escapes_(escapes), pa_(pa),
         settings_(settings), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
 
   const PixelArray& pixelArray() const { return pa_; }
@@ -107,7 +107,7 @@ class PathTracer {
     const Optics& optics = optics_[component.materialOf(hit.primID, front)];
     const Interaction out = interact(optics, normalLit, dir, power_W);
     const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
-    const auto& facets = facets_[hit.geomID];
+    const auto& facets = outlines_[hit.geomID].facetOf;
     const bool curved = facets.empty();
     sink.hit(hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque, power_W,
              power_W * optics.absorbed());
@@ -151,7 +151,7 @@ class PathTracer {
   }
 
   bool firstReflectionEscapes(const EmbreeHit& hit) const {
-    const auto& mirrors = mirrorOf_[hit.geomID];
+    const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
     const std::int32_t m = mirrors[hit.primID];
     return m >= 0 && escapes_[hit.geomID][static_cast<std::size_t>(m)] != 0;
@@ -221,8 +221,7 @@ class PathTracer {
   const RayScene& scene_;
   const Spacecraft& craft_;
   const std::vector<Optics>& optics_;
-  const std::vector<std::vector<std::uint32_t>>& facets_;
-  const std::vector<std::vector<std::int32_t>>& mirrorOf_;
+  const std::vector<OutlineMesh>& outlines_;
   const std::vector<std::vector<char>>& escapes_;
   const PixelArray& pa_;
   const TraceSettings& settings_;

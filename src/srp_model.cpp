@@ -34,8 +34,6 @@ struct SrpModel::Impl {
     for (const auto& m : craft.materials) optics.push_back(m.optics);
     for (const auto& c : craft.components) {
       outlines.push_back(detail::outlineOf(c, optics));
-      facets.push_back(outlines.back().facetOf);
-      mirrorOf.push_back(outlines.back().mirrorOf);
       // Edges the footprint may mark: a mesh's creases and boundaries; a curved shape's rims and
       // creases, and a contour of some two loops of its tessellation.
       const auto& o = outlines.back();
@@ -55,8 +53,6 @@ struct SrpModel::Impl {
   std::vector<std::unique_ptr<RayScene>> scenes;
   std::vector<Optics> optics;
   std::vector<detail::OutlineMesh> outlines;
-  std::vector<std::vector<std::uint32_t>> facets;
-  std::vector<std::vector<std::int32_t>> mirrorOf;
   std::size_t outlineEdges = 0;
 };
 
@@ -144,7 +140,7 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const PathTracer tracer(scene, impl_->optics, impl_->facets, impl_->mirrorOf, escapes, pa, settings);
+  const PathTracer tracer(scene, impl_->optics, impl_->outlines, escapes, pa, settings);
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 
   const std::size_t blockCount = footprint.blockCount();

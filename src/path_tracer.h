@@ -5,8 +5,8 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <optional>
 #include <vector>
 
 #include "accumulator.h"
@@ -34,7 +34,7 @@ class PathTracer {
   const PixelArray& pixelArray() const { return pa_; }
 
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
-  /// (u1, v1) are not cast.
+  /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too.
   template <class Sink>
   void tracePacket(int pu, int pv, int u1, int v1, Sink& sink) const {
     RTCIntersectContext context;
@@ -44,15 +44,18 @@ class PathTracer {
     alignas(64) RTCRayHit16 rh;
     fillPrimaryPacket(pa_, pu, pv, u1, v1, valid, rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
+    Packet packet;
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
-      PixelRng rng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
-      followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, pa_.center_m(u, v), pa_.dir,
-                pixelPower_W_, rng, sink);
+      Flight& f = packet.lanes[lane];
+      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, 0,
+           PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
+      packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
     }
+    follow(packet, [&](int) -> Sink& { return sink; });
   }
 
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
@@ -72,14 +75,31 @@ class PathTracer {
     }
     fillParallelPacket(pa_, origin, rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
-    PixelRng rng(settings_.seed, 0);  // unused: no diffuse rays
+    // Lane k records into its own run of bounces + 1 steps of the pool (a sample path has no
+    // more), and the runs are closed up in lane order afterwards.
+    const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1, base = pool.size();
+    pool.resize(base + run * static_cast<std::size_t>(n));
+    std::vector<PathRecorder> recorders;
+    recorders.reserve(static_cast<std::size_t>(n));
+    for (int lane = 0; lane < n; ++lane) recorders.emplace_back(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane]);
+    Packet packet;
     for (int lane = 0; lane < n; ++lane) {
-      PathRecorder recorder(pool, paths[lane]);
-      recorder.ray(true);
+      recorders[lane].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-      followRay({rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]}, origin[lane], pa_.dir,
-                pixelPower_W_, rng, recorder);
+      Flight& f = packet.lanes[lane];
+      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
+      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[lane], packet.sources);
     }
+    follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
+    std::size_t end = base;
+    for (int lane = 0; lane < n; ++lane) {
+      SamplePath& p = paths[lane];
+      std::copy_n(pool.begin() + static_cast<std::ptrdiff_t>(base + run * static_cast<std::size_t>(lane)), p.count,
+                  pool.begin() + static_cast<std::ptrdiff_t>(end));
+      p.first = static_cast<std::uint32_t>(end);
+      end += p.count;
+    }
+    pool.resize(end);
   }
 
  private:
@@ -116,37 +136,142 @@ class PathTracer {
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};
   }
 
-  /// A pixel's own light path: its primary hit and the chain of specular reflections, up to the
-  /// bounce limit. With diffuse rays on, each hit's diffuse light leaves as `diffuseRays`
-  /// cosine-distributed rays (scatter).
+  /// A light path in flight: one lane of the packets the tracer casts. A pixel's own path is its
+  /// primary hit and the chain of specular reflections, up to the bounce limit; a scattered ray
+  /// is one of the diffuse rays a hit of a pixel path sends out (scatter rules below).
+  struct Flight {
+    Vec3 origin, dir;
+    double power_W;
+    int bounce;  // of the hit the next cast finds
+    bool scattered;
+    std::uint16_t sink;  // which sink books the path
+    PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
+  };
+
+  /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it.
+  struct ScatterSource {
+    Vec3 launch_B, normalLit_B;
+    double share_W;
+    int fromBounce;
+    std::uint16_t sink;
+    std::uint64_t seed;
+    int issued = 0;
+  };
+
+  /// Sixteen lanes of paths in flight and the diffuse rays waiting for a free lane.
+  struct Packet {
+    std::array<Flight, 16> lanes;
+    std::array<bool, 16> live{};  // the lane's next ray is to be cast
+    std::vector<ScatterSource> sources;
+    std::size_t nextSource = 0;
+  };
+
+  static EmbreeHit hitOf(const RTCRayHit16& rh, int lane) {
+    return {rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
+  }
+
+  /// Books the hit of flight f and sets up its next ray; false when the path ends here.
+  ///
+  /// A scattered ray does not branch again: at each hit it goes on as one ray with all the
+  /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
+  /// linear in the ray count, the expected force and power are exact, and each ray's own power
+  /// ledger closes exactly.
   template <class Sink>
-  void followRay(EmbreeHit hit, Vec3 origin, Vec3 dir, double power_W, PixelRng& rng, Sink& acc) const {
-    for (int bounce = 0;; ++bounce) {
-      const Struck s = strike(hit, origin, dir, power_W, bounce, acc);
-      const bool last = bounce >= settings_.bounces;
-      const double diffuse_W = power_W * s.optics->diffuse();
-      if (diffuse_W > 0.0) {
-        if (last || settings_.diffuseRays == 0) acc.untraced(diffuse_W);
-        else scatter(s.launch_B, s.normalLit_B, diffuse_W, bounce, rng, acc);
-      }
-      power_W = s.out.reflectedPower_W;
-      if (power_W <= 0.0) return;
+  bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources) const {
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, sink);
+    const bool last = f.bounce >= settings_.bounces;
+    if (f.scattered) {
+      f.power_W *= s.optics->reflectivity;
+      if (f.power_W <= 0.0) return false;
       if (last) {
-        acc.untraced(power_W);  // its momentum is already counted as leaving
-        return;
+        sink.untraced(f.power_W);
+        return false;
       }
-      if (bounce == 0 && firstReflectionEscapes(hit)) {
-        acc.escaped(power_W);
-        return;
+      f.origin = s.launch_B;
+      if (f.rng.uniform() < s.optics->specularity) f.dir = s.out.reflectedDir.normalized();
+      else {
+        const double v1 = f.rng.uniform(), v2 = f.rng.uniform();
+        f.dir = detail::cosineDirection(s.normalLit_B, v1, v2);
       }
-      origin = s.launch_B;
-      dir = s.out.reflectedDir.normalized();
-      const auto next = cast(origin, dir, acc);
-      if (!next) {
-        acc.escaped(power_W);
-        return;
+      ++f.bounce;
+      return true;
+    }
+    const double diffuse_W = f.power_W * s.optics->diffuse();
+    if (diffuse_W > 0.0) {
+      if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
+      else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next()});
+    }
+    f.power_W = s.out.reflectedPower_W;
+    if (f.power_W <= 0.0) return false;
+    if (last) {
+      sink.untraced(f.power_W);  // its momentum is already counted as leaving
+      return false;
+    }
+    if (f.bounce == 0 && firstReflectionEscapes(hit)) {
+      sink.escaped(f.power_W);
+      return false;
+    }
+    f.origin = s.launch_B;
+    f.dir = s.out.reflectedDir.normalized();
+    ++f.bounce;
+    return true;
+  }
+
+  /// Casts the packet's live rays 16 at a time until every path has ended, filling lanes freed
+  /// by ended paths with waiting diffuse rays. Each scattered ray owns a random stream seeded by
+  /// its source, so results depend on neither the thread count nor the order lanes free up.
+  template <class SinkOf>
+  void follow(Packet& packet, SinkOf&& sinkOf) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    for (;;) {
+      int liveCount = 0;
+      for (int lane = 0; lane < 16; ++lane) {
+        if (!packet.live[lane] && packet.nextSource < packet.sources.size()) {
+          ScatterSource& src = packet.sources[packet.nextSource];
+          PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
+          const double u1 = rng.uniform(), u2 = rng.uniform();
+          packet.lanes[lane] = {src.launch_B, detail::cosineDirection(src.normalLit_B, u1, u2), src.share_W, src.fromBounce + 1, true,
+                                src.sink, rng};
+          packet.live[lane] = true;
+          if (++src.issued == settings_.diffuseRays) ++packet.nextSource;
+        }
+        valid[lane] = packet.live[lane] ? -1 : 0;
+        if (!packet.live[lane]) continue;
+        ++liveCount;
+        const Flight& f = packet.lanes[lane];
+        rh.ray.org_x[lane] = static_cast<float>(f.origin.x());
+        rh.ray.org_y[lane] = static_cast<float>(f.origin.y());
+        rh.ray.org_z[lane] = static_cast<float>(f.origin.z());
+        rh.ray.dir_x[lane] = static_cast<float>(f.dir.x());
+        rh.ray.dir_y[lane] = static_cast<float>(f.dir.y());
+        rh.ray.dir_z[lane] = static_cast<float>(f.dir.z());
+        rh.ray.tnear[lane] = 0.0f;
+        rh.ray.tfar[lane] = INFINITY;
+        rh.ray.time[lane] = 0.0f;
+        rh.ray.mask[lane] = 0xFFFFFFFFu;
+        rh.ray.id[lane] = static_cast<unsigned>(lane);
+        rh.ray.flags[lane] = 0;
+        rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
       }
-      hit = *next;
+      if (liveCount == 0) return;
+      rtcIntersect16(valid, scene_.top(), &context, &rh);
+      for (int lane = 0; lane < 16; ++lane) {
+        if (!packet.live[lane]) continue;
+        Flight& f = packet.lanes[lane];
+        auto& sink = sinkOf(f.sink);
+        sink.ray(false);
+        if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+          sink.escaped(f.power_W);
+          packet.live[lane] = false;
+          continue;
+        }
+        packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
+      }
     }
   }
 
@@ -155,67 +280,6 @@ class PathTracer {
     if (mirrors.empty()) return false;
     const std::int32_t m = mirrors[hit.primID];
     return m >= 0 && escapes_[hit.geomID][static_cast<std::size_t>(m)] != 0;
-  }
-
-  /// The diffuse light of a hit on a pixel path as `diffuseRays` rays sharing its power. A
-  /// scattered ray does not branch again: at each hit it goes on as one ray with all the
-  /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
-  /// linear in the ray count, the expected force and power are exact, and each ray's own power
-  /// ledger closes exactly.
-  template <class Sink>
-  void scatter(const Vec3& launch, const Vec3& normalLit, double diffuse_W, int fromBounce, PixelRng& rng, Sink& acc) const {
-    const double share_W = diffuse_W / settings_.diffuseRays;
-    for (int k = 0; k < settings_.diffuseRays; ++k) {
-      Vec3 origin = launch;
-      const double u1 = rng.uniform(), u2 = rng.uniform();
-      Vec3 dir = detail::cosineDirection(normalLit, u1, u2);
-      double power_W = share_W;
-      for (int bounce = fromBounce + 1;; ++bounce) {
-        const auto next = cast(origin, dir, acc);
-        if (!next) {
-          acc.escaped(power_W);
-          break;
-        }
-        const Struck s = strike(*next, origin, dir, power_W, bounce, acc);
-        power_W *= s.optics->reflectivity;
-        if (power_W <= 0.0) break;
-        if (bounce >= settings_.bounces) {
-          acc.untraced(power_W);
-          break;
-        }
-        origin = s.launch_B;
-        if (rng.uniform() < s.optics->specularity) dir = s.out.reflectedDir.normalized();
-        else {
-          const double v1 = rng.uniform(), v2 = rng.uniform();
-          dir = detail::cosineDirection(s.normalLit_B, v1, v2);
-        }
-      }
-    }
-  }
-
-  /// One incoherent ray from a surface; nothing when it leaves the spacecraft.
-  template <class Sink>
-  std::optional<EmbreeHit> cast(const Vec3& origin, const Vec3& dir, Sink& acc) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(origin.x()), rh.ray.org_y = static_cast<float>(origin.y());
-    rh.ray.org_z = static_cast<float>(origin.z());
-    rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y());
-    rh.ray.dir_z = static_cast<float>(dir.z());
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = INFINITY;
-    rh.ray.time = 0.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_.top(), &context, &rh);
-    acc.ray(false);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return EmbreeHit{rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar};
   }
 
   const RayScene& scene_;

@@ -26,17 +26,14 @@ struct SamplePath {
   bool curved = false;  // some step struck a curved surface
 };
 
-/// The sink the path tracer writes a sample into: steps go to a pool shared by the samples of
-/// one block of the array.
+/// The sink the path tracer writes a sample into: steps go to a run of slots the tracer sets
+/// aside for the path (as many as it can have hits).
 class PathRecorder {
  public:
-  PathRecorder(std::vector<PathStep>& pool, SamplePath& path) : pool_(pool), path_(path) {
-    path_.first = static_cast<std::uint32_t>(pool.size());
-  }
+  PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(path) {}
   void hit(unsigned instID, unsigned geomID, unsigned surfaceID, bool front, bool curved, int bounce, const Vec3& force,
            const Vec3& torque, double incident_W, double absorbed_W) {
-    pool_.push_back({instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W});
-    ++path_.count;
+    slots_[path_.count++] = {instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W};
     path_.force_N += force;
     path_.torque_Nm += torque;
     path_.curved = path_.curved || curved;
@@ -47,7 +44,7 @@ class PathRecorder {
   static constexpr bool kRecordsHits = false;
 
  private:
-  std::vector<PathStep>& pool_;
+  PathStep* slots_;
   SamplePath& path_;
 };
 

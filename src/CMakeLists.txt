@@ -24,6 +24,7 @@ add_library(pixsrp SHARED
   spacecraft_loader.cpp
   srp_model.cpp
   sun.cpp
+  spin.cpp
   sweep.cpp
   table_csv.cpp
   table_formats.cpp
@@ -51,6 +52,9 @@ install(TARGETS pixsrp EXPORT pixsrpTargets
 add_library(pixsrp_eval SHARED
   eval/spad_file.cpp
   eval/srp_lookup.cpp
+  eval/spin_drift.cpp
+  eval/spin_rate.cpp
+  eval/spin_table.cpp
   eval/table_file.cpp
 )
 add_library(pixsrp::eval ALIAS pixsrp_eval)

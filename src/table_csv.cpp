@@ -17,8 +17,7 @@ const char* tableKindName(SweepKind kind) {
   return "directions";
 }
 
-void writeTableCsv(std::ostream& out, const SrpTable& table) {
-  const TableMetadata& m = table.metadata;
+void writeTableMetadata(std::ostream& out, const TableMetadata& m) {
   fmt::print(out, "# pixsrp_version: {}\n", m.version);
   fmt::print(out, "# model_file: {}\n", m.modelFile);
   fmt::print(out, "# model_sha256: {}\n", m.modelSha256);
@@ -30,6 +29,10 @@ void writeTableCsv(std::ostream& out, const SrpTable& table) {
   fmt::print(out, "# diffuse_rays: {}\n", m.diffuseRays);
   fmt::print(out, "# command_line: {}\n", m.commandLine);
   fmt::print(out, "# utc_time: {}\n", m.utcTime);
+}
+
+void writeTableCsv(std::ostream& out, const SrpTable& table) {
+  writeTableMetadata(out, table.metadata);
   fmt::print(out, "# table: {}\n", tableKindName(table.kind));
   if (table.kind != SweepKind::List) fmt::print(out, "# step_deg: {}\n", table.step_deg);
   const bool eps = table.kind == SweepKind::Eps;

@@ -27,6 +27,9 @@ add_executable(pixsrp_tests
   test_fourier.cpp
   test_eval.cpp
   test_table_formats.cpp
+  test_spin.cpp
+  test_spin_drift.cpp
+  test_spin_rate.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
@@ -39,6 +42,7 @@ gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60)
 if(TARGET pixsrp_cli)
   add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pixsrp_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   add_test(NAME cli.sweeps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  add_test(NAME cli.spin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_spin.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 

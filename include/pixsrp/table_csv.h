@@ -15,6 +15,10 @@ namespace pixsrp {
 /// the shortest form that reads back to the same double.
 void writeTableCsv(std::ostream& out, const SrpTable& table);
 
+/// The `# key: value` lines of the metadata every pixsrp table starts with (pixsrp_version ..
+/// utc_time), without the table kind.
+void writeTableMetadata(std::ostream& out, const TableMetadata& metadata);
+
 /// The metadata of a table read back from its `# key: value` lines (the inverse of the header
 /// writeTableCsv writes); keys that are missing leave their field at its default.
 TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header);

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(pixsrp_cli pixsrp.cpp)
+add_executable(pixsrp_cli pixsrp.cpp spin_commands.cpp)
 set_target_properties(pixsrp_cli PROPERTIES OUTPUT_NAME pixsrp)
 target_link_libraries(pixsrp_cli PRIVATE pixsrp::pixsrp pixsrp::eval CLI11::CLI11 fmt::fmt pixsrp_warnings)
 install(TARGETS pixsrp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

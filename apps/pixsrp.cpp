@@ -24,75 +24,16 @@
 #include "pixsrp/table_formats.h"
 #include "pixsrp/units.h"
 #include "pixsrp/version.h"
+#include "cli_numbers.h"
+#include "common_options.h"
 #include "progress_bar.h"
+#include "spin_commands.h"
 
 namespace {
 
 using namespace pixsrp;
-
-struct CommonOptions {
-  std::string pitch = "5mm";
-  int bounces = kDefaultBounces;
-  int diffuseRays = 0;
-  std::uint64_t seed = kDefaultSeed;
-  double flux = kDefaultFlux_Wpm2;
-  int threads = 0;
-  bool quiet = false;
-  bool uniform = false;
-
-  void addTo(CLI::App& cmd) {
-    cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
-    cmd.add_option("--bounces", bounces, "Specular bounces after the first hit")->capture_default_str()->check(CLI::NonNegativeNumber);
-    cmd.add_option("--diffuse-rays", diffuseRays,
-                   "Cosine-distributed rays sent from each diffuse reflection of a pixel's light path (0 = off)")
-        ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
-    cmd.add_option("--seed", seed, "Seed of the diffuse rays")->capture_default_str();
-    cmd.add_option("--flux", flux, "Solar irradiance E [W/m^2]")->capture_default_str();
-    cmd.add_option("--threads", threads, "Threads (0 = every core)")->capture_default_str()->check(CLI::NonNegativeNumber);
-    cmd.add_flag("--quiet", quiet, "No progress bar");
-    cmd.add_flag("--uniform", uniform,
-                 "Trace every pixel of the array (Ziebart's uniform array) instead of refining adaptively");
-  }
-
-  TraceSettings settings() const {
-    TraceSettings s;
-    try {
-      s.pitch_m = parseLength_m(pitch);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--pitch", 0, e.what());
-    }
-    if (!(flux > 0.0) || !std::isfinite(flux)) throw InputError("--flux", 0, "the irradiance must be a positive number");
-    s.bounces = bounces;
-    s.diffuseRays = diffuseRays;
-    s.seed = seed;
-    s.flux_Wpm2 = flux;
-    s.threads = threads;
-    s.adaptive = !uniform;
-    return s;
-  }
-};
-
-std::vector<double> parseNumbers(const std::string& text, std::size_t count, const char* option) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw InputError(option, 0, fmt::format("'{}' is not a number", item));
-    values.push_back(v);
-  }
-  if (values.size() != count) throw InputError(option, 0, fmt::format("expected {} comma-separated numbers, got '{}'", count, text));
-  return values;
-}
+using app::CommonOptions;
+using app::parseNumbers;
 
 int runForce(const std::string& modelPath, const CommonOptions& common, const std::optional<std::string>& sunText,
              const std::optional<std::string>& latlonText, const std::optional<double>& eps,
@@ -313,6 +254,9 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
   check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
 
+  app::SpinCommands spinCommands;
+  spinCommands.addTo(app, common);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -332,6 +276,7 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw InputError("--step", 0, e.what());
     }
+    if (const auto status = spinCommands.run(commandLine)) return *status;
     if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
     if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
     if (dirsCmd->parsed())

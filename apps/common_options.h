@@ -1,0 +1,60 @@
+#pragma once
+// The options every tracing sub-command shares (SPEC 3): pitch, bounces, diffuse rays, seed, flux,
+// threads, quiet, uniform.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "pixsrp/error.h"
+#include "pixsrp/srp_model.h"
+#include "pixsrp/units.h"
+
+namespace pixsrp::app {
+
+struct CommonOptions {
+  std::string pitch = "5mm";
+  int bounces = kDefaultBounces;
+  int diffuseRays = 0;
+  std::uint64_t seed = kDefaultSeed;
+  double flux = kDefaultFlux_Wpm2;
+  int threads = 0;
+  bool quiet = false;
+  bool uniform = false;
+
+  void addTo(CLI::App& cmd) {
+    cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
+    cmd.add_option("--bounces", bounces, "Specular bounces after the first hit")->capture_default_str()->check(CLI::NonNegativeNumber);
+    cmd.add_option("--diffuse-rays", diffuseRays,
+                   "Cosine-distributed rays sent from each diffuse reflection of a pixel's light path (0 = off)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--seed", seed, "Seed of the diffuse rays")->capture_default_str();
+    cmd.add_option("--flux", flux, "Solar irradiance E [W/m^2]")->capture_default_str();
+    cmd.add_option("--threads", threads, "Threads (0 = every core)")->capture_default_str()->check(CLI::NonNegativeNumber);
+    cmd.add_flag("--quiet", quiet, "No progress bar");
+    cmd.add_flag("--uniform", uniform,
+                 "Trace every pixel of the array (Ziebart's uniform array) instead of refining adaptively");
+  }
+
+  TraceSettings settings() const {
+    TraceSettings s;
+    try {
+      s.pitch_m = parseLength_m(pitch);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--pitch", 0, e.what());
+    }
+    if (!(flux > 0.0) || !std::isfinite(flux)) throw InputError("--flux", 0, "the irradiance must be a positive number");
+    s.bounces = bounces;
+    s.diffuseRays = diffuseRays;
+    s.seed = seed;
+    s.flux_Wpm2 = flux;
+    s.threads = threads;
+    s.adaptive = !uniform;
+    return s;
+  }
+};
+
+}  // namespace pixsrp::app

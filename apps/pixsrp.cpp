@@ -24,7 +24,6 @@
 #include "pixsrp/table_formats.h"
 #include "pixsrp/units.h"
 #include "pixsrp/version.h"
-#include "cli_numbers.h"
 #include "common_options.h"
 #include "progress_bar.h"
 #include "spin_commands.h"
@@ -33,7 +32,6 @@ namespace {
 
 using namespace pixsrp;
 using app::CommonOptions;
-using app::parseNumbers;
 
 int runForce(const std::string& modelPath, const CommonOptions& common, const std::optional<std::string>& sunText,
              const std::optional<std::string>& latlonText, const std::optional<double>& eps,
@@ -44,13 +42,13 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
   if (perturb && !eps) throw InputError("--perturb-deg", 0, "--perturb-deg goes with --eps");
   Vec3 sun_B, articulationSun_B;
   if (sunText) {
-    const auto v = parseNumbers(*sunText, 3, "--sun");
+    const auto v = parseNumberList(*sunText, 3, "--sun");
     sun_B = Vec3(v[0], v[1], v[2]);
     if (sun_B.norm() < 1e-12) throw InputError("--sun", 0, "the Sun vector must not be zero");
     sun_B.normalize();
     articulationSun_B = sun_B;
   } else if (latlonText) {
-    const auto v = parseNumbers(*latlonText, 2, "--latlon");
+    const auto v = parseNumberList(*latlonText, 2, "--latlon");
     if (std::abs(v[0]) > 90.0) throw InputError("--latlon", 0, "latitude must lie in [-90, 90]");
     sun_B = articulationSun_B = sunFromLatLon(v[0], v[1]);
   } else {
@@ -160,7 +158,7 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
   const double r_m = distance_au * kAstronomicalUnit_m, m = mass.value_or(0.0);
   eval::SrpValue v;
   if (sunText) {
-    const auto s = parseNumbers(*sunText, 3, "--sun");
+    const auto s = parseNumberList(*sunText, 3, "--sun");
     const Vec3 sun(s[0], s[1], s[2]);
     if (sun.norm() < 1e-12) throw InputError("--sun", 0, "the Sun vector must not be zero");
     v = lookup.atSun(sun, r_m, m);

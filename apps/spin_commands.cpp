@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "cli_numbers.h"
 #include "pixsrp/atomic_file.h"
 #include "pixsrp/error.h"
 #include "pixsrp/eval/spin_drift.h"
@@ -18,6 +17,7 @@
 #include "pixsrp/eval/table_file.h"
 #include "pixsrp/spacecraft_loader.h"
 #include "pixsrp/spin.h"
+#include "pixsrp/units.h"
 #include "progress_bar.h"
 
 namespace pixsrp::app {
@@ -98,7 +98,7 @@ std::optional<int> SpinCommands::run(const std::string& commandLine) const {
 }
 
 int SpinCommands::runSpin(const std::string& commandLine) const {
-  const auto a = parseNumbers(axis_, 3, "--axis");
+  const auto a = parseNumberList(axis_, 3, "--axis");
   SpinSettings spin;
   spin.axis_B = Vec3(a[0], a[1], a[2]);
   spin.phases = phases_;
@@ -123,7 +123,7 @@ int SpinCommands::runDrift(const std::string& commandLine) const {
   if (!axisRaDec_ && !eclipticPole_) throw InputError("drift", 0, "give the starting spin axis: --axis-radec RA,DEC or --ecliptic-pole north|south");
   eval::DriftSettings s;
   if (axisRaDec_) {
-    const auto rd = parseNumbers(*axisRaDec_, 2, "--axis-radec");
+    const auto rd = parseNumberList(*axisRaDec_, 2, "--axis-radec");
     if (std::abs(rd[1]) > 90.0) throw InputError("--axis-radec", 0, fmt::format("the declination must lie in [-90, 90] deg, not {}", rd[1]));
     s.axis0 = eval::fromRaDec(rd[0], rd[1]);
   } else {

@@ -242,21 +242,7 @@ class PathTracer {
         valid[lane] = packet.live[lane] ? -1 : 0;
         if (!packet.live[lane]) continue;
         ++liveCount;
-        const Flight& f = packet.lanes[lane];
-        rh.ray.org_x[lane] = static_cast<float>(f.origin.x());
-        rh.ray.org_y[lane] = static_cast<float>(f.origin.y());
-        rh.ray.org_z[lane] = static_cast<float>(f.origin.z());
-        rh.ray.dir_x[lane] = static_cast<float>(f.dir.x());
-        rh.ray.dir_y[lane] = static_cast<float>(f.dir.y());
-        rh.ray.dir_z[lane] = static_cast<float>(f.dir.z());
-        rh.ray.tnear[lane] = 0.0f;
-        rh.ray.tfar[lane] = INFINITY;
-        rh.ray.time[lane] = 0.0f;
-        rh.ray.mask[lane] = 0xFFFFFFFFu;
-        rh.ray.id[lane] = static_cast<unsigned>(lane);
-        rh.ray.flags[lane] = 0;
-        rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+        setLane(rh, lane, packet.lanes[lane].origin, packet.lanes[lane].dir);
       }
       if (liveCount == 0) return;
       rtcIntersect16(valid, scene_.top(), &context, &rh);

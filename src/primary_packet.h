@@ -1,5 +1,5 @@
 #pragma once
-// Packets of 16 parallel primary rays (internal): the 4 x 4-pixel packet shared by the tracer and
+// Packets of 16 rays (internal): the lanes of any packet, the 4 x 4-pixel packet shared by the tracer and
 // the bench's bare-Embree baseline, so that both cast exactly the same rays, and the packets of
 // sample points of the adaptive array.
 #include <embree3/rtcore.h>
@@ -13,23 +13,27 @@ namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
 
+/// Lane `lane` of `rh`: a ray from `origin` along `dir`, nothing hit yet.
+inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
+  rh.ray.org_x[lane] = static_cast<float>(origin.x());
+  rh.ray.org_y[lane] = static_cast<float>(origin.y());
+  rh.ray.org_z[lane] = static_cast<float>(origin.z());
+  rh.ray.dir_x[lane] = static_cast<float>(dir.x());
+  rh.ray.dir_y[lane] = static_cast<float>(dir.y());
+  rh.ray.dir_z[lane] = static_cast<float>(dir.z());
+  rh.ray.tnear[lane] = 0.0f;
+  rh.ray.tfar[lane] = INFINITY;
+  rh.ray.time[lane] = 0.0f;
+  rh.ray.mask[lane] = 0xFFFFFFFFu;
+  rh.ray.id[lane] = static_cast<unsigned>(lane);
+  rh.ray.flags[lane] = 0;
+  rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+}
+
 /// Fills `rh` with rays along the array's direction from origin[0 .. 15].
 inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, RTCRayHit16& rh) {
-  const float dx = static_cast<float>(pa.dir.x()), dy = static_cast<float>(pa.dir.y()), dz = static_cast<float>(pa.dir.z());
-  for (int lane = 0; lane < 16; ++lane) {
-    rh.ray.org_x[lane] = static_cast<float>(origin[lane].x());
-    rh.ray.org_y[lane] = static_cast<float>(origin[lane].y());
-    rh.ray.org_z[lane] = static_cast<float>(origin[lane].z());
-    rh.ray.dir_x[lane] = dx, rh.ray.dir_y[lane] = dy, rh.ray.dir_z[lane] = dz;
-    rh.ray.tnear[lane] = 0.0f;
-    rh.ray.tfar[lane] = INFINITY;
-    rh.ray.time[lane] = 0.0f;
-    rh.ray.mask[lane] = 0xFFFFFFFFu;
-    rh.ray.id[lane] = static_cast<unsigned>(lane);
-    rh.ray.flags[lane] = 0;
-    rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-  }
+  for (int lane = 0; lane < 16; ++lane) setLane(rh, lane, origin[lane], pa.dir);
 }
 
 /// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,6 +38,13 @@ inline double parseNumber(const std::string& cell, const std::string& file, int 
   if (used == 0 || used != cell.size() || !std::isfinite(v))
     throw InputError(file, line, fmt::format("{}'{}' is not a number", what.empty() ? "" : what + " ", cell));
   return v;
+}
+
+/// A `# key: value` metadata line of a table into `metadata`; a `#` line without a colon is a
+/// plain comment.
+inline void readMetadataLine(const std::string& line, std::map<std::string, std::string>& metadata) {
+  const auto colon = line.find(':');
+  if (colon != std::string::npos) metadata[trim(line.substr(1, colon - 1))] = trim(line.substr(colon + 1));
 }
 
 }  // namespace pixsrp::detail

@@ -4,6 +4,10 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "text_fields.h"
+
 namespace pixsrp {
 
 double parseLength_m(const std::string& text) {
@@ -21,6 +25,13 @@ double parseLength_m(const std::string& text) {
   const double metres = value * scale;
   if (!(metres > 0.0) || !std::isfinite(metres)) throw std::invalid_argument("'" + text + "' must be a positive length");
   return metres;
+}
+
+std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& what) {
+  std::vector<double> values;
+  for (const std::string& cell : detail::csvCells(text)) values.push_back(detail::parseNumber(cell, what, 0));
+  if (values.size() != count) throw InputError(what, 0, fmt::format("expected {} comma-separated numbers, got '{}'", count, text));
+  return values;
 }
 
 }  // namespace pixsrp

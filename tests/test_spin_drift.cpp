@@ -8,11 +8,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "pixsrp/eval/spin_drift.h"
 #include "pixsrp/eval/spin_table.h"
 #include "pixsrp/spin.h"
+#include "spin_test_util.h"
 #include "test_util.h"
 
 namespace pixsrp::test {
@@ -21,17 +21,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;
 
-/// The model's spin table about +Z, written and read back as `pixsrp spin` and `drift` would.
 eval::SpinTableFile spinTableOf(const std::string& model, int phases, double step_deg) {
-  const SrpModel m(loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + model));
-  SpinSettings spin;
-  spin.phases = phases;
-  spin.gammaStep_deg = step_deg;
-  TraceSettings s;
-  s.pitch_m = 1e-2;
-  std::ostringstream csv;
-  writeSpinCsv(csv, runSpinSweep(m, spin, s));
-  return eval::parseSpinCsv(csv.str(), model);
+  return spinTableFileOf(loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + model), phases, step_deg, 1e-2);
 }
 
 /// Eq. (60) from the parameters of Table 2, with p = E / c.

@@ -21,12 +21,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "pixsrp/error.h"
 #include "pixsrp/eval/spin_rate.h"
 #include "pixsrp/eval/spin_table.h"
 #include "pixsrp/spin.h"
+#include "spin_test_util.h"
 #include "test_util.h"
 
 namespace pixsrp::test {
@@ -84,17 +84,7 @@ double fedorEq11(double phi, double nz) {
   return -betaI * std::sin(2.0 * phi);
 }
 
-eval::SpinTableFile spinTableOf(const Spacecraft& craft, int phases, double step_deg) {
-  const SrpModel m(craft);
-  SpinSettings spin;
-  spin.phases = phases;
-  spin.gammaStep_deg = step_deg;
-  TraceSettings s;
-  s.pitch_m = 5e-3;
-  std::ostringstream csv;
-  writeSpinCsv(csv, runSpinSweep(m, spin, s));
-  return eval::parseSpinCsv(csv.str(), "spin table");
-}
+eval::SpinTableFile spinTableOf(const Spacecraft& craft, int phases, double step_deg) { return spinTableFileOf(craft, phases, step_deg, 5e-3); }
 
 TEST(SpinRate, UnshadowedPaddlesMatchFedorsTorqueAndHisEq11WhereHeSaysItHolds) {
   for (const double nz : {kNzExplorer, 65.0 * kDeg}) {

@@ -33,8 +33,7 @@ SpinTableFile parseSpinCsv(const std::string& text, const std::string& fileName)
     ++lineNo;
     if (detail::trim(line).empty()) continue;
     if (line[0] == '#') {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) t.metadata[detail::trim(line.substr(1, colon - 1))] = detail::trim(line.substr(colon + 1));
+      detail::readMetadataLine(line, t.metadata);
       continue;
     }
     const std::vector<std::string> cells = detail::csvCells(line);

@@ -39,8 +39,7 @@ TableFile parseCsvTable(const std::string& text, const std::string& fileName) {
     ++lineNo;
     if (trim(line).empty()) continue;
     if (line[0] == '#') {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) t.metadata[trim(line.substr(1, colon - 1))] = trim(line.substr(colon + 1));
+      detail::readMetadataLine(line, t.metadata);
       continue;
     }
     const std::vector<std::string> cells = detail::csvCells(line);

@@ -1,5 +1,5 @@
 #pragma once
-// One 32 x 32-pixel block of the pixel array (internal), traced either uniformly (every pixel, in
+// One 64 x 64-pixel block of the pixel array (internal), traced either uniformly (every pixel, in
 // 4 x 4 packets: Ziebart's array) or adaptively. The adaptive block is a quadtree: a square is
 // sampled at its four corners and its centre, and it stands as one piece when no outline edge
 // passes through it (Footprint), the five paths strike the same surfaces in the same order, and,

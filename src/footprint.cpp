@@ -170,7 +170,7 @@ void Footprint::markSegment(const Vec3& a, const Vec3& b, double margin) {
     }
     const int i0 = std::max(0, static_cast<int>(std::floor(x0 - margin))), i1 = std::min(width - 1, static_cast<int>(std::floor(x1 + margin)));
     auto& rows = edgeRows_;
-    for (int i = i0; i <= i1; ++i) rows[index(i / kBlock, j / kBlock)][static_cast<std::size_t>(j % kBlock)] |= 1u << (i % kBlock);
+    for (int i = i0; i <= i1; ++i) rows[index(i / kBlock, j / kBlock)][static_cast<std::size_t>(j % kBlock)] |= Row(1) << (i % kBlock);
   }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// What the pixel array covers for one Sun direction (internal): which 32 x 32-pixel blocks of it
+// What the pixel array covers for one Sun direction (internal): which 64 x 64-pixel blocks of it
 // can hit anything at all, and which pixels lie on or near an outline edge of the spacecraft as
 // projected along the Sun line (see outline.h). Blocks that cannot hit are never cast; the
 // adaptive array refines down to single pixels wherever an edge passes.
@@ -14,7 +14,8 @@ namespace pixsrp::detail {
 
 class Footprint {
  public:
-  static constexpr int kBlock = 32;
+  static constexpr int kBlock = 64;
+  using Row = std::uint64_t;  // one bit a pixel of a block row
 
   /// `bodyFromComponent[c]` places component c's outline in B, and `posed[c]` are its vertices
   /// there (posedVertices); `withEdges` builds the edge mask.
@@ -28,7 +29,7 @@ class Footprint {
   /// Whether any pixel of the s x s square at (ou, ov) inside block (bu, bv) is near an edge.
   bool edgeNear(int bu, int bv, int ou, int ov, int s) const {
     const auto& rows = edgeRows_[index(bu, bv)];
-    const std::uint32_t mask = (s >= kBlock ? ~0u : ((1u << s) - 1u)) << ou;
+    const Row mask = (s >= kBlock ? ~Row(0) : ((Row(1) << s) - 1u)) << ou;
     for (int r = ov; r < ov + s; ++r)
       if (rows[static_cast<std::size_t>(r)] & mask) return true;
     return false;
@@ -57,7 +58,7 @@ class Footprint {
   int blocksU_ = 0, blocksV_ = 0;
   std::vector<std::uint8_t> occupied_;
   Vec3 corner_, u_, v_;  // the array's corner, and its axes over the pitch
-  std::vector<std::array<std::uint32_t, kBlock>> edgeRows_;
+  std::vector<std::array<Row, kBlock>> edgeRows_;
 };
 
 }  // namespace pixsrp::detail

@@ -79,16 +79,15 @@ class PathTracer {
     // more), and the runs are closed up in lane order afterwards.
     const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1, base = pool.size();
     pool.resize(base + run * static_cast<std::size_t>(n));
-    std::vector<PathRecorder> recorders;
-    recorders.reserve(static_cast<std::size_t>(n));
-    for (int lane = 0; lane < n; ++lane) recorders.emplace_back(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane]);
+    std::array<PathRecorder, 16> recorders;
+    for (int lane = 0; lane < n; ++lane) recorders[static_cast<std::size_t>(lane)] = PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane]);
     Packet packet;
     for (int lane = 0; lane < n; ++lane) {
-      recorders[lane].ray(true);
+      recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
-      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[lane], packet.sources);
+      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources);
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
     std::size_t end = base;

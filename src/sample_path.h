@@ -30,22 +30,23 @@ struct SamplePath {
 /// aside for the path (as many as it can have hits).
 class PathRecorder {
  public:
-  PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(path) {}
+  PathRecorder() = default;
+  PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
   void hit(unsigned instID, unsigned geomID, unsigned surfaceID, bool front, bool curved, int bounce, const Vec3& force,
            const Vec3& torque, double incident_W, double absorbed_W) {
-    slots_[path_.count++] = {instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W};
-    path_.force_N += force;
-    path_.torque_Nm += torque;
-    path_.curved = path_.curved || curved;
+    slots_[path_->count++] = {instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W};
+    path_->force_N += force;
+    path_->torque_Nm += torque;
+    path_->curved = path_->curved || curved;
   }
-  void escaped(double w) { path_.escaped_W += w; }
-  void untraced(double w) { path_.untraced_W += w; }
-  void ray(bool) { ++path_.rays; }
+  void escaped(double w) { path_->escaped_W += w; }
+  void untraced(double w) { path_->untraced_W += w; }
+  void ray(bool) { ++path_->rays; }
   static constexpr bool kRecordsHits = false;
 
  private:
-  PathStep* slots_;
-  SamplePath& path_;
+  PathStep* slots_ = nullptr;
+  SamplePath* path_ = nullptr;
 };
 
 /// Whether two paths strike the same surfaces, on the same sides, in the same order, and end

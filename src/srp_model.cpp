@@ -58,7 +58,7 @@ struct SrpModel::Impl {
 
 namespace {
 
-constexpr std::size_t kBlocksPerBatch = 4096;  // blocks of 32 x 32 pixels between progress reports
+constexpr std::size_t kBlocksPerBatch = 4096;  // blocks of 64 x 64 pixels between progress reports
 
 void validate(const Vec3& sun_B, const TraceSettings& s) {
   if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");

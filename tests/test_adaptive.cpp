@@ -115,7 +115,7 @@ TEST(Adaptive, RayCountOfTheBoxWingIsPinned) {
   s.pitch_m = 2e-3;
   const SrpResult r = model.compute(Vec3(0.3, -0.8, 0.2).normalized(), s);
   fmt::print("box-wing rays at 2 mm: {} (primary {}, pixels {})\n", r.rays, r.primaryRays, r.pixels);
-  constexpr double kPinned = 272185;  // of 5.3 million pixels; uniform casts 3,978,211 rays
+  constexpr double kPinned = 261257;  // of 5.3 million pixels; uniform casts 3,912,702 rays
   EXPECT_NEAR(static_cast<double>(r.rays), kPinned, 0.02 * kPinned);
 }
 

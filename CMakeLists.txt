@@ -28,6 +28,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the model file in table metadata
+find_package(CGAL 5.5 REQUIRED)  # model checks (Polygon_mesh_processing), the silhouette oracle (2D Booleans)
 
 # Warnings for our own targets only.
 add_library(pixsrp_warnings INTERFACE)

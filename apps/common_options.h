@@ -9,6 +9,8 @@
 #include <string>
 
 #include "pixsrp/error.h"
+#include "pixsrp/model_check.h"
+#include "pixsrp/spacecraft_loader.h"
 #include "pixsrp/srp_model.h"
 #include "pixsrp/units.h"
 
@@ -23,6 +25,7 @@ struct CommonOptions {
   int threads = 0;
   bool quiet = false;
   bool uniform = false;
+  bool strict = false;
 
   void addTo(CLI::App& cmd) {
     cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
@@ -37,6 +40,15 @@ struct CommonOptions {
     cmd.add_flag("--quiet", quiet, "No progress bar");
     cmd.add_flag("--uniform", uniform,
                  "Trace every pixel of the array (Ziebart's uniform array) instead of refining adaptively");
+    cmd.add_flag("--strict", strict, "Refuse a model with any warning of pixsrp check's fast checks, not only errors");
+  }
+
+  /// The spacecraft file, read and passed through the fast model checks (refused with an
+  /// InputError on an error, or on a warning with --strict).
+  Spacecraft loadForTracing(const std::string& path) const {
+    Spacecraft craft = loadSpacecraft(path);
+    requireTraceable(craft, strict);
+    return craft;
   }
 
   TraceSettings settings() const {

@@ -15,6 +15,7 @@
 #include "pixsrp/report.h"
 #include "pixsrp/spacecraft_loader.h"
 #include "pixsrp/srp_model.h"
+#include "pixsrp/silhouette.h"
 #include "pixsrp/sun.h"
 #include "pixsrp/eval/srp_lookup.h"
 #include "pixsrp/eval/table_file.h"
@@ -58,7 +59,7 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
   }
   settings.recordHits = !hitsPath.empty();
 
-  const SrpModel model(loadSpacecraft(modelPath), common.threads);
+  const SrpModel model(common.loadForTracing(modelPath), common.threads);
   app::ProgressBar bar(common.quiet);
   settings.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
   const SrpResult result = model.compute(sun_B, articulationSun_B, settings);
@@ -109,7 +110,7 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
   if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
     throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
   const TraceSettings settings = common.settings();
-  const SrpModel model(loadSpacecraft(modelPath), common.threads);
+  const SrpModel model(common.loadForTracing(modelPath), common.threads);
   app::ProgressBar bar(common.quiet, "dirs/s", 1.0);
   SrpTable result = runSweep(model, kind, step_deg, directions, settings,
                              [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
@@ -177,6 +178,29 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
   return 0;
 }
 
+
+/// `pixsrp check`: the report on stdout; exit status 2, with one line on stderr, when it finds
+/// errors. With --silhouette, the oracle's area for --sun.
+int runCheck(const std::string& modelPath, bool strict, bool silhouette, const std::optional<std::string>& sunText) {
+  if (silhouette != sunText.has_value()) throw InputError("check", 0, "--silhouette and --sun go together");
+  const Spacecraft craft = loadSpacecraft(modelPath);
+  CheckOptions options;
+  options.strict = strict;
+  const ModelSummary summary = checkSpacecraft(craft, options);
+  std::cout << checkReportText(summary);
+  if (silhouette) {
+    const auto s = parseNumberList(*sunText, 3, "--sun");
+    try {
+      const double area = silhouetteArea_m2(craft, Vec3(s[0], s[1], s[2]));
+      std::cout << fmt::format("silhouette_area_m2: {:.9f}\n", area);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(modelPath, 0, e.what());
+    }
+  }
+  if (const std::size_t errors = errorCount(summary))
+    throw InputError(modelPath, 0, fmt::format("{} error{} in the model (see the report above)", errors, errors > 1 ? "s" : ""));
+  return 0;
+}
 
 }  // namespace
 
@@ -251,6 +275,11 @@ int main(int argc, char** argv) {
 
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
   check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
+  bool checkStrict = false, silhouette = false;
+  std::optional<std::string> checkSun;
+  check->add_flag("--strict", checkStrict, "Every warning is an error (exit status 2)");
+  check->add_flag("--silhouette", silhouette, "Print the exact silhouette area seen from --sun (polyhedral models)");
+  check->add_option("--sun", checkSun, "Sun direction in B for --silhouette: X,Y,Z");
 
   app::SpinCommands spinCommands;
   spinCommands.addTo(app, common);
@@ -280,10 +309,7 @@ int main(int argc, char** argv) {
     if (dirsCmd->parsed())
       return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(eval::readFile(dirsInput), dirsInput),
                              commandLine);
-    if (check->parsed()) {
-      std::cout << checkReportText(checkSpacecraft(loadSpacecraft(modelPath)));
-      return 0;
-    }
+    if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

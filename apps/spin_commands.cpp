@@ -108,7 +108,7 @@ int SpinCommands::runSpin(const std::string& commandLine) const {
   if (!(gammaStep_deg_ > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
     throw InputError("--gamma-step", 0, fmt::format("the step must divide 180 deg, not {}", gammaStep_deg_));
   const TraceSettings settings = common_->settings();
-  const SrpModel model(loadSpacecraft(model_), common_->threads);
+  const SrpModel model(common_->loadForTracing(model_), common_->threads);
   ProgressBar bar(common_->quiet, "dirs/s", 1.0);
   SpinTable table = runSpinSweep(model, spin, settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
   bar.finish();

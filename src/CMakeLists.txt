@@ -6,6 +6,7 @@ add_library(pixsrp SHARED
   footprint.cpp
   fourier.cpp
   hit_cloud.cpp
+  mesh_checks.cpp
   mesh_import.cpp
   mirror_escape.cpp
   model_check.cpp
@@ -24,6 +25,7 @@ add_library(pixsrp SHARED
   spacecraft_loader.cpp
   srp_model.cpp
   sun.cpp
+  silhouette.cpp
   spin.cpp
   sweep.cpp
   table_csv.cpp
@@ -38,7 +40,7 @@ target_include_directories(pixsrp PUBLIC
 target_compile_features(pixsrp PUBLIC cxx_std_20)
 target_link_libraries(pixsrp
   PUBLIC Eigen3::Eigen
-  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto
+  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto CGAL::CGAL
           $<BUILD_INTERFACE:pixsrp_warnings>)
 set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS pixsrp EXPORT pixsrpTargets

@@ -7,33 +7,13 @@
 #include <map>
 #include <numbers>
 
+#include "mesh_checks.h"
+#include "pixsrp/error.h"
+
 namespace pixsrp {
 namespace {
 
 using Vec2 = Eigen::Vector2d;
-
-// ---- Mesh topology: every edge of a closed, consistently wound mesh is used twice, once each way.
-void checkTopology(const Component& c, const TriangleMesh& mesh, std::vector<ModelWarning>& warnings) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;  // (lo, hi) -> (lo->hi, hi->lo)
-  for (const auto& tri : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      auto& u = uses[{std::min(a, b), std::max(a, b)}];
-      (a < b ? u.first : u.second)++;
-    }
-  std::size_t boundary = 0, nonManifold = 0, misWound = 0;
-  for (const auto& [edge, u] : uses) {
-    const int total = u.first + u.second;
-    if (total == 1) ++boundary;
-    else if (total > 2) ++nonManifold;
-    else if (u.first != 1) ++misWound;
-  }
-  if (boundary)
-    warnings.push_back({c.name, fmt::format("open mesh: {} boundary edges (fine for a sheet such as a solar array; a solid must be closed)", boundary)});
-  if (nonManifold) warnings.push_back({c.name, fmt::format("non-manifold mesh: {} edges shared by more than two triangles", nonManifold)});
-  if (misWound)
-    warnings.push_back({c.name, fmt::format("inconsistently wound mesh: {} edges whose two triangles run the same way (front and back materials would swap)", misWound)});
-}
 
 // ---- Coplanar overlap between components.
 struct PlanarFace {
@@ -127,12 +107,55 @@ void checkCoplanarOverlap(const Spacecraft& craft, double scale, std::vector<Mod
   for (const auto& [pair, count] : overlaps)
     warnings.push_back({craft.components[pair.first].name,
                         fmt::format("overlaps component '{}' in the same plane ({} face pairs): which one a ray strikes there is arbitrary",
-                                    craft.components[pair.second].name, count)});
+                                    craft.components[pair.second].name, count),
+                        ModelWarning::Severity::Warning, craft.components[pair.first].sourceLine});
+}
+
+/// The component's triangles in B at articulation angle 0 (a mesh is written in B).
+const TriangleMesh* meshOf(const Component& c) { return std::get_if<TriangleMesh>(&c.shape); }
+
+void checkMeshes(const Spacecraft& craft, const CheckOptions& options, double scale, std::vector<ModelWarning>& out) {
+  using Severity = ModelWarning::Severity;
+  for (const Component& c : craft.components) {
+    const TriangleMesh* mesh = meshOf(c);
+    if (!mesh || mesh->triangles.empty()) continue;
+    const detail::MeshFindings f = detail::checkMesh(*mesh, options.thorough);
+    const auto add = [&](Severity severity, std::string message) { out.push_back({c.name, std::move(message), severity, c.sourceLine}); };
+    if (f.degenerateFaces) add(Severity::Warning, fmt::format("{} degenerate faces (zero area: corners on one line)", f.degenerateFaces));
+    if (f.duplicatedFaces) add(Severity::Warning, fmt::format("{} duplicated faces (the same three vertices as another face)", f.duplicatedFaces));
+    if (c.kind == "mesh" && f.boundaryEdges)
+      add(Severity::Warning,
+          fmt::format("open mesh: {} boundary edges (fine for a sheet such as a solar array; a solid must be closed)", f.boundaryEdges));
+    if (f.nonManifoldEdges) add(Severity::Warning, fmt::format("non-manifold mesh: {} edges shared by more than two faces", f.nonManifoldEdges));
+    if (f.misWoundEdges)
+      add(Severity::Warning,
+          fmt::format("inconsistently wound mesh: {} edges whose two faces run the same way (front and back materials would swap)",
+                      f.misWoundEdges));
+    if (f.inward)
+      add(Severity::Error, "closed mesh oriented inward: its front material faces inside (reverse the winding of its faces)");
+    if (f.selfIntersections != static_cast<std::size_t>(-1) && f.selfIntersections)
+      add(Severity::Warning, fmt::format("self-intersecting mesh: {} face pairs intersect", f.selfIntersections));
+  }
+  if (!options.thorough) return;
+  for (std::size_t a = 0; a < craft.components.size(); ++a)
+    for (std::size_t b = a + 1; b < craft.components.size(); ++b) {
+      const TriangleMesh* ma = meshOf(craft.components[a]);
+      const TriangleMesh* mb = meshOf(craft.components[b]);
+      if (!ma || !mb || craft.components[a].articulation != craft.components[b].articulation) continue;
+      const Bounds3 ba = bounds(*ma), bb = bounds(*mb);
+      const double pad = 1e-9 * scale;
+      if ((ba.lo.array() > bb.hi.array() + pad).any() || (bb.lo.array() > ba.hi.array() + pad).any()) continue;
+      if (const std::size_t n = detail::crossingFacePairs(ma->vertices_m, ma->triangles, mb->vertices_m, mb->triangles))
+        out.push_back({craft.components[a].name,
+                       fmt::format("intersects component '{}': {} face pairs cross (surfaces inside the other are traced too)",
+                                   craft.components[b].name, n),
+                       ModelWarning::Severity::Warning, craft.components[a].sourceLine});
+    }
 }
 
 }  // namespace
 
-ModelSummary checkSpacecraft(const Spacecraft& craft) {
+ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& options) {
   ModelSummary s;
   s.name = craft.name;
   s.mass_kg = craft.mass_kg;
@@ -152,20 +175,36 @@ ModelSummary checkSpacecraft(const Spacecraft& craft) {
       s.materials[c.materialOf(p, true)].front_m2 += a;
       s.materials[c.materialOf(p, false)].back_m2 += a;
     }
-    if (const auto* mesh = std::get_if<TriangleMesh>(&c.shape)) {
-      std::size_t zero = 0;
-      for (std::size_t t = 0; t < mesh->size(); ++t) zero += mesh->area_m2(t) <= 1e-14 * scale * scale;
-      if (zero) s.warnings.push_back({c.name, fmt::format("{} zero-area faces", zero)});
-      if (c.kind == "mesh") checkTopology(c, *mesh, s.warnings);
-    }
     s.components.push_back(std::move(cs));
   }
+  checkMeshes(craft, options, scale, s.warnings);
   if (craft.centerOfMass_m.x() < s.bounds.lo.x() || craft.centerOfMass_m.y() < s.bounds.lo.y() ||
       craft.centerOfMass_m.z() < s.bounds.lo.z() || craft.centerOfMass_m.x() > s.bounds.hi.x() ||
       craft.centerOfMass_m.y() > s.bounds.hi.y() || craft.centerOfMass_m.z() > s.bounds.hi.z())
     s.warnings.push_back({"", "the centre of mass lies outside the model's bounding box"});
   checkCoplanarOverlap(craft, scale, s.warnings);
+  if (options.strict)
+    for (auto& w : s.warnings) w.severity = ModelWarning::Severity::Error;
   return s;
+}
+
+std::size_t errorCount(const ModelSummary& summary) {
+  return static_cast<std::size_t>(std::count_if(summary.warnings.begin(), summary.warnings.end(),
+                                                [](const ModelWarning& w) { return w.severity == ModelWarning::Severity::Error; }));
+}
+
+void requireTraceable(const Spacecraft& craft, bool strict) {
+  CheckOptions options;
+  options.strict = strict;
+  options.thorough = false;
+  const ModelSummary s = checkSpacecraft(craft, options);
+  const std::size_t errors = errorCount(s);
+  for (const ModelWarning& w : s.warnings) {
+    if (w.severity != ModelWarning::Severity::Error) continue;
+    const std::string more = errors > 1 ? fmt::format(" ({} errors in all: see pixsrp check)", errors) : std::string();
+    throw InputError(craft.sourceFile, w.line,
+                     (w.component.empty() ? std::string() : fmt::format("component '{}': ", w.component)) + w.message + more);
+  }
 }
 
 }  // namespace pixsrp

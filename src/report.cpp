@@ -83,9 +83,12 @@ std::string checkReportText(const ModelSummary& s) {
     out += fmt::format("  {:<24} {:<26} {:>10} {:>14.6f}  {}\n", c.name, c.kind, c.primitives, c.area_m2, c.articulation);
   out += fmt::format("\n  {:<24} {:>14} {:>14}\n", "material", "front_m2", "back_m2");
   for (const auto& m : s.materials) out += fmt::format("  {:<24} {:>14.6f} {:>14.6f}\n", m.name, m.front_m2, m.back_m2);
-  out += fmt::format("\nwarnings: {}\n", s.warnings.size());
-  for (const auto& w : s.warnings)
-    out += w.component.empty() ? fmt::format("  warning: {}\n", w.message) : fmt::format("  warning: component '{}': {}\n", w.component, w.message);
+  const std::size_t errors = errorCount(s);
+  out += fmt::format("\nerrors: {}\nwarnings: {}\n", errors, s.warnings.size() - errors);
+  for (const auto& w : s.warnings) {
+    const char* what = w.severity == ModelWarning::Severity::Error ? "error" : "warning";
+    out += w.component.empty() ? fmt::format("  {}: {}\n", what, w.message) : fmt::format("  {}: component '{}': {}\n", what, w.component, w.message);
+  }
   return out;
 }
 

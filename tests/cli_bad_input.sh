@@ -46,5 +46,35 @@ expect_bad "bad facing" "^$work/badcurve.yaml:5: error: .*facing must be" "$work
 expect_bad "negative diffuse rays" "diffuse-rays" "$work/hits.ply" force "$work/badmat.yaml" --sun 1,0,0 --diffuse-rays -1
 expect_bad "unknown option" "" "$work/hits.ply" force "$work/badmat.yaml" --sun 1,0,0 --frobnicate
 
+# Model checks: an error refuses the model before any tracing; --strict refuses warnings too.
+cat >"$work/inward.yaml" <<YAML
+mass: 10
+materials:
+  m: {specular: 0.1}
+components:
+  - name: shell
+    mesh: {file: $data/meshes/cube_inward.obj}
+    material: m
+YAML
+cat >"$work/open.yaml" <<YAML
+mass: 10
+materials:
+  m: {specular: 0.1}
+components:
+  - name: sheet
+    mesh: {file: $data/meshes/bad_winding.obj}
+    material: m
+YAML
+expect_bad "inward mesh, force" "^$work/inward.yaml:5: error: component 'shell': closed mesh oriented inward" "$work/hits.ply" force "$work/inward.yaml" --sun 1,0,0 --hits "$work/hits.ply"
+expect_bad "inward mesh, grid" "oriented inward" "$work/grid.csv" grid "$work/inward.yaml" --step 90 -o "$work/grid.csv"
+expect_bad "inward mesh, spin" "oriented inward" "$work/spin.csv" spin "$work/inward.yaml" --gamma-step 90 -o "$work/spin.csv"
+expect_bad "inward mesh, check" "^$work/inward.yaml: error: 1 error in the model" "" check "$work/inward.yaml"
+expect_bad "open mesh, force --strict" "component 'sheet': .*errors in all" "$work/hits.ply" force "$work/open.yaml" --sun 1,0,0 --strict --hits "$work/hits.ply"
+expect_bad "open mesh, check --strict" "errors? in the model" "" check "$work/open.yaml" --strict
+expect_bad "silhouette without --sun" "go together" "" check "$work/open.yaml" --silhouette
+"$pixsrp" force "$work/open.yaml" --sun 1,0,0 --quiet >/dev/null 2>&1 || { echo "FAIL: an open sheet (a warning) was refused without --strict"; fail=1; }
+"$pixsrp" check "$work/open.yaml" --silhouette --sun 0,0,1 >"$work/out" 2>&1 || { echo "FAIL: check --silhouette"; cat "$work/out"; fail=1; }
+grep -q '^silhouette_area_m2: 1.000000000$' "$work/out" || { echo "FAIL: silhouette area of the sheet"; cat "$work/out"; fail=1; }
+
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi
 exit $fail

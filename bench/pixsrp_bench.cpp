@@ -40,7 +40,7 @@ std::uint64_t bareEmbreeHits(const detail::RayScene& scene, const PixelArray& pa
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
     for (int pu = 0; pu < packetsU; ++pu) {
-      detail::fillPrimaryPacket(pa, 4 * pu, 4 * pv, pa.countU, pa.countV, valid, rh);
+      detail::fillPrimaryPacket(pa, 4 * pu, 4 * pv, pa.countU, pa.countV, scene.sceneOrigin_B(), valid, rh);
       rtcIntersect16(valid, scene.top(), &context, &rh);
       for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
     }

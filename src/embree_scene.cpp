@@ -34,7 +34,9 @@ namespace {
 // ---- Analytic surfaces as Embree user geometry: intersected in double from the float ray. ----
 
 void boundsOf(const RTCBoundsFunctionArguments* args) {
-  const Bounds3& b = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID].bounds;
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  Bounds3 b = user.parts[args->primID].bounds;
+  b.lo -= user.sceneOrigin_B, b.hi -= user.sceneOrigin_B;
   const double pad = 1e-6 * (b.diagonal().norm() + b.hi.cwiseAbs().maxCoeff() + b.lo.cwiseAbs().maxCoeff());
   RTCBounds* out = args->bounds_o;
   out->lower_x = static_cast<float>(b.lo.x() - pad), out->lower_y = static_cast<float>(b.lo.y() - pad);
@@ -48,13 +50,15 @@ std::optional<double> intersectPart(const PreparedPart& part, const Vec3& o, con
 }
 
 void intersectN(const RTCIntersectFunctionNArguments* args) {
-  const PreparedPart& part = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID];
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  const PreparedPart& part = user.parts[args->primID];
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] == 0) continue;
-    const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+    // The ray is in the recentred frame Embree sees; the part is where the file put it.
+    const Vec3 o = Vec3(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)) + user.sceneOrigin_B;
     const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
     const auto t = intersectPart(part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
     if (!t) continue;
@@ -74,11 +78,12 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
 }
 
 void occludedN(const RTCOccludedFunctionNArguments* args) {
-  const PreparedPart& part = static_cast<const PreparedPart*>(args->geometryUserPtr)[args->primID];
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  const PreparedPart& part = user.parts[args->primID];
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] == 0) continue;
-    const Vec3 o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
+    const Vec3 o = Vec3(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i)) + user.sceneOrigin_B;
     const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
     if (intersectPart(part, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
       RTCRayN_tfar(args->ray, n, i) = -INFINITY;
@@ -106,12 +111,12 @@ std::vector<PreparedPart> preparedParts(const Shape& shape) {
       shape);
 }
 
-RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
+RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh, const Vec3& sceneOrigin_B) {
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(
       rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices_m.size()));
   for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i)
-    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices_m[i][k]);
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices_m[i][k] - sceneOrigin_B[k]);
   auto* idx = static_cast<unsigned*>(
       rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.size()));
   for (std::size_t t = 0; t < mesh.size(); ++t)
@@ -119,10 +124,10 @@ RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh) {
   return geom;
 }
 
-RTCGeometry makeUser(RTCDevice device, const std::vector<PreparedPart>& parts) {
+RTCGeometry makeUser(RTCDevice device, const UserGeometry& user, std::size_t count) {
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(parts.size()));
-  rtcSetGeometryUserData(geom, const_cast<PreparedPart*>(parts.data()));
+  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(count));
+  rtcSetGeometryUserData(geom, const_cast<UserGeometry*>(&user));
   rtcSetGeometryBoundsFunction(geom, &boundsOf, nullptr);
   rtcSetGeometryIntersectFunction(geom, &intersectN);
   rtcSetGeometryOccludedFunction(geom, &occludedN);
@@ -151,8 +156,9 @@ void commit(RTCScene scene) {
 
 void RayScene::addGeometry(RTCScene scene, int c) {
   const Shape& shape = craft_.components[c].shape;
-  RTCGeometry geom = std::holds_alternative<TriangleMesh>(shape) ? makeTriangles(device_.get(), std::get<TriangleMesh>(shape))
-                                                                 : makeUser(device_.get(), parts_[c]);
+  RTCGeometry geom = std::holds_alternative<TriangleMesh>(shape)
+                         ? makeTriangles(device_.get(), std::get<TriangleMesh>(shape), sceneOrigin_B_)
+                         : makeUser(device_.get(), userGeometry_[static_cast<std::size_t>(c)], parts_[static_cast<std::size_t>(c)].size());
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene, geom, static_cast<unsigned>(c));
   rtcReleaseGeometry(geom);
@@ -160,10 +166,15 @@ void RayScene::addGeometry(RTCScene scene, int c) {
 
 RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
   const int nComponents = static_cast<int>(craft.components.size());
+  // Embree traverses in float in a frame centred on the model (B shifted by sceneOrigin_B_), so
+  // that a model written far from its frame's origin keeps float precision at its own scale.
+  const Bounds3 all = craft.bounds();
+  sceneOrigin_B_ = 0.5 * (all.lo + all.hi);
   for (const auto& c : craft.components) {
     planes_.push_back(planesOf(c.shape));
     parts_.push_back(preparedParts(c.shape));  // complete before Embree is handed pointers into it
   }
+  for (const auto& parts : parts_) userGeometry_.push_back({parts.data(), sceneOrigin_B_});
   for (int c = 0; c < nComponents; ++c)
     if (craft.components[c].articulation < 0) {
       addGeometry(top_.get(), c);
@@ -185,10 +196,10 @@ RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device
     groupBounds_.push_back(b);
   }
   device_.check("building the scene");
-  const Bounds3 all = craft.bounds();
-  // Eight float ulps of the model's largest coordinate: Embree's float test of a ray leaving the
-  // surface then sees it start clearly off the plane, and the light path shifts by ~1e-6 x size.
-  const double scale = std::max({all.diagonal().norm(), all.hi.cwiseAbs().maxCoeff(), all.lo.cwiseAbs().maxCoeff()});
+  // Eight float ulps of the model's largest coordinate in the recentred frame: Embree's float test
+  // of a ray leaving the surface then sees it start clearly off the plane, and the light path
+  // shifts by ~1e-6 x size. Articulated groups may swing out to twice the model's extent.
+  const double scale = 2.0 * all.diagonal().norm();
   launchOffset_m_ = 8.0 * FLT_EPSILON * scale;
   setPose(std::vector<Rigid3>(craft.articulations.size(), Rigid3::Identity()));
 }
@@ -204,7 +215,9 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   for (const auto& xf : bodyFromGroup) groupFromBody_.push_back(xf.inverse());
   posedBounds_ = staticBounds_;
   for (std::size_t k = 0; k < instances_.size(); ++k) {
-    const Eigen::Matrix<float, 3, 4> m = bodyFromGroup[k].matrix().topRows<3>().cast<float>();
+    // In the recentred frame: shift out of it, place the group, shift back.
+    const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k] * Eigen::Translation3d(sceneOrigin_B_);
+    const Eigen::Matrix<float, 3, 4> m = sceneFromGroup.matrix().topRows<3>().cast<float>();
     float columnMajor[12];
     for (int col = 0; col < 4; ++col)
       for (int row = 0; row < 3; ++row) columnMajor[3 * col + row] = m(row, col);

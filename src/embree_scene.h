@@ -68,6 +68,13 @@ struct PreparedPart {
   double frontSign = 1.0;  // front normal = frontSign x outwardNormal on a side; a disc's own normal
 };
 
+/// What Embree's callbacks of one user geometry need: its parts, and the shift of the frame Embree
+/// traverses in.
+struct UserGeometry {
+  const PreparedPart* parts;
+  Vec3 sceneOrigin_B;
+};
+
 /// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
 /// components fixed to the body and in the group's child scene for articulated ones; articulation
 /// k is instance `components.size() + k` of the top scene.
@@ -87,6 +94,9 @@ class RayScene {
   const std::vector<Rigid3>& bodyFromComponent() const { return bodyFromComponent_; }
   /// Bounds of the posed spacecraft in B.
   const Bounds3& posedBounds() const { return posedBounds_; }
+  /// Where the frame Embree traverses in has its origin, in B (the centre of the model's bounds):
+  /// rays are given to Embree from `origin_B - sceneOrigin_B()`.
+  const Vec3& sceneOrigin_B() const { return sceneOrigin_B_; }
   /// Distance a secondary ray's origin is pushed off the surface: above the float error of
   /// Embree's traversal for a model of this size, far below any feature of it.
   double launchOffset_m() const { return launchOffset_m_; }
@@ -112,6 +122,8 @@ class RayScene {
   std::vector<Bounds3> groupBounds_;
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
   std::vector<std::vector<PreparedPart>> parts_;    // per component, per part of an analytic shape
+  std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
+  Vec3 sceneOrigin_B_ = Vec3::Zero();
   Bounds3 staticBounds_;
   Bounds3 posedBounds_;
   double launchOffset_m_ = 0.0;

@@ -42,7 +42,7 @@ class PathTracer {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
-    fillPrimaryPacket(pa_, pu, pv, u1, v1, valid, rh);
+    fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     Packet packet;
     for (int lane = 0; lane < 16; ++lane) {
@@ -73,7 +73,7 @@ class PathTracer {
       origin[lane] = pa_.at_m(x[k], y[k]);
       valid[lane] = lane < n ? -1 : 0;
     }
-    fillParallelPacket(pa_, origin, rh);
+    fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     // Lane k records into its own run of bounces + 1 steps of the pool (a sample path has no
     // more), and the runs are closed up in lane order afterwards.
@@ -241,7 +241,7 @@ class PathTracer {
         valid[lane] = packet.live[lane] ? -1 : 0;
         if (!packet.live[lane]) continue;
         ++liveCount;
-        setLane(rh, lane, packet.lanes[lane].origin, packet.lanes[lane].dir);
+        setLane(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
       if (liveCount == 0) return;
       rtcIntersect16(valid, scene_.top(), &context, &rh);

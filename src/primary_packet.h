@@ -31,21 +31,22 @@ inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& d
   rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
 }
 
-/// Fills `rh` with rays along the array's direction from origin[0 .. 15].
-inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, RTCRayHit16& rh) {
-  for (int lane = 0; lane < 16; ++lane) setLane(rh, lane, origin[lane], pa.dir);
+/// Fills `rh` with rays along the array's direction from origin[0 .. 15] (in B), given to Embree
+/// in the scene's recentred frame (RayScene::sceneOrigin_B).
+inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, const Vec3& sceneOrigin_B, RTCRayHit16& rh) {
+  for (int lane = 0; lane < 16; ++lane) setLane(rh, lane, origin[lane] - sceneOrigin_B, pa.dir);
 }
 
 /// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond
 /// (u1, v1) are invalid lanes.
-inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, int* valid, RTCRayHit16& rh) {
+inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
   Vec3 origin[16];
   for (int lane = 0; lane < 16; ++lane) {
     const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
     valid[lane] = (i < u1 && j < v1) ? -1 : 0;
     origin[lane] = pa.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
   }
-  fillParallelPacket(pa, origin, rh);
+  fillParallelPacket(pa, origin, sceneOrigin_B, rh);
 }
 
 }  // namespace pixsrp::detail

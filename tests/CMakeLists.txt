@@ -31,6 +31,7 @@ add_executable(pixsrp_tests
   test_spin_drift.cpp
   test_spin_rate.cpp
   test_silhouette.cpp
+  test_edge_cases.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE

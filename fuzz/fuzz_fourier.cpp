@@ -1,0 +1,7 @@
+// pixsrp::eval's Fourier model reader (SPEC 4.2 JSON).
+#include "fuzz_target.h"
+#include "pixsrp/eval/table_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return pixsrp::fuzz::feed(data, size, [](const std::string& text) { pixsrp::eval::parseFourierJson(text, "fuzz.json"); });
+}

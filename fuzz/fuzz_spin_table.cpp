@@ -1,0 +1,13 @@
+// pixsrp::eval's spin table reader (pixsrp spin) and the sun-angle history reader (pixsrp spinrate).
+#include "fuzz_target.h"
+#include "pixsrp/eval/spin_rate.h"
+#include "pixsrp/eval/spin_table.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return pixsrp::fuzz::feed(data, size, [](const std::string& text) {
+    const pixsrp::eval::SpinTableFile t = pixsrp::eval::parseSpinCsv(text, "fuzz.csv");
+    t.at(1.0);
+    const pixsrp::eval::SunAngleHistory h = pixsrp::eval::parseSunAngles(text, "fuzz.csv");
+    h.at_rad(1.0);
+  });
+}

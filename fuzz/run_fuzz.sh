@@ -7,4 +7,6 @@ mkdir -p "$work"
 if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions" 2>/dev/null)" ]; then
   "$fuzzer" -runs=1 "$regressions"/*
 fi
-exec "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 "$work" "$corpus"
+# A finding is written to WORK/crash-* (or leak-, timeout-, oom-): copy it to REGRESSIONS once fixed.
+exec "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  -artifact_prefix="$work/" "$work" "$corpus"

@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libembree-dev libassimp-dev libyaml-cpp-dev libcli11-dev libfmt-dev
-          nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libcgal-dev)
+          nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libcgal-dev
+          clang libomp-dev libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,3 +22,12 @@ fi
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
+
+# The checking build (issue 7): the library, tests and libFuzzer targets built with clang,
+# AddressSanitizer and UndefinedBehaviorSanitizer, in build-check/. The main test run runs its
+# suite and a short run of every fuzz target (test `checked.suite`). PIXSRP_CHECK_BUILD=0 skips it.
+if [ "${PIXSRP_CHECK_BUILD:-1}" != 0 ]; then
+  CXX=clang++ cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPIXSRP_SANITIZE=ON -DPIXSRP_FUZZ=ON \
+    -DPIXSRP_BUILD_APPS=ON
+  cmake --build build-check --parallel "$(nproc)"
+fi

@@ -71,3 +71,10 @@ install(TARGETS pixsrp_eval EXPORT pixsrpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# CGAL's arrangement iterators (behind the 2D Booleans) cast a face base to its derived face type
+# in their filtered iterators, which UBSan's vptr check reports; it is the library's own design, not
+# an error of ours, so that one check is off for the one file that instantiates them.
+if(PIXSRP_SANITIZE)
+  set_source_files_properties(silhouette.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()

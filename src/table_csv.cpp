@@ -1,5 +1,6 @@
 #include "pixsrp/table_csv.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -64,8 +65,12 @@ TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header
     m.centerOfMass_m = Vec3(com[0], com[1], com[2]);
   m.flux_Wpm2 = number("flux_Wpm2");
   m.pitch_m = number("pitch_m");
-  m.bounces = static_cast<int>(number("bounces"));
-  m.diffuseRays = static_cast<int>(number("diffuse_rays"));
+  const auto whole = [&](const char* key) {  // a count; anything out of range reads as 0
+    const double v = number(key);
+    return std::isfinite(v) && std::abs(v) < 1e9 ? static_cast<int>(v) : 0;
+  };
+  m.bounces = whole("bounces");
+  m.diffuseRays = whole("diffuse_rays");
   m.commandLine = text("command_line");
   m.utcTime = text("utc_time");
   return m;

@@ -32,12 +32,14 @@ add_executable(pixsrp_tests
   test_spin_rate.cpp
   test_silhouette.cpp
   test_edge_cases.cpp
+  test_fuzz_regressions.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"
-  PIXSRP_SHARED_DATA="${PROJECT_SOURCE_DIR}/data")
+  PIXSRP_SHARED_DATA="${PROJECT_SOURCE_DIR}/data"
+  PIXSRP_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
 gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit status 2 and no output file on bad input.
@@ -52,3 +54,10 @@ endif()
 add_test(NAME consumer.find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_SOURCE_DIR}/models)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600)
+
+# The checking build's suite (ASan + UBSan) and the short fuzz runs, when that build is there.
+if(NOT PIXSRP_SANITIZE AND NOT PIXSRP_FUZZ)
+  set(PIXSRP_CHECK_BUILD_DIR "${PROJECT_SOURCE_DIR}/build-check" CACHE PATH "The checking build (clang, sanitizers, fuzzers)")
+  add_test(NAME checked.suite COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_checked_suite.sh ${PIXSRP_CHECK_BUILD_DIR})
+  set_tests_properties(checked.suite PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 2400)
+endif()

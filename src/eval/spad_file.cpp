@@ -106,7 +106,7 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
       motions.push_back({});
     } else if (key == "Record count") {
       const double n = number(value, file, lineNo, "Record count");
-      if (n != std::floor(n) || n < 1) throw InputError(file, lineNo, "Record count must be a positive whole number");
+      if (n != std::floor(n) || n < 1 || n > 1e9) throw InputError(file, lineNo, "Record count must be a whole number from 1 to 10^9");
       f.recordCount = static_cast<std::size_t>(n);
       haveRecordCount = true;
       state = Meta;
@@ -123,7 +123,7 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
       motions.back().max = number(value, file, lineNo, "Maximum");
     } else if (key == "Step") {
       const double s = number(value, file, lineNo, "Step");
-      if (s != std::floor(s) || s <= 0) throw InputError(file, lineNo, "Step must be a positive whole number of degrees");
+      if (s != std::floor(s) || s <= 0 || s > 360) throw InputError(file, lineNo, "Step must be a whole number of degrees from 1 to 360");
       motions.back().step = static_cast<int>(s);
     } else {
       throw InputError(file, lineNo, fmt::format("unknown field '{}' in the Motion blocks", key));
@@ -131,6 +131,7 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
   }
   if (!haveAnalysis) throw InputError(file, 0, "missing 'Analysis Type'");
   if (state != Data) throw InputError(file, lineNo, "no data records");
+  if (motions.size() != 2) throw InputError(file, 0, fmt::format("expected two Motion blocks (Azimuth, Elevation), found {}", motions.size()));
   const Motion &az = motions[0], &el = motions[1];
   if (az.name != "Azimuth" || el.name != "Elevation") throw InputError(file, 0, "the Motion blocks must be Azimuth first and Elevation second");
   if (az.min != -180.0 || az.max != 180.0) throw InputError(file, 0, "the Azimuth range must be -180 to 180");

@@ -80,14 +80,17 @@ FourierFile parseFourierJson(const std::string& text, const std::string& fileNam
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number beyond a double's range
     throw InputError(fileName, 0, fmt::format("not valid JSON: {}", e.what()));
   }
   try {
     if (j.value("format", std::string()) != "pixsrp-fourier") throw InputError(fileName, 0, "not a pixsrp Fourier model (format must be 'pixsrp-fourier')");
     FourierFile f;
-    f.order = j.at("order").get<int>();
-    if (f.order < 0) throw InputError(fileName, 0, "the order must not be negative");
+    const json& order = j.at("order");
+    // Each coefficient takes some characters of the file: an order beyond its length is not real.
+    if (!order.is_number_integer() || order.get<long long>() < 0 || order.get<long long>() > static_cast<long long>(text.size()))
+      throw InputError(fileName, 0, "the order must be a whole number from 0 to the number of coefficients given");
+    f.order = static_cast<int>(order.get<long long>());
     const char* axes[] = {"x", "y", "z"};
     f.a.assign(f.order, Vec3::Zero());
     f.b.assign(f.order, Vec3::Zero());

@@ -78,3 +78,11 @@ install(TARGETS pixsrp_eval EXPORT pixsrpTargets
 if(PIXSRP_SANITIZE)
   set_source_files_properties(silhouette.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
+
+# The fuzz targets' coverage feedback comes from the readers they feed; the tracer itself is left
+# uninstrumented (the comparison hooks would slow the sanitized test suite many times over).
+if(PIXSRP_FUZZ)
+  set_property(SOURCE spacecraft_loader.cpp polygon.cpp mesh_import.cpp units.cpp model_check.cpp mesh_checks.cpp
+               eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
+               APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()

@@ -37,6 +37,7 @@ const BadCase kCases[] = {
     {"missing mass", "materials:\n  m: {specular: 0.1}\ncomponents: []\n", 1, "needs 'mass'"},
     {"NaN", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - box: {center: [0, .nan, 0], size: [1, 1, 1]}\n    material: m\n", 5, "must be finite"},
     {"infinity", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - disc: {center: [0, 0, 0], normal: [0, 0, 1], radius: .inf}\n    material: m\n", 5, "must be finite"},
+    {"non-planar mesh face", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - mesh: {file: meshes/warped_quad.obj}\n    material: m\n", 5, "1 non-planar polygon face"},
     {"mesh assimp cannot read", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - mesh: {file: meshes/garbage.stl}\n    material: m\n", 5, "assimp cannot read it"},
     {"empty mesh", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - mesh: {file: meshes/empty.obj}\n    material: m\n", 5, "no triangles"},
     {"missing mesh file", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - mesh: {file: meshes/nowhere.obj}\n    material: m\n", 5, "not found"},

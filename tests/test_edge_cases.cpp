@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 
 #include "pixsrp/silhouette.h"
 #include "test_util.h"
@@ -153,25 +152,7 @@ TEST(EdgeCases, ModelFarFromTheOrigin) {
 TEST(EdgeCases, MeshOfTwoMillionTriangles) {
   // An octahedron subdivided nine times onto a 0.5 m sphere: 2 097 152 triangles, whose silhouette
   // is the circle's area less the polygon's shortfall (below 2e-5 here).
-  TriangleMesh m;
-  m.vertices_m = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
-  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int level = 0; level < 9; ++level) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
-    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto [it, added] = mid.emplace(key, static_cast<std::uint32_t>(m.vertices_m.size()));
-      if (added) m.vertices_m.push_back((m.vertices_m[a] + m.vertices_m[b]).normalized());
-      return it->second;
-    };
-    std::vector<std::array<std::uint32_t, 3>> next;
-    next.reserve(4 * m.triangles.size());
-    for (const auto& t : m.triangles) {
-      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-      next.push_back({t[0], ab, ca}), next.push_back({ab, t[1], bc}), next.push_back({ca, bc, t[2]}), next.push_back({ab, bc, ca});
-    }
-    m.triangles = std::move(next);
-  }
+  TriangleMesh m = subdividedOctahedron(9);
   for (Vec3& v : m.vertices_m) v *= 0.5;
   ASSERT_EQ(m.triangles.size(), 2097152u);
   const Vec3 s = Vec3(0.3, 0.2, 0.93).normalized();

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <random>
 
 #include "pixsrp/silhouette.h"
@@ -18,25 +17,7 @@ namespace {
 /// An octahedron subdivided `levels` times, each vertex pushed to a random radius in
 /// [0.55, 1] r about `centre`: closed, outward, star-shaped and concave.
 TriangleMesh bumpySphere(const Vec3& centre, double r, int levels, unsigned seed) {
-  TriangleMesh m;
-  m.vertices_m = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
-  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
-    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      m.vertices_m.push_back((m.vertices_m[a] + m.vertices_m[b]).normalized());
-      return mid[key] = static_cast<std::uint32_t>(m.vertices_m.size() - 1);
-    };
-    std::vector<std::array<std::uint32_t, 3>> next;
-    for (const auto& t : m.triangles) {
-      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
-      next.push_back({t[0], ab, ca}), next.push_back({ab, t[1], bc}), next.push_back({ca, bc, t[2]}), next.push_back({ab, bc, ca});
-    }
-    m.triangles = std::move(next);
-  }
+  TriangleMesh m = subdividedOctahedron(levels);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> radius(0.55, 1.0);
   for (Vec3& v : m.vertices_m) v = centre + r * radius(rng) * v;

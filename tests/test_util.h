@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "pixsrp/constants.h"
@@ -87,6 +88,30 @@ inline void printErrors(const std::string& label, const std::vector<double>& err
   std::string line = "[ figures  ] " + label + ":";
   for (double e : errors) line += fmt::format(" {:.1e}", e);
   std::puts(line.c_str());
+}
+
+/// A unit sphere's mesh: an octahedron subdivided `levels` times (8 x 4^levels triangles), every
+/// new vertex pushed out onto the sphere; closed, faces outward.
+inline TriangleMesh subdividedOctahedron(int levels) {
+  TriangleMesh m;
+  m.vertices_m = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+    const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      const auto [it, added] = mid.emplace(std::minmax(a, b), static_cast<std::uint32_t>(m.vertices_m.size()));
+      if (added) m.vertices_m.push_back((m.vertices_m[a] + m.vertices_m[b]).normalized());
+      return it->second;
+    };
+    std::vector<std::array<std::uint32_t, 3>> next;
+    next.reserve(4 * m.triangles.size());
+    for (const auto& t : m.triangles) {
+      const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      next.push_back({t[0], ab, ca}), next.push_back({ab, t[1], bc}), next.push_back({ca, bc, t[2]}), next.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(next);
+  }
+  return m;
 }
 
 inline Spacecraft loadTestYaml(const std::string& yaml, const std::string& name = "test.yaml") {

@@ -40,7 +40,17 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the model file in table metadata
+find_package(ZLIB REQUIRED)     # CRC-32 of checkpoint records
 find_package(CGAL 5.5 REQUIRED)  # model checks (Polygon_mesh_processing), the silhouette oracle (2D Booleans)
+
+# Distributed sweeps (mpirun -n N pixsrp grid ...): on when an MPI is found.
+set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C interface only, not the deprecated C++ bindings
+find_package(MPI COMPONENTS CXX QUIET)
+option(PIXSRP_WITH_MPI "Distributed sweeps over MPI (OpenMPI)" ${MPI_CXX_FOUND})
+if(PIXSRP_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  message(STATUS "pixsrp: distributed sweeps over MPI ${MPI_CXX_VERSION} (${MPIEXEC_EXECUTABLE})")
+endif()
 
 # Warnings for our own targets only.
 add_library(pixsrp_warnings INTERFACE)

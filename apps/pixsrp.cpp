@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -26,6 +28,7 @@
 #include "pixsrp/units.h"
 #include "pixsrp/version.h"
 #include "common_options.h"
+#include "cluster.h"
 #include "progress_bar.h"
 #include "spin_commands.h"
 
@@ -95,30 +98,51 @@ void writeFit(const FourierModel& fit, const std::string& path, bool quiet) {
                              fit.maxResidual_mps2.y(), fit.maxResidual_mps2.z(), path);
 }
 
-int runSweepCommand(const std::string& modelPath, const CommonOptions& common, const TableOptions& table, SweepKind kind,
-                    double step_deg, const std::vector<SweepDirection>& directions, const std::string& commandLine,
+/// What a sweep command reads and checks before tracing, on every rank.
+struct PreparedSweep {
+  std::vector<SweepDirection> directions;
+  TraceSettings settings;
+  std::unique_ptr<SrpModel> model;
+  RunControl control;
+};
+
+int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const CommonOptions& common, const TableOptions& table,
+                    const app::RunOptions& run, SweepKind kind, double step_deg,
+                    const std::function<std::vector<SweepDirection>()>& directionsOf, const std::string& commandLine,
                     std::optional<int> fourierOrder = std::nullopt) {
-  if (fourierOrder && 2 * static_cast<std::size_t>(*fourierOrder) + 1 > directions.size())
-    throw InputError("--fourier-order", 0,
-                     fmt::format("order {} needs at least {} EPS angles; this sweep has {}", *fourierOrder, 2 * *fourierOrder + 1,
-                                 directions.size()));
   const std::string& format = table.format;
-  if (format != "csv" && format != "spad" && format != "basilisk" && format != "surfer")
-    throw InputError("--format", 0, fmt::format("unknown table format '{}' (csv, spad, basilisk or surfer)", format));
-  if ((format == "spad" || format == "surfer") && kind != SweepKind::LatLonGrid)
-    throw InputError("--format", 0, fmt::format("{} files hold lat/lon grids: use pixsrp grid", format));
-  if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
-    throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
-  const TraceSettings settings = common.settings();
-  const SrpModel model(common.loadForTracing(modelPath), common.threads);
-  app::ProgressBar bar(common.quiet, "dirs/s", 1.0);
-  SrpTable result = runSweep(model, kind, step_deg, directions, settings,
-                             [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+  PreparedSweep p = cluster.agree([&] {
+    PreparedSweep q;
+    try {
+      q.directions = directionsOf();
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--step", 0, e.what());
+    }
+    if (fourierOrder && 2 * static_cast<std::size_t>(*fourierOrder) + 1 > q.directions.size())
+      throw InputError("--fourier-order", 0,
+                       fmt::format("order {} needs at least {} EPS angles; this sweep has {}", *fourierOrder, 2 * *fourierOrder + 1,
+                                   q.directions.size()));
+    if (format != "csv" && format != "spad" && format != "basilisk" && format != "surfer")
+      throw InputError("--format", 0, fmt::format("unknown table format '{}' (csv, spad, basilisk or surfer)", format));
+    if ((format == "spad" || format == "surfer") && kind != SweepKind::LatLonGrid)
+      throw InputError("--format", 0, fmt::format("{} files hold lat/lon grids: use pixsrp grid", format));
+    if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
+      throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
+    q.settings = common.settings();
+    q.model = std::make_unique<SrpModel>(common.loadForTracing(modelPath), common.threads);
+    q.control = cluster.control(run);
+    return q;
+  });
+  app::ProgressBar bar(common.quiet || !cluster.isRoot(), "dirs/s", 1.0);
+  p.control.resumed = app::resumeReporter(common.quiet, run.checkpoint);
+  SrpTable result = runSweep(*p.model, kind, step_deg, p.directions, p.settings,
+                             [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();
+  if (!cluster.isRoot()) return 0;  // rank 0 writes the table
   result.metadata.commandLine = commandLine;
   if (format == "csv") writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
   if (format == "spad")
-    writeFileAtomically(table.output, [&](std::ostream& out) { writeSpad(out, result, model.spacecraft().name); });
+    writeFileAtomically(table.output, [&](std::ostream& out) { writeSpad(out, result, p.model->spacecraft().name); });
   if (format == "basilisk") writeFileAtomically(table.output, [&](std::ostream& out) { writeBasiliskXml(out, result); });
   if (format == "surfer")
     for (int axis = 0; axis < 3; ++axis)
@@ -126,6 +150,7 @@ int runSweepCommand(const std::string& modelPath, const CommonOptions& common, c
   if (!common.quiet) std::cerr << fmt::format("pixsrp: wrote {} rows to {} ({})\n", result.rows.size(), table.output, format);
   if (kind == SweepKind::Eps)
     writeFit(fitFourier(result, fourierOrder.value_or(defaultFourierOrder(result.rows.size()))), fourierPathFor(table.output), common.quiet);
+  app::removeFinishedCheckpoint(run.checkpoint);
   return 0;
 }
 
@@ -202,9 +227,9 @@ int runCheck(const std::string& modelPath, bool strict, bool silhouette, const s
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The command line on this rank: parses, then runs the sub-command. Sweeps run on every rank of
+/// a distributed run; the other sub-commands on rank 0 alone.
+int run(app::Cluster& cluster, int argc, char** argv) {
   CLI::App app{"pixsrp: solar radiation pressure of spacecraft by pixel-array ray tracing"};
   app.set_version_flag("--version", std::string("pixsrp ") + kVersion);
   app.require_subcommand(1);
@@ -281,35 +306,57 @@ int main(int argc, char** argv) {
   check->add_flag("--silhouette", silhouette, "Print the exact silhouette area seen from --sun (polyhedral models)");
   check->add_option("--sun", checkSun, "Sun direction in B for --silhouette: X,Y,Z");
 
+  app::RunOptions runOptions;
+  for (CLI::App* sweep : {epsCmd, gridCmd, dirsCmd}) runOptions.addTo(*sweep);
   app::SpinCommands spinCommands;
-  spinCommands.addTo(app, common);
+  spinCommands.addTo(app, common, runOptions);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (!cluster.isRoot()) return e.get_exit_code() == 0 ? 0 : 2;
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::cerr << "pixsrp: error: " << e.what() << " (see --help)\n";
     return 2;
   }
+  std::string commandLine;
+  for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
+  if (epsCmd->parsed())
+    return runSweepCommand(cluster, modelPath, common, table, runOptions, SweepKind::Eps, step,
+                           [&] { return epsSweep(step, perturb.value_or(0.0)); }, commandLine, fourierOrder);
+  if (gridCmd->parsed())
+    return runSweepCommand(cluster, modelPath, common, table, runOptions, SweepKind::LatLonGrid, gridStep,
+                           [&] { return latLonGrid(gridStep); }, commandLine);
+  if (dirsCmd->parsed())
+    return runSweepCommand(cluster, modelPath, common, table, runOptions, SweepKind::List, 0.0,
+                           [&] { return directionsFromCsv(eval::readFile(dirsInput), dirsInput); }, commandLine);
+  if (const auto status = spinCommands.run(cluster, commandLine)) return *status;
+  if (!cluster.isRoot()) return 0;
+  if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
+  if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
+  if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
+  if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::unique_ptr<app::Cluster> cluster;
   try {
-    if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
-    std::string commandLine;
-    for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
-    try {
-      if (epsCmd->parsed())
-        return runSweepCommand(modelPath, common, table, SweepKind::Eps, step, epsSweep(step, perturb.value_or(0.0)), commandLine,
-                               fourierOrder);
-      if (gridCmd->parsed()) return runSweepCommand(modelPath, common, table, SweepKind::LatLonGrid, gridStep, latLonGrid(gridStep), commandLine);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--step", 0, e.what());
-    }
-    if (const auto status = spinCommands.run(commandLine)) return *status;
-    if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
-    if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
-    if (dirsCmd->parsed())
-      return runSweepCommand(modelPath, common, table, SweepKind::List, 0.0, directionsFromCsv(eval::readFile(dirsInput), dirsInput),
-                             commandLine);
-    if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
+    cluster = std::make_unique<app::Cluster>(argc, argv);
+  } catch (const std::exception& e) {
+    const auto launched = app::launcherRankAndSize();
+    if (!launched || launched->first == 0) std::cerr << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return run(*cluster, argc, argv);
+  } catch (const RunStopped& e) {
+    if (cluster->isRoot()) std::cerr << "pixsrp: " << e.what() << "\n";
+    return 128 + e.signal();
+  } catch (const PeerFailed&) {
+    return 2;  // the rank that failed said why
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;
@@ -318,7 +365,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
+    cluster->abortOthers(1);
     return 1;
   }
-  return 1;
 }

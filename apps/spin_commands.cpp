@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -50,8 +51,9 @@ auto asInputError(const char* option, F&& f) {
 
 }  // namespace
 
-void SpinCommands::addTo(CLI::App& app, CommonOptions& common) {
+void SpinCommands::addTo(CLI::App& app, CommonOptions& common, RunOptions& run) {
   common_ = &common;
+  run_ = &run;
   spin_ = app.add_subcommand("spin", "Spin-averaged force and torque vs solar aspect angle (van der Ha & Lappas 2007)");
   spin_->add_option("MODEL", model_, "Spacecraft file (YAML)")->required();
   spin_->add_option("--axis", axis_, "Spin axis in B: X,Y,Z")->capture_default_str();
@@ -59,6 +61,7 @@ void SpinCommands::addTo(CLI::App& app, CommonOptions& common) {
   spin_->add_option("--gamma-step", gammaStep_deg_, "Solar aspect angle step [deg]; must divide 180")->capture_default_str();
   spin_->add_option("-o,--output", output_, "Spin table to write (CSV)")->required();
   common.addTo(*spin_);
+  run.addTo(*spin_);
 
   drift_ = app.add_subcommand("drift", "Spin-axis drift under the spin-averaged torque of a spin table (van der Ha & Lappas 2007)");
   drift_->add_option("SPIN_TABLE", table_, "Spin table (CSV) written by pixsrp spin")->required();
@@ -90,32 +93,47 @@ void SpinCommands::addTo(CLI::App& app, CommonOptions& common) {
   spinrate_->add_flag("--json", json_, "Print one JSON object");
 }
 
-std::optional<int> SpinCommands::run(const std::string& commandLine) const {
-  if (spin_->parsed()) return runSpin(commandLine);
+std::optional<int> SpinCommands::run(Cluster& cluster, const std::string& commandLine) const {
+  if (spin_->parsed()) return runSpin(cluster, commandLine);
+  if (!cluster.isRoot() && (drift_->parsed() || spinrate_->parsed())) return 0;
   if (drift_->parsed()) return runDrift(commandLine);
   if (spinrate_->parsed()) return runSpinRate(commandLine);
   return std::nullopt;
 }
 
-int SpinCommands::runSpin(const std::string& commandLine) const {
-  const auto a = parseNumberList(axis_, 3, "--axis");
-  SpinSettings spin;
-  spin.axis_B = Vec3(a[0], a[1], a[2]);
-  spin.phases = phases_;
-  spin.gammaStep_deg = gammaStep_deg_;
-  if (spin.axis_B.norm() < 1e-12) throw InputError("--axis", 0, "the spin axis must not be zero");
-  const double steps = 180.0 / gammaStep_deg_;
-  if (!(gammaStep_deg_ > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
-    throw InputError("--gamma-step", 0, fmt::format("the step must divide 180 deg, not {}", gammaStep_deg_));
-  const TraceSettings settings = common_->settings();
-  const SrpModel model(common_->loadForTracing(model_), common_->threads);
-  ProgressBar bar(common_->quiet, "dirs/s", 1.0);
-  SpinTable table = runSpinSweep(model, spin, settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) const {
+  struct Prepared {
+    SpinSettings spin;
+    TraceSettings settings;
+    std::unique_ptr<SrpModel> model;
+    RunControl control;
+  };
+  Prepared p = cluster.agree([&] {
+    Prepared q;
+    const auto a = parseNumberList(axis_, 3, "--axis");
+    q.spin.axis_B = Vec3(a[0], a[1], a[2]);
+    q.spin.phases = phases_;
+    q.spin.gammaStep_deg = gammaStep_deg_;
+    if (q.spin.axis_B.norm() < 1e-12) throw InputError("--axis", 0, "the spin axis must not be zero");
+    const double steps = 180.0 / gammaStep_deg_;
+    if (!(gammaStep_deg_ > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
+      throw InputError("--gamma-step", 0, fmt::format("the step must divide 180 deg, not {}", gammaStep_deg_));
+    q.settings = common_->settings();
+    q.model = std::make_unique<SrpModel>(common_->loadForTracing(model_), common_->threads);
+    q.control = cluster.control(*run_);
+    return q;
+  });
+  ProgressBar bar(common_->quiet || !cluster.isRoot(), "dirs/s", 1.0);
+  p.control.resumed = resumeReporter(common_->quiet, run_->checkpoint);
+  SpinTable table =
+      runSpinSweep(*p.model, p.spin, p.settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();
+  if (!cluster.isRoot()) return 0;  // rank 0 writes the table
   table.metadata.commandLine = commandLine;
   writeFileAtomically(output_, [&](std::ostream& out) { writeSpinCsv(out, table); });
   if (!common_->quiet)
     std::cerr << fmt::format("pixsrp: wrote {} solar aspect angles ({} phases each) to {}\n", table.rows.size(), table.phases, output_);
+  removeFinishedCheckpoint(run_->checkpoint);
   return 0;
 }
 

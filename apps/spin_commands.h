@@ -6,23 +6,27 @@
 #include <optional>
 #include <string>
 
+#include "cluster.h"
 #include "common_options.h"
 
 namespace pixsrp::app {
 
 class SpinCommands {
  public:
-  /// Adds the three sub-commands to `app`; `common` holds the tracing options of `spin`.
-  void addTo(CLI::App& app, CommonOptions& common);
-  /// Runs whichever of them was parsed; nothing when none was.
-  std::optional<int> run(const std::string& commandLine) const;
+  /// Adds the three sub-commands to `app`; `common` and `run` hold the tracing and running
+  /// options of `spin`.
+  void addTo(CLI::App& app, CommonOptions& common, RunOptions& run);
+  /// Runs whichever of them was parsed; nothing when none was. `spin` runs on every rank of a
+  /// distributed run, `drift` and `spinrate` on rank 0 alone.
+  std::optional<int> run(Cluster& cluster, const std::string& commandLine) const;
 
  private:
-  int runSpin(const std::string& commandLine) const;
+  int runSpin(Cluster& cluster, const std::string& commandLine) const;
   int runDrift(const std::string& commandLine) const;
   int runSpinRate(const std::string& commandLine) const;
 
   CommonOptions* common_ = nullptr;
+  RunOptions* run_ = nullptr;
   CLI::App* spin_ = nullptr;
   CLI::App* drift_ = nullptr;
   CLI::App* spinrate_ = nullptr;

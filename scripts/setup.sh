@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libembree-dev libassimp-dev libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libcgal-dev
-          clang libomp-dev libclang-rt-14-dev)
+          zlib1g-dev clang libomp-dev libclang-rt-14-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,6 +28,6 @@ cmake --build build --parallel "$(nproc)"
 # suite and a short run of every fuzz target (test `checked.suite`). PIXSRP_CHECK_BUILD=0 skips it.
 if [ "${PIXSRP_CHECK_BUILD:-1}" != 0 ]; then
   CXX=clang++ cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPIXSRP_SANITIZE=ON -DPIXSRP_FUZZ=ON \
-    -DPIXSRP_BUILD_APPS=ON
+    -DPIXSRP_BUILD_APPS=ON -DPIXSRP_WITH_MPI=OFF
   cmake --build build-check --parallel "$(nproc)"
 fi

@@ -2,6 +2,8 @@ add_library(pixsrp SHARED
   articulation.cpp
   block_tracer.cpp
   atomic_file.cpp
+  checkpoint.cpp
+  direction_run.cpp
   embree_scene.cpp
   footprint.cpp
   fourier.cpp
@@ -40,7 +42,7 @@ target_include_directories(pixsrp PUBLIC
 target_compile_features(pixsrp PUBLIC cxx_std_20)
 target_link_libraries(pixsrp
   PUBLIC Eigen3::Eigen
-  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto CGAL::CGAL
+  PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto ZLIB::ZLIB CGAL::CGAL
           $<BUILD_INTERFACE:pixsrp_warnings>)
 set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS pixsrp EXPORT pixsrpTargets
@@ -71,6 +73,14 @@ install(TARGETS pixsrp_eval EXPORT pixsrpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# pixsrp_mpi: the ranks of a distributed run over MPI, for the command line only (not installed):
+# pixsrp::pixsrp itself needs no MPI.
+if(PIXSRP_WITH_MPI)
+  add_library(pixsrp_mpi STATIC mpi/mpi_link.cpp)
+  target_include_directories(pixsrp_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pixsrp_mpi PUBLIC pixsrp MPI::MPI_CXX PRIVATE pixsrp_warnings)
+endif()
 
 # CGAL's arrangement iterators (behind the 2D Booleans) cast a face base to its derived face type
 # in their filtered iterators, which UBSan's vptr check reports; it is the library's own design, not

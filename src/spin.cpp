@@ -35,7 +35,7 @@ SpinPhase spinPhase(const SpinAxes& axes, double gamma_rad, double psi_rad) {
 }
 
 SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
-                       const std::function<void(std::size_t done, std::size_t total)>& progress) {
+                       const std::function<void(std::size_t done, std::size_t total)>& progress, const RunControl& control) {
   const double steps = 180.0 / spin.gammaStep_deg;
   if (!(spin.gammaStep_deg > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
     throw std::invalid_argument(fmt::format("the gamma step must divide 180 deg, not {}", spin.gammaStep_deg));
@@ -67,10 +67,10 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
       directions.emplace_back(p.sun_B, articulationSun_B);
     }
   }
-  TraceSettings s = settings;
-  s.recordHits = false;
-  s.progress = nullptr;
-  const std::vector<SrpResult> results = model.computeAll(directions, s, progress);
+  const std::vector<DirectionValues> results =
+      traceDirections(model, directions, settings, control, fmt::format("spin phases={} gamma_step_deg={}", spin.phases, spin.gammaStep_deg),
+                      progress);
+  if (!control.isRoot()) return table;
 
   const double mass_kg = model.spacecraft().mass_kg;
   for (int g = 0; g < gammas; ++g) {
@@ -78,7 +78,7 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
     row.gamma_deg = g == gammas - 1 ? 180.0 : g * spin.gammaStep_deg;
     for (int k = 0; k < spin.phases; ++k) {
       const SpinPhase& p = phasesOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
-      const SrpResult& r = results[traceOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)]];
+      const DirectionValues& r = results[traceOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)]];
       const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.axes.axis_B)); };
       row.force_N += inSpinFrame(r.force_N);
       row.torque_Nm += inSpinFrame(r.torque_Nm);

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <mutex>
@@ -84,45 +85,76 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
 
 std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
                                             const std::function<void(std::size_t, std::size_t)>& progress) const {
-  for (const auto& d : directions) validate(d.first, settings);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   std::vector<SrpResult> results(directions.size());
+  std::size_t handedOut = 0, done = 0;
+  bool cancelled = false;
   // Few directions: each is traced by every thread in turn. Many: each thread traces whole
   // directions on a scene of its own, and nothing runs serially between them. A direction's
   // result is the same either way (its blocks are summed in a fixed order).
-  if (directions.size() < 4 * static_cast<std::size_t>(threads) || threads == 1) {
-    for (std::size_t i = 0; i < directions.size(); ++i) {
-      results[i] = computeOn(0, directions[i].first, directions[i].second, settings);
-      if (progress) progress(i + 1, directions.size());
-    }
-    return results;
+  const bool whole = directions.size() >= 4 * static_cast<std::size_t>(threads) && threads > 1;
+  computeEach(
+      directions, settings,
+      [&]() -> std::optional<std::size_t> {
+        if (handedOut == directions.size()) return std::nullopt;
+        return handedOut++;
+      },
+      [&](std::size_t i, const SrpResult* r) {
+        if (!r) {
+          cancelled = true;
+          return;
+        }
+        results[i] = *r;
+        if (progress) progress(++done, directions.size());
+      },
+      whole);
+  if (cancelled) throw TraceCancelled();
+  return results;
+}
+
+void SrpModel::computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                           const std::function<std::optional<std::size_t>()>& next,
+                           const std::function<void(std::size_t, const SrpResult*)>& done, bool wholeDirections) const {
+  for (const auto& d : directions) validate(d.first, settings);
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  TraceSettings each = settings;
+  each.progress = nullptr;
+  if (wholeDirections) {
+    each.threads = 1;
+    for (int k = 0; k < threads; ++k) impl_->scene(static_cast<std::size_t>(k));
   }
-  TraceSettings one = settings;
-  one.threads = 1;
-  one.progress = nullptr;
-  for (int k = 0; k < threads; ++k) impl_->scene(static_cast<std::size_t>(k));
-  std::size_t done = 0;
   std::exception_ptr failure;
-#pragma omp parallel num_threads(threads)
-  {
-    const auto k = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t i = 0; i < directions.size(); ++i) {
-      try {
-        results[i] = computeOn(k, directions[i].first, directions[i].second, one);
-      } catch (...) {
-#pragma omp critical(pixsrp_failure)
-        if (!failure) failure = std::current_exception();
-      }
-#pragma omp critical(pixsrp_progress)
+  std::atomic<bool> failed = false;
+  std::mutex handOut, report, failing;
+  const auto work = [&](std::size_t sceneIndex) {
+    for (;;) {
+      std::optional<std::size_t> i;
       {
-        ++done;
-        if (progress) progress(done, directions.size());
+        std::lock_guard<std::mutex> lock(handOut);
+        if (!failed) i = next();
       }
+      if (!i) return;
+      std::optional<SrpResult> r;
+      try {
+        r = computeOn(sceneIndex, directions[*i].first, directions[*i].second, each);
+      } catch (const TraceCancelled&) {
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failing);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        continue;
+      }
+      std::lock_guard<std::mutex> lock(report);
+      done(*i, r ? &*r : nullptr);
     }
+  };
+  if (wholeDirections) {
+#pragma omp parallel num_threads(threads)
+    work(static_cast<std::size_t>(omp_get_thread_num()));
+  } else {
+    work(0);  // each direction in parallel over its blocks
   }
   if (failure) std::rethrow_exception(failure);
-  return results;
 }
 
 SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B,
@@ -161,6 +193,7 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
       BlockTracer blocks(tracer, footprint, torqueScale_m);
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t k = 0; k < count; ++k) {
+        if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) continue;
         const std::size_t block = first + k;
         const int bu = static_cast<int>(block % static_cast<std::size_t>(footprint.blocksU()));
         const int bv = static_cast<int>(block / static_cast<std::size_t>(footprint.blocksU()));
@@ -172,6 +205,7 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
         partial[k].takeFrom(local);
       }
     }
+    if (settings.cancel && settings.cancel->load()) throw TraceCancelled();
     for (std::size_t k = 0; k < count; ++k)
       if (used[k]) total.add(partial[k]);  // fixed order: thread-count independent
     if (settings.progress) settings.progress(pa.size() * (first + count) / blockCount, pa.size());

@@ -15,6 +15,7 @@
 
 #include "pixsrp/error.h"
 #include "pixsrp/sun.h"
+#include "pixsrp/table_csv.h"
 #include "pixsrp/version.h"
 #include "text_fields.h"
 
@@ -106,14 +107,12 @@ std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std
 }
 
 SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const std::vector<SweepDirection>& directions,
-                  const TraceSettings& settings, const std::function<void(std::size_t, std::size_t)>& progress) {
+                  const TraceSettings& settings, const std::function<void(std::size_t, std::size_t)>& progress,
+                  const RunControl& control) {
   SrpTable table;
   table.kind = kind;
   table.step_deg = step_deg;
   table.metadata = metadataFor(model, settings);
-  TraceSettings s = settings;
-  s.recordHits = false;
-  s.progress = nullptr;
   // Exact repeats (the grid's pole rows) are traced once: keyed by both Sun vectors' bits.
   std::map<std::array<double, 6>, std::size_t> traced;
   std::vector<std::size_t> source(directions.size());
@@ -126,13 +125,15 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
     if (added) unique.emplace_back(d.sun_B, d.articulationSun_B);
     source[i] = it->second;
   }
-  const std::vector<SrpResult> results = model.computeAll(unique, s, [&](std::size_t done, std::size_t total) {
+  const std::string sweep = kind == SweepKind::List ? tableKindName(kind) : fmt::format("{} step_deg={}", tableKindName(kind), step_deg);
+  const std::vector<DirectionValues> results = traceDirections(model, unique, settings, control, sweep, [&](std::size_t done, std::size_t total) {
     if (progress) progress(done * directions.size() / total, directions.size());
   });
+  if (!control.isRoot()) return table;
   for (std::size_t i = 0; i < directions.size(); ++i) {
     SweepRow row;
     row.direction = directions[i];
-    const SrpResult& r = results[source[i]];
+    const DirectionValues& r = results[source[i]];
     row.force_N = r.force_N, row.accel_mps2 = r.accel_mps2, row.torque_Nm = r.torque_Nm;
     table.rows.push_back(row);
   }
@@ -160,16 +161,13 @@ TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings) 
   return m;
 }
 
-std::string sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read '{}' for its checksum", path));
+namespace {
+
+/// SHA-256 in hex of the bytes `feed` hands to its `update` callback.
+std::string sha256Of(const std::function<void(const std::function<void(const char*, std::size_t)>&)>& feed) {
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();
   EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
-  char buffer[1 << 16];
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    EVP_DigestUpdate(ctx, buffer, static_cast<std::size_t>(in.gcount()));
-  }
+  feed([&](const char* data, std::size_t size) { EVP_DigestUpdate(ctx, data, size); });
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   EVP_DigestFinal_ex(ctx, digest, &length);
@@ -177,6 +175,24 @@ std::string sha256OfFile(const std::string& path) {
   std::string hex;
   for (unsigned int i = 0; i < length; ++i) hex += fmt::format("{:02x}", digest[i]);
   return hex;
+}
+
+}  // namespace
+
+std::string sha256OfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot read '{}' for its checksum", path));
+  return sha256Of([&](const auto& update) {
+    char buffer[1 << 16];
+    while (in) {
+      in.read(buffer, sizeof buffer);
+      update(buffer, static_cast<std::size_t>(in.gcount()));
+    }
+  });
+}
+
+std::string sha256OfBytes(const std::string& bytes) {
+  return sha256Of([&](const auto& update) { update(bytes.data(), bytes.size()); });
 }
 
 }  // namespace pixsrp

@@ -33,6 +33,8 @@ add_executable(pixsrp_tests
   test_silhouette.cpp
   test_edge_cases.cpp
   test_fuzz_regressions.cpp
+  test_checkpoint.cpp
+  test_direction_run.cpp
 )
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
@@ -47,6 +49,14 @@ if(TARGET pixsrp_cli)
   add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pixsrp_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   add_test(NAME cli.sweeps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
   add_test(NAME cli.spin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_spin.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  add_test(NAME cli.checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  # Distributed sweeps under mpirun: the main build only (OpenMPI's own allocations would be
+  # reported by the checking build's leak checker).
+  if(PIXSRP_WITH_MPI AND NOT PIXSRP_SANITIZE)
+    add_test(NAME cli.mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models
+                                  ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(cli.mpi PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+  endif()
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 

@@ -9,7 +9,7 @@ expect_bad() {
   local rc=$?
   if [ "$rc" -ne 2 ]; then echo "FAIL $what: exit status $rc, expected 2"; fail=1; fi
   if [ "$(wc -l <"$work/err")" -ne 1 ]; then echo "FAIL $what: stderr is not one line:"; cat "$work/err"; fail=1; fi
-  if ! grep -qE "$pattern" "$work/err"; then echo "FAIL $what: stderr does not match '$pattern':"; cat "$work/err"; fail=1; fi
+  if ! grep -qE -- "$pattern" "$work/err"; then echo "FAIL $what: stderr does not match '$pattern':"; cat "$work/err"; fail=1; fi
   if [ -n "$output" ] && [ -e "$output" ]; then echo "FAIL $what: an output file was written"; fail=1; rm -f "$output"; fi
   if ls "$work" | grep -q tmp; then echo "FAIL $what: a temporary file was left"; fail=1; fi
 }

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <vector>
 
+#include "pixsrp/direction_run.h"
 #include "pixsrp/srp_model.h"
 #include "pixsrp/sweep.h"
 
@@ -57,8 +58,11 @@ struct SpinTable {
 /// the spinning body through a revolution: a sun-tracking group is set once per gamma, for the Sun
 /// at phase 0 (as it would be when spun up), a fixed group keeps its angle. Throws
 /// std::invalid_argument for a step that does not divide 180, fewer than 1 phase, or a bad axis.
+/// The directions are traced by traceDirections under `control`; on the ranks other than rank 0
+/// the table has no rows.
 SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
-                       const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+                       const std::function<void(std::size_t done, std::size_t total)>& progress = {},
+                       const RunControl& control = {});
 
 /// SPEC 4.1-style CSV: the metadata lines of writeTableCsv with `table: spin`, `spin_axis_B`,
 /// `phase_reference_B`, `phases`, `step_deg` and `frame`, then

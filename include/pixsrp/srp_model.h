@@ -1,7 +1,10 @@
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -31,6 +34,13 @@ struct TraceSettings {
   bool adaptive = true;
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  /// When it turns true, a direction being traced is given up between blocks (TraceCancelled).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by SrpModel::compute when TraceSettings::cancel turned true before it finished.
+struct TraceCancelled : std::runtime_error {
+  TraceCancelled() : std::runtime_error("the trace was cancelled") {}
 };
 
 /// A spacecraft made ready to trace: its Embree scene is built once and posed per Sun direction.
@@ -58,6 +68,15 @@ class SrpModel {
   /// after each direction, one call at a time; `settings.progress` is not used.
   std::vector<SrpResult> computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
                                     const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr) const;
+
+  /// The directions that `next()` hands out, until it returns none: with `wholeDirections` each
+  /// thread traces whole directions on a scene of its own, otherwise every thread traces each one
+  /// in turn. `done(index, result)` follows each, one call at a time, with a null result for a
+  /// direction given up on `settings.cancel`. `next()` may wait for work; it is called one call at
+  /// a time. The first exception of a trace stops the handing out and is rethrown at the end.
+  void computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                   const std::function<std::optional<std::size_t>()>& next,
+                   const std::function<void(std::size_t index, const SrpResult* result)>& done, bool wholeDirections) const;
 
  private:
   SrpResult computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;

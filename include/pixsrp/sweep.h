@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pixsrp/direction_run.h"
 #include "pixsrp/srp_model.h"
 
 namespace pixsrp {
@@ -62,12 +63,13 @@ struct SrpTable {
   std::vector<SweepRow> rows;
 };
 
-/// Traces every direction in order (each one in parallel over its pixel array). Directions that
-/// repeat an earlier Sun and articulation Sun exactly (a grid's pole rows) are traced once and
-/// copied. `progress(done, total)` is called after each direction, from the calling thread.
+/// Traces every direction (traceDirections, under `control`: here or across ranks, with a
+/// checkpoint). Directions that repeat an earlier Sun and articulation Sun exactly (a grid's pole
+/// rows) are traced once and copied. `progress(done, total)` is called after each direction, from
+/// the calling thread. On the ranks other than rank 0 the table has no rows.
 SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const std::vector<SweepDirection>& directions,
                   const TraceSettings& settings,
-                  const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+                  const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const RunControl& control = {});
 
 /// Metadata of a table traced from `model` (version, model file and its SHA-256 when the file is
 /// there to read, mass, centre of mass, settings, UTC now); the caller fills in the command line.
@@ -75,5 +77,7 @@ TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
 
 /// SHA-256 of a file's bytes, in hex. Throws std::runtime_error if it cannot be read.
 std::string sha256OfFile(const std::string& path);
+/// SHA-256 of `bytes`, in hex.
+std::string sha256OfBytes(const std::string& bytes);
 
 }  // namespace pixsrp

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <filesystem>
 #include <cstdlib>
@@ -49,6 +51,13 @@ std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool q
     std::cerr << fmt::format("pixsrp: resuming {}: {} of {} directions already traced{}\n", path, saved, total,
                              discarded ? fmt::format(" ({} torn line{} at its end left out)", discarded, discarded > 1 ? "s" : "") : "");
   };
+}
+
+void requireWritableOutput(const std::string& path, const char* option) {
+  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(parent))
+    throw InputError(option, 0, fmt::format("cannot write '{}': the directory '{}' does not exist", path, parent.string()));
+  if (::access(parent.c_str(), W_OK) != 0) throw InputError(option, 0, fmt::format("cannot write '{}': the directory is not writable", path));
 }
 
 void removeFinishedCheckpoint(const std::string& path) {

@@ -29,6 +29,10 @@ struct RunOptions {
 /// checkpoint at `path` already held, and any torn end it left out.
 std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool quiet, const std::string& path);
 
+/// An InputError naming `path` unless its directory exists and may be written: found before a
+/// long sweep rather than at its end.
+void requireWritableOutput(const std::string& path, const char* option = "-o");
+
 /// Removes the checkpoint of a run whose table is written (nothing for an empty path).
 void removeFinishedCheckpoint(const std::string& path);
 

@@ -93,6 +93,6 @@ endif()
 # uninstrumented (the comparison hooks would slow the sanitized test suite many times over).
 if(PIXSRP_FUZZ)
   set_property(SOURCE spacecraft_loader.cpp polygon.cpp mesh_import.cpp units.cpp model_check.cpp mesh_checks.cpp
-               eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
+               checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

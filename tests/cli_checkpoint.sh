@@ -81,6 +81,10 @@ expect_bad "a checkpoint of another pitch" "run.ckpt: error: the checkpoint is o
   "$work/y.csv" grid "$model" --step 10 --pitch 2cm --quiet -o "$work/y.csv" --checkpoint "$work/run.ckpt" --resume
 expect_bad "a checkpoint of another grid" "the checkpoint is of another run: its sweep is 'latlon_grid step_deg=10'" \
   "$work/y.csv" grid "$model" --step 15 --pitch 1cm --quiet -o "$work/y.csv" --checkpoint "$work/run.ckpt" --resume
+expect_bad "a table in a directory that is not there" "-o: error: cannot write '.*/nowhere/t.csv': the directory '.*/nowhere' does not exist" \
+  "" "${args[@]}" -o "$work/nowhere/t.csv"
+expect_bad "a checkpoint in a directory that is not there" "--checkpoint: error: cannot write .*the directory .* does not exist" \
+  "$work/y.csv" "${args[@]}" -o "$work/y.csv" --checkpoint "$work/nowhere/c.ckpt"
 printf 'lat_deg,lon_deg\n1,2\n' >"$work/notckpt"
 expect_bad "a file that is not a checkpoint" "notckpt:1: error: not a pixsrp checkpoint" "$work/y.csv" \
   "${args[@]}" -o "$work/y.csv" --checkpoint "$work/notckpt" --resume

@@ -49,7 +49,10 @@ for _ in $(seq 1 600); do
   [ -f "$ckpt" ] && [ "$(grep -vc '^#' "$ckpt")" -ge 30 ] && break
   sleep 0.05
 done
-pkill -KILL -P "$job"
+# The ranks are mpirun's children (read from /proc: no procps needed), then mpirun itself.
+for stat in /proc/[0-9]*/stat; do
+  read -r pid _ _ ppid _ <"$stat" 2>/dev/null && [ "$ppid" = "$job" ] && kill -KILL "$pid" 2>/dev/null
+done
 kill -KILL "$job" 2>/dev/null
 wait "$job" 2>/dev/null
 [ ! -e "$work/killed.csv" ] || { echo "FAIL SIGKILL: a table was written"; fail=1; }

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libembree-dev libassimp-dev libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libcgal-dev
-          zlib1g-dev clang libomp-dev libclang-rt-14-dev libopenmpi-dev openmpi-bin)
+          zlib1g-dev clang libomp-dev libclang-rt-14-dev libopenmpi-dev openmpi-bin python3-venv python3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -23,11 +23,20 @@ fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
 
+# The Python package (issue 9): `pip install .` into a virtual environment of its own,
+# build-py/venv, with the test extras (pytest); scikit-build-core keeps its build tree in build-py/,
+# so that a second run rebuilds only what changed. The main test run runs its tests (python.pytest).
+# PIXSRP_PYTHON=0 skips it.
+if [ "${PIXSRP_PYTHON:-1}" != 0 ]; then
+  [ -x build-py/venv/bin/python ] || python3 -m venv build-py/venv
+  build-py/venv/bin/python -m pip install -q --disable-pip-version-check ".[test]"
+fi
+
 # The checking build (issue 7): the library, tests and libFuzzer targets built with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-check/. The main test run runs its
 # suite and a short run of every fuzz target (test `checked.suite`). PIXSRP_CHECK_BUILD=0 skips it.
 if [ "${PIXSRP_CHECK_BUILD:-1}" != 0 ]; then
   CXX=clang++ cmake -S . -B build-check -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPIXSRP_SANITIZE=ON -DPIXSRP_FUZZ=ON \
-    -DPIXSRP_BUILD_APPS=ON -DPIXSRP_WITH_MPI=OFF
+    -DPIXSRP_BUILD_APPS=ON -DPIXSRP_WITH_MPI=OFF  # mpirun's own allocations would trip the leak checker
   cmake --build build-check --parallel "$(nproc)"
 fi

@@ -1,4 +1,4 @@
-add_library(pixsrp SHARED
+add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   articulation.cpp
   block_tracer.cpp
   atomic_file.cpp
@@ -53,7 +53,7 @@ install(TARGETS pixsrp EXPORT pixsrpTargets
 
 # pixsrp::eval: reading and evaluating tables, for orbit-determination codes. Eigen only in its
 # interface; no Embree, assimp, yaml-cpp or OpenSSL anywhere in it.
-add_library(pixsrp_eval SHARED
+add_library(pixsrp_eval ${PIXSRP_LIBRARY_TYPE}
   eval/spad_file.cpp
   eval/srp_lookup.cpp
   eval/spin_drift.cpp

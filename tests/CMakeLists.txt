@@ -57,6 +57,11 @@ if(TARGET pixsrp_cli)
                                   ${MPIEXEC_EXECUTABLE})
     set_tests_properties(cli.mpi PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
   endif()
+  # The Python package against this build's command line (the main build only).
+  if(NOT PIXSRP_SANITIZE)
+    add_test(NAME python.pytest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)
+    set_tests_properties(python.pytest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 

@@ -169,7 +169,8 @@ TEST_F(DirectionRun, AnyNumberOfRanksGivesTheSameBits) {
 
 TEST_F(DirectionRun, AStopOnAnyRankKeepsWhatIsDoneAndResumingGivesTheSameBits) {
   const auto want = reference();
-  for (const auto& [ranks, stoppedRank, resumeRanks] : {std::tuple{1, 0, 1}, std::tuple{3, 0, 2}, std::tuple{3, 2, 1}}) {
+  for (const auto& [ranks_, stoppedRank_, resumeRanks_] : {std::tuple{1, 0, 1}, std::tuple{3, 0, 2}, std::tuple{3, 2, 1}}) {
+    const int ranks = ranks_, stoppedRank = stoppedRank_, resumeRanks = resumeRanks_;  // lambdas capture these
     SCOPED_TRACE(::testing::Message() << ranks << " ranks, rank " << stoppedRank << " signalled, resumed on " << resumeRanks);
     fs::remove(checkpoint);
     std::vector<std::atomic<int>> stop(static_cast<std::size_t>(ranks));

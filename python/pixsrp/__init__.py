@@ -1,0 +1,285 @@
+"""pixsrp: solar radiation pressure of spacecraft by pixel-array ray tracing (Ziebart 2004).
+
+The C++ library under Python. Load a spacecraft file once, then trace one Sun direction or a sweep::
+
+    import pixsrp
+    model = pixsrp.Model("models/gnss_boxwing.yaml")
+    r = model.force(sun=[0.3, -0.2, 0.9], pitch="5mm")
+    r.force_N, r.accel_mps2, r.torque_Nm          # numpy arrays, at 1 AU
+    grid = model.grid(step_deg=10, pitch="2cm")   # a Table of numpy columns
+    grid.write("grid.spo", format="spad")
+
+    lookup = pixsrp.Lookup("grid.csv")            # pixsrp::eval: load once, evaluate many
+    lookup.at_sun(suns_B, distance_au=1.0)["accel_mps2"]
+
+Conventions are the command line's (SPEC 1): the body frame B, Sun vectors pointing to the Sun,
+lat = asin(s_z), lon = atan2(s_y, s_x), force at 1 AU unless the flux says otherwise, torque about
+the centre of mass. Pictures: :mod:`pixsrp.plot` (and the ``pixsrp-plot`` command).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Optional, Sequence, Union
+
+import numpy as np
+
+from . import _core
+from ._core import (  # noqa: F401  (re-exported)
+    FourierModel,
+    ForceResult,
+    InputError,
+    SpinTable,
+    SpinTableFile,
+    Table,
+    TraceSettings,
+    ecliptic_pole,
+    from_ra_dec,
+)
+
+__version__ = _core.__version__
+
+AU_m = 149597870700.0
+DEFAULT_FLUX_Wpm2 = 1361.0
+DEFAULT_SEED = 20040101
+
+Length = Union[str, float]
+
+_LENGTH_UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+
+
+def length_m(value: Length) -> float:
+    """A length in metres from a number (metres) or a string such as ``"2mm"``, ``"0.5cm"``, ``"0.01"``."""
+    if isinstance(value, (int, float)):
+        v = float(value)
+    else:
+        text = str(value).strip()
+        for unit in ("mm", "cm", "m"):
+            if text.endswith(unit):
+                v = float(text[: -len(unit)]) * _LENGTH_UNITS[unit]
+                break
+        else:
+            v = float(text)
+    if not (v > 0.0 and math.isfinite(v)):
+        raise ValueError(f"a pitch must be a positive length, not {value!r}")
+    return v
+
+
+def settings(
+    pitch: Length = "5mm",
+    bounces: int = 3,
+    diffuse_rays: int = 0,
+    seed: int = DEFAULT_SEED,
+    flux_Wpm2: float = DEFAULT_FLUX_Wpm2,
+    threads: int = 0,
+    uniform: bool = False,
+) -> TraceSettings:
+    """The tracing options of every command (``--pitch``, ``--bounces``, ...), with their defaults."""
+    if bounces < 0 or diffuse_rays < 0 or threads < 0:
+        raise ValueError("bounces, diffuse_rays and threads must not be negative")
+    if not (flux_Wpm2 > 0.0 and math.isfinite(flux_Wpm2)):
+        raise ValueError("the flux must be a positive number")
+    s = TraceSettings()
+    s.pitch_m = length_m(pitch)
+    s.bounces = int(bounces)
+    s.diffuse_rays = int(diffuse_rays)
+    s.seed = int(seed)
+    s.flux_Wpm2 = float(flux_Wpm2)
+    s.threads = int(threads)
+    s.adaptive = not uniform
+    return s
+
+
+def _vectors(x, what: str) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
+    if a.shape == (3,) or (a.ndim == 2 and a.shape[1] == 3):
+        return a
+    raise ValueError(f"{what} must be a 3-vector or an n x 3 array, not of shape {a.shape}")
+
+
+def sun_from_latlon(lat_deg, lon_deg) -> np.ndarray:
+    """Sun unit vector(s) in B from latitude and longitude [deg] (SPEC 1)."""
+    lat, lon = np.radians(np.asarray(lat_deg, float)), np.radians(np.asarray(lon_deg, float))
+    return np.stack([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)], axis=-1)
+
+
+def sun_from_eps(eps_deg, perturb_deg: float = 0.0) -> np.ndarray:
+    """The Sun of a yaw-steered spacecraft at EPS angle(s) [deg], turned ``perturb_deg`` off the nominal plane (SPEC 1)."""
+    e, d = np.radians(np.asarray(eps_deg, float)), math.radians(perturb_deg)
+    return np.stack([math.cos(d) * np.sin(e), np.full_like(e, -math.sin(d)), math.cos(d) * np.cos(e)], axis=-1)
+
+
+class Model:
+    """A spacecraft file (SPEC 2), read, checked (errors refused; warnings too with ``strict``) and ready to trace.
+
+    ``threads`` caps Embree's build threads (0: every core). Calls on one Model must not overlap.
+    """
+
+    def __init__(self, path: Union[str, os.PathLike], threads: int = 0, strict: bool = False, *, _core_model=None):
+        self._m = _core_model if _core_model is not None else _core.Model.load(os.fspath(path), threads, strict)
+
+    @classmethod
+    def from_yaml(cls, text: str, name: str = "<yaml>", base_dir: str = ".", threads: int = 0, strict: bool = False) -> "Model":
+        """A model from spacecraft YAML held in memory; mesh paths are relative to ``base_dir``."""
+        return cls(None, _core_model=_core.Model.parse(text, name, base_dir, threads, strict))
+
+    name = property(lambda self: self._m.name)
+    mass_kg = property(lambda self: self._m.mass_kg)
+    center_of_mass_m = property(lambda self: self._m.center_of_mass_m)
+    component_names = property(lambda self: self._m.component_names)
+
+    def force(
+        self,
+        sun: Optional[Sequence[float]] = None,
+        *,
+        latlon: Optional[Sequence[float]] = None,
+        eps: Optional[float] = None,
+        perturb_deg: float = 0.0,
+        hits: bool = False,
+        **options,
+    ) -> ForceResult:
+        """One Sun direction, as ``pixsrp force``: give exactly one of ``sun`` (X,Y,Z in B), ``latlon`` ([deg]) and
+        ``eps`` ([deg], arrays set for the nominal Sun, the body turned by ``perturb_deg``). ``options`` are those of
+        :func:`settings`. ``hits=True`` keeps the hit point cloud (``hit_points_B``, ``hit_forces_N``, ...)."""
+        if sum(x is not None for x in (sun, latlon, eps)) != 1:
+            raise ValueError("give exactly one of sun, latlon and eps")
+        if perturb_deg and eps is None:
+            raise ValueError("perturb_deg goes with eps")
+        if sun is not None:
+            s = _vectors(sun, "sun")
+            if not np.all(np.isfinite(s)) or np.linalg.norm(s) < 1e-12:
+                raise ValueError("the Sun vector must be finite and not zero")
+            s = s / np.linalg.norm(s)
+            articulation = s
+        elif latlon is not None:
+            lat, lon = (float(v) for v in latlon)
+            if abs(lat) > 90.0:
+                raise ValueError("latitude must lie in [-90, 90]")
+            s = articulation = sun_from_latlon(lat, lon)
+        else:
+            if not 0.0 <= eps <= 180.0:
+                raise ValueError("the EPS angle must lie in [0, 180] deg")
+            articulation, s = sun_from_eps(eps), sun_from_eps(eps, perturb_deg)
+        return self._m.force(np.ascontiguousarray(s), np.ascontiguousarray(articulation), settings(**options), hits)
+
+    def grid(self, step_deg: float = 2.5, *, checkpoint=None, resume: bool = False, **options) -> Table:
+        """Lat/lon grid as ``pixsrp grid``: lon -180..180 (outer), lat -90..90 (inner), both ends included."""
+        return self._m.sweep("grid", float(step_deg), 0.0, None, settings(**options), _path(checkpoint), resume)
+
+    def eps(self, step_deg: float = 1.0, perturb_deg: float = 0.0, *, checkpoint=None, resume: bool = False, **options) -> Table:
+        """EPS sweep 0..180 deg as ``pixsrp eps``; :func:`fit_fourier` gives the fit it writes beside its table."""
+        return self._m.sweep("eps", float(step_deg), float(perturb_deg), None, settings(**options), _path(checkpoint), resume)
+
+    def dirs(self, sun=None, *, latlon=None, checkpoint=None, resume: bool = False, **options) -> Table:
+        """Any list of directions as ``pixsrp dirs``: ``sun`` (n x 3, normalised here) or ``latlon`` (n x 2, [deg])."""
+        if (sun is None) == (latlon is None):
+            raise ValueError("give one of sun and latlon")
+        if latlon is not None:
+            ll = np.asarray(latlon, float).reshape(-1, 2)
+            if np.any(np.abs(ll[:, 0]) > 90.0):
+                raise ValueError("latitudes must lie in [-90, 90]")
+            sun = sun_from_latlon(ll[:, 0], ll[:, 1])
+        suns = _vectors(sun, "sun").reshape(-1, 3)
+        return self._m.sweep("dirs", 0.0, 0.0, np.ascontiguousarray(suns), settings(**options), _path(checkpoint), resume)
+
+    def spin(
+        self, axis=(0.0, 0.0, 1.0), phases: int = 72, gamma_step_deg: float = 1.0, *, checkpoint=None, resume: bool = False, **options
+    ) -> SpinTable:
+        """Spin-averaged force and torque vs solar aspect angle, as ``pixsrp spin`` (van der Ha & Lappas 2007)."""
+        if phases < 1:
+            raise ValueError("at least one spin phase is needed")
+        return self._m.spin(_vectors(axis, "axis"), int(phases), float(gamma_step_deg), settings(**options), _path(checkpoint), resume)
+
+
+def _path(p):
+    return None if p is None else os.fspath(p)
+
+
+def read_table(path) -> Table:
+    """A table (CSV) written by ``pixsrp grid``, ``eps`` or ``dirs``."""
+    return _core.read_table(os.fspath(path))
+
+
+def read_spin_table(path) -> SpinTableFile:
+    """A spin table (CSV) written by ``pixsrp spin``."""
+    return _core.read_spin_table(os.fspath(path))
+
+
+def fit_fourier(table: Table, order: Optional[int] = None) -> FourierModel:
+    """Least-squares Fourier series of an EPS table's acceleration (order 8 by default, or what the sweep supports)."""
+    return _core.fit_fourier(table, order)
+
+
+def write_table(table: Table, path, format: str = "csv", system_name: Optional[str] = None):
+    """Writes a table as ``pixsrp grid -o PATH --format FORMAT`` would: csv, spad, basilisk or surfer (three files)."""
+    path = os.fspath(path)
+    if format == "csv":
+        return table.write_csv(path)
+    if format == "spad":
+        return table.write_spad(path, system_name or "pixsrp")
+    if format == "basilisk":
+        return table.write_basilisk(path)
+    if format == "surfer":
+        return table.write_surfer(path)
+    raise ValueError(f"unknown table format {format!r} (csv, spad, basilisk or surfer)")
+
+
+Table.write = write_table  # table.write(path, format=...)
+
+
+class Lookup:
+    """A grid (CSV or SPAD), EPS table or Fourier model loaded once, evaluated as an orbit-determination code does
+    (``pixsrp::eval``): bilinear on grids, linear in EPS, forces scaled by (AU/r)^2, thread-safe and vectorised."""
+
+    def __init__(self, path):
+        self._l = _core.Lookup.load(os.fspath(path))
+
+    kind = property(lambda self: self._l.kind)
+    mass_kg = property(lambda self: self._l.mass_kg, doc="The table's own mass [kg], 0 if it has none (SPAD)")
+
+    @staticmethod
+    def _distance(distance_m, distance_au):
+        if distance_m is not None and distance_au is not None:
+            raise ValueError("give distance_m or distance_au, not both")
+        d = np.asarray(distance_m if distance_m is not None else (1.0 if distance_au is None else distance_au) * AU_m, float)
+        if np.any(~(d > 0.0)):
+            raise ValueError("the Sun distance must be positive")
+        return np.ascontiguousarray(d.reshape(-1))
+
+    def at_sun(self, sun_B, distance_m=None, distance_au=None, mass_kg: float = 0.0) -> dict:
+        """Sun direction(s) in B (3 or n x 3, any length): ``{"accel_mps2", "force_N", "torque_Nm"}`` arrays, n x 3."""
+        if mass_kg < 0.0:
+            raise ValueError("the mass must be positive")
+        return self._l.at_sun(_vectors(sun_B, "sun_B"), self._distance(distance_m, distance_au), float(mass_kg))
+
+    def at_eps(self, eps_deg, distance_m=None, distance_au=None, mass_kg: float = 0.0) -> dict:
+        """EPS angle(s) [deg] of an EPS table or Fourier model: the same arrays as :meth:`at_sun`."""
+        e = np.ascontiguousarray(np.asarray(eps_deg, float).reshape(-1))
+        return self._l.at_eps(e, self._distance(distance_m, distance_au), float(mass_kg))
+
+
+def drift(spin_table, inertia_kgm2: float, spin_rpm: float, axis_radec=None, ecliptic_pole_north: Optional[bool] = None,
+          start_day: float = 0.0, days: float = 365.25, distance_au: float = 1.0, step_day: float = 0.05,
+          output_step_day: float = 1.0) -> dict:
+    """Spin-axis drift under a spin table's torque, as ``pixsrp drift``: the track as arrays and the summary figures."""
+    table = spin_table if isinstance(spin_table, SpinTableFile) else read_spin_table(spin_table)
+    if (axis_radec is None) == (ecliptic_pole_north is None):
+        raise ValueError("give one of axis_radec and ecliptic_pole_north")
+    axis = ecliptic_pole(ecliptic_pole_north) if axis_radec is None else from_ra_dec(*axis_radec)
+    return _core.integrate_drift(table, inertia_kgm2, spin_rpm, np.ascontiguousarray(axis), start_day, days, distance_au, step_day,
+                                 output_step_day)
+
+
+def spin_rate(spin_table, inertia_kgm2: float, spin_rpm: float, days: float, sun_angle_deg: float, eccentricity: float = 0.01674,
+              aphelion_day: float = 0.0, output_step_day: float = 1.0) -> dict:
+    """Spin-rate change under a spin table's torque about the axis at a fixed sun angle, as ``pixsrp spinrate``."""
+    table = spin_table if isinstance(spin_table, SpinTableFile) else read_spin_table(spin_table)
+    return _core.integrate_spin_rate(table, inertia_kgm2, spin_rpm, days, sun_angle_deg, eccentricity, aphelion_day, output_step_day)
+
+
+__all__ = [
+    "AU_m", "FourierModel", "ForceResult", "InputError", "Lookup", "Model", "SpinTable", "SpinTableFile", "Table",
+    "TraceSettings", "drift", "fit_fourier", "length_m", "read_spin_table", "read_table", "settings", "spin_rate",
+    "sun_from_eps", "sun_from_latlon", "write_table",
+]

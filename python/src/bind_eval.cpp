@@ -1,0 +1,165 @@
+// pixsrp::eval under Python: a table loaded once and evaluated for many Sun vectors at once, the
+// spin tables, the spin-axis drift and the spin-rate change.
+#include <fmt/format.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <numbers>
+
+#include <nanobind/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "bindings.h"
+#include "pixsrp/eval/spin_drift.h"
+#include "pixsrp/eval/spin_rate.h"
+#include "pixsrp/eval/spin_table.h"
+#include "pixsrp/eval/srp_lookup.h"
+#include "pixsrp/eval/table_file.h"
+
+namespace pixsrp::py {
+namespace {
+
+using eval::SrpLookup;
+using eval::SrpValue;
+
+/// n values of a lookup as {"accel_mps2", "force_N", "torque_Nm"} arrays, n x 3.
+nb::dict valuesDict(const std::vector<SrpValue>& values) {
+  std::vector<Vec3> a, f, t;
+  for (const SrpValue& v : values) a.push_back(v.accel_mps2), f.push_back(v.force_N), t.push_back(v.torque_Nm);
+  nb::dict d;
+  d["accel_mps2"] = toNumpy(a);
+  d["force_N"] = toNumpy(f);
+  if (values.empty() || values.front().hasTorque) d["torque_Nm"] = toNumpy(t);
+  return d;
+}
+
+std::vector<double> scalarsOf(const Vectors& a, std::size_t n, const char* what) {
+  if (a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1)) return std::vector<double>(n, a.data()[0]);
+  if (a.ndim() != 1 || a.shape(0) != n) throw std::invalid_argument(fmt::format("{} must be one number or one per direction", what));
+  return std::vector<double>(a.data(), a.data() + n);
+}
+
+}  // namespace
+
+void bindEval(nb::module_& m) {
+  nb::class_<SrpLookup>(m, "Lookup", "A grid, EPS table or Fourier model, loaded once and evaluated as an OD code does (SPEC 5)")
+      .def_static("load", &SrpLookup::load, nb::arg("path"))
+      .def_prop_ro("kind",
+                   [](const SrpLookup& l) {
+                     return l.kind() == SrpLookup::Kind::LatLonGrid ? "latlon_grid" : l.kind() == SrpLookup::Kind::Eps ? "eps" : "fourier";
+                   })
+      .def_prop_ro("mass_kg", &SrpLookup::mass_kg)
+      .def(
+          "at_sun",
+          [](const SrpLookup& l, const Vectors& suns, const Vectors& distance_m, double mass_kg) {
+            const std::vector<Vec3> s = vectorsOf(suns, "sun");
+            const std::vector<double> r = scalarsOf(distance_m, s.size(), "distance_m");
+            std::vector<SrpValue> out(s.size());
+            {
+              nb::gil_scoped_release release;
+              for (std::size_t i = 0; i < s.size(); ++i) out[i] = l.atSun(s[i], r[i], mass_kg);
+            }
+            return valuesDict(out);
+          },
+          nb::arg("sun_B"), nb::arg("distance_m"), nb::arg("mass_kg"))
+      .def(
+          "at_eps",
+          [](const SrpLookup& l, const Vectors& eps_deg, const Vectors& distance_m, double mass_kg) {
+            const std::size_t n = eps_deg.ndim() == 0 ? 1 : eps_deg.shape(0);
+            const std::vector<double> e = scalarsOf(eps_deg, n, "eps_deg"), r = scalarsOf(distance_m, n, "distance_m");
+            std::vector<SrpValue> out(n);
+            {
+              nb::gil_scoped_release release;
+              for (std::size_t i = 0; i < n; ++i) out[i] = l.atEps(e[i], r[i], mass_kg);
+            }
+            return valuesDict(out);
+          },
+          nb::arg("eps_deg"), nb::arg("distance_m"), nb::arg("mass_kg"));
+
+  nb::class_<eval::SpinTableFile>(m, "SpinTableFile", "A spin table read back from its CSV (pixsrp spin)")
+      .def_prop_ro("gamma_deg", [](const eval::SpinTableFile& t) { return toNumpy(std::vector<double>(t.gamma_deg), {t.gamma_deg.size()}); })
+      .def_prop_ro("force_N", [](const eval::SpinTableFile& t) { return toNumpy(t.force_N); })
+      .def_prop_ro("torque_Nm", [](const eval::SpinTableFile& t) { return toNumpy(t.torque_Nm); })
+      .def_ro("mass_kg", &eval::SpinTableFile::mass_kg)
+      .def_ro("metadata", &eval::SpinTableFile::metadata);
+  m.def("read_spin_table", &eval::loadSpinTable, nb::arg("path"));
+
+  m.def(
+      "integrate_drift",
+      [](const eval::SpinTableFile& table, double inertia_kgm2, double spin_rpm, const Vectors& axis0, double startDay, double days,
+         double distance_au, double step_day, double outputStep_day) {
+        eval::DriftSettings s;
+        s.inertia_kgm2 = inertia_kgm2;
+        s.spin_radps = spin_rpm * eval::kRadpsPerRpm;
+        s.axis0 = vectorsOf(axis0, "axis0").at(0).normalized();
+        s.startDay = startDay;
+        s.days = days;
+        s.distance_au = distance_au;
+        s.step_day = step_day;
+        s.outputStep_day = outputStep_day;
+        const eval::DriftResult r = eval::integrateDrift(table, s);
+        std::vector<double> day, ra, dec, gamma, excursion, analytic;
+        std::vector<Vec3> ecliptic, axis;
+        for (const auto& p : r.track) {
+          day.push_back(p.day), ra.push_back(p.ra_deg), dec.push_back(p.dec_deg), gamma.push_back(p.gamma_deg);
+          excursion.push_back(p.excursion_deg), analytic.push_back(p.analyticExcursion_deg);
+          ecliptic.push_back(p.ecliptic), axis.push_back(p.axis);
+        }
+        const std::size_t n = day.size();
+        nb::dict d;
+        d["day"] = toNumpy(std::move(day), {n});
+        d["ra_deg"] = toNumpy(std::move(ra), {n});
+        d["dec_deg"] = toNumpy(std::move(dec), {n});
+        d["gamma_deg"] = toNumpy(std::move(gamma), {n});
+        d["excursion_deg"] = toNumpy(std::move(excursion), {n});
+        d["analytic_excursion_deg"] = toNumpy(std::move(analytic), {n});
+        d["ecliptic"] = toNumpy(ecliptic);
+        d["axis"] = toNumpy(axis);
+        d["max_excursion_deg"] = r.maxExcursion_deg;
+        d["day_of_max"] = r.dayOfMax;
+        d["analytic_max_excursion_deg"] = r.analyticMaxExcursion_deg;
+        d["eq60_max_excursion_deg"] = r.eq60MaxExcursion_deg;
+        d["gamma_ave_deg"] = r.gammaAve_deg;
+        d["W"] = r.W;
+        return d;
+      },
+      nb::arg("table"), nb::arg("inertia_kgm2"), nb::arg("spin_rpm"), nb::arg("axis0"), nb::arg("start_day"), nb::arg("days"),
+      nb::arg("distance_au"), nb::arg("step_day"), nb::arg("output_step_day"),
+      "Spin-axis drift (van der Ha & Lappas 2007): axis0 in the equatorial frame");
+  m.def("ecliptic_pole", [](bool north) { return toNumpy(eval::eclipticPole(north)); }, nb::arg("north"),
+        "The ecliptic pole in the equatorial frame");
+  m.def("from_ra_dec", [](double ra_deg, double dec_deg) { return toNumpy(eval::fromRaDec(ra_deg, dec_deg)); }, nb::arg("ra_deg"),
+        nb::arg("dec_deg"), "A unit vector of the equatorial frame");
+
+  m.def(
+      "integrate_spin_rate",
+      [](const eval::SpinTableFile& table, double inertia_kgm2, double spin_rpm, double days, double sunAngle_deg,
+         double eccentricity, double aphelionDay, double outputStep_day) {
+        eval::SpinRateSettings s;
+        s.inertia_kgm2 = inertia_kgm2;
+        s.spin0_radps = spin_rpm * eval::kRadpsPerRpm;
+        s.days = days;
+        s.eccentricity = eccentricity;
+        s.aphelionDay = aphelionDay;
+        s.outputStep_day = outputStep_day;
+        const double phi_rad = sunAngle_deg * std::numbers::pi / 180.0;
+        const eval::SpinRateResult r = eval::integrateSpinRate(table, s, [&](double) { return phi_rad; });
+        std::vector<double> day, rpm, torque;
+        for (const auto& p : r.track) day.push_back(p.day), rpm.push_back(p.spin_rpm), torque.push_back(p.torque_z_Nm);
+        const std::size_t n = day.size();
+        nb::dict d;
+        d["day"] = toNumpy(std::move(day), {n});
+        d["spin_rpm"] = toNumpy(std::move(rpm), {n});
+        d["torque_z_Nm"] = toNumpy(std::move(torque), {n});
+        d["spin_rpm_start"] = r.spinStart_rpm;
+        d["spin_rpm_end"] = r.spinEnd_rpm;
+        return d;
+      },
+      nb::arg("table"), nb::arg("inertia_kgm2"), nb::arg("spin_rpm"), nb::arg("days"), nb::arg("sun_angle_deg"), nb::arg("eccentricity"),
+      nb::arg("aphelion_day"), nb::arg("output_step_day"), "Spin-rate change (Fedor 1963) at a fixed sun angle");
+}
+
+}  // namespace pixsrp::py

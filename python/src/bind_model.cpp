@@ -1,0 +1,257 @@
+// A spacecraft made ready to trace: one direction, and the sweeps (grid, eps, dirs, spin).
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+
+#include <nanobind/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "bindings.h"
+#include "pixsrp/atomic_file.h"
+#include "pixsrp/hit_cloud.h"
+#include "pixsrp/model_check.h"
+#include "pixsrp/report.h"
+#include "pixsrp/spacecraft_loader.h"
+#include "pixsrp/spin.h"
+#include "pixsrp/sun.h"
+#include "pixsrp/sweep.h"
+
+namespace pixsrp::py {
+namespace {
+
+std::atomic<int> gInterrupt = 0;
+std::atomic<bool> gCancel = false;
+extern "C" void onInterrupt(int signal) {
+  gInterrupt.store(signal);
+  gCancel.store(true);
+}
+
+/// While tracing with the GIL released, Ctrl-C stops the trace (Python's own handler would only
+/// run once the trace is over): SIGINT sets the stop flags, and the old handler comes back after.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    gInterrupt = 0;
+    gCancel = false;
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_);
+  }
+  ~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
+struct Model {
+  std::unique_ptr<SrpModel> model;
+};
+
+Model loadModel(const std::filesystem::path& path, int threads, bool strict) {
+  Spacecraft craft = loadSpacecraft(path);
+  requireTraceable(craft, strict);
+  return Model{std::make_unique<SrpModel>(std::move(craft), threads)};
+}
+
+Model parseModel(const std::string& yaml, const std::string& fileName, const std::string& baseDir, int threads, bool strict) {
+  Spacecraft craft = parseSpacecraft(yaml, fileName, baseDir);
+  requireTraceable(craft, strict);
+  return Model{std::make_unique<SrpModel>(std::move(craft), threads)};
+}
+
+RunControl controlOf(const std::optional<std::string>& checkpoint, bool resume) {
+  if (resume && !checkpoint) throw std::invalid_argument("resume needs a checkpoint file");
+  RunControl c;
+  c.checkpointPath = checkpoint.value_or("");
+  c.resume = resume;
+  c.stopSignal = &gInterrupt;
+  return c;
+}
+
+template <class T>
+nb::object column(const std::vector<T>& values) {
+  auto* owned = new std::vector<T>(values);
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  return nb::ndarray<nb::numpy, T>(owned->data(), {owned->size()}, owner).cast();
+}
+
+}  // namespace
+
+void bindModel(nb::module_& m) {
+  nb::class_<TraceSettings>(m, "TraceSettings", "How a direction is traced (SPEC 3's common options)")
+      .def(nb::init<>())
+      .def_rw("pitch_m", &TraceSettings::pitch_m)
+      .def_rw("bounces", &TraceSettings::bounces)
+      .def_rw("diffuse_rays", &TraceSettings::diffuseRays)
+      .def_rw("seed", &TraceSettings::seed)
+      .def_rw("flux_Wpm2", &TraceSettings::flux_Wpm2)
+      .def_rw("threads", &TraceSettings::threads)
+      .def_rw("adaptive", &TraceSettings::adaptive);
+
+  nb::class_<SrpResult>(m, "ForceResult", "Force, acceleration and torque of one direction, with the trace's figures")
+      .def_prop_ro("sun_B", [](const SrpResult& r) { return toNumpy(r.sun_B); })
+      .def_prop_ro("force_N", [](const SrpResult& r) { return toNumpy(r.force_N); })
+      .def_prop_ro("accel_mps2", [](const SrpResult& r) { return toNumpy(r.accel_mps2); })
+      .def_prop_ro("torque_Nm", [](const SrpResult& r) { return toNumpy(r.torque_Nm); })
+      .def_ro("intercepted_area_m2", &SrpResult::interceptedArea_m2)
+      .def_ro("pixels", &SrpResult::pixels)
+      .def_ro("primary_rays", &SrpResult::primaryRays)
+      .def_ro("samples", &SrpResult::samples)
+      .def_ro("rays", &SrpResult::rays)
+      .def_ro("adaptive", &SrpResult::adaptive)
+      .def_prop_ro("hits_per_bounce", [](const SrpResult& r) { return column(r.hitsPerBounce); })
+      .def_ro("incident_power_W", &SrpResult::incidentPower_W)
+      .def_ro("absorbed_power_W", &SrpResult::absorbedPower_W)
+      .def_ro("escaped_power_W", &SrpResult::escapedPower_W)
+      .def_ro("untraced_power_W", &SrpResult::untracedPower_W)
+      .def_ro("seconds", &SrpResult::seconds)
+      .def_ro("pitch_m", &SrpResult::pitch_m)
+      .def_ro("bounces", &SrpResult::bounces)
+      .def_prop_ro("component_names",
+                   [](const SrpResult& r) {
+                     std::vector<std::string> names;
+                     for (const auto& c : r.components) names.push_back(c.name);
+                     return names;
+                   })
+      .def_prop_ro("component_force_N",
+                   [](const SrpResult& r) {
+                     std::vector<Vec3> v;
+                     for (const auto& c : r.components) v.push_back(c.force_N);
+                     return toNumpy(v);
+                   })
+      .def_prop_ro("component_torque_Nm",
+                   [](const SrpResult& r) {
+                     std::vector<Vec3> v;
+                     for (const auto& c : r.components) v.push_back(c.torque_Nm);
+                     return toNumpy(v);
+                   })
+      .def_prop_ro("hit_points_B",
+                   [](const SrpResult& r) {
+                     std::vector<Vec3> v;
+                     for (const auto& h : r.hits) v.push_back(h.point_B);
+                     return toNumpy(v);
+                   })
+      .def_prop_ro("hit_normals_B",
+                   [](const SrpResult& r) {
+                     std::vector<Vec3> v;
+                     for (const auto& h : r.hits) v.push_back(h.normal_B);
+                     return toNumpy(v);
+                   })
+      .def_prop_ro("hit_forces_N",
+                   [](const SrpResult& r) {
+                     std::vector<Vec3> v;
+                     for (const auto& h : r.hits) v.push_back(h.force_N);
+                     return toNumpy(v);
+                   })
+      .def_prop_ro("hit_bounces",
+                   [](const SrpResult& r) {
+                     std::vector<std::int32_t> v;
+                     for (const auto& h : r.hits) v.push_back(h.bounce);
+                     return column(v);
+                   })
+      .def_prop_ro("hit_components",
+                   [](const SrpResult& r) {
+                     std::vector<std::int32_t> v;
+                     for (const auto& h : r.hits) v.push_back(h.component);
+                     return column(v);
+                   })
+      .def("report_json", &forceReportJson, "The JSON object `pixsrp force --json` prints")
+      .def(
+          "write_hits_ply",
+          [](const SrpResult& r, const std::filesystem::path& path) {
+            writeFileAtomically(path, [&](std::ostream& out) { writeHitCloudPly(out, r.hits); }, true);
+          },
+          nb::arg("path"), "The hit point cloud as a binary PLY file (SPEC 4.6)");
+
+  nb::class_<Model>(m, "Model", "A spacecraft file, checked and made ready to trace")
+      .def_static("load", &loadModel, nb::arg("path"), nb::arg("threads") = 0, nb::arg("strict") = false)
+      .def_static("parse", &parseModel, nb::arg("yaml"), nb::arg("file_name"), nb::arg("base_dir"), nb::arg("threads") = 0,
+                  nb::arg("strict") = false)
+      .def_prop_ro("name", [](const Model& s) { return s.model->spacecraft().name; })
+      .def_prop_ro("mass_kg", [](const Model& s) { return s.model->spacecraft().mass_kg; })
+      .def_prop_ro("center_of_mass_m", [](const Model& s) { return toNumpy(s.model->spacecraft().centerOfMass_m); })
+      .def_prop_ro("source_file", [](const Model& s) { return s.model->spacecraft().sourceFile; })
+      .def_prop_ro("component_names",
+                   [](const Model& s) {
+                     std::vector<std::string> names;
+                     for (const auto& c : s.model->spacecraft().components) names.push_back(c.name);
+                     return names;
+                   })
+      .def(
+          "force",
+          [](const Model& s, const Vectors& sun, const Vectors& articulationSun, TraceSettings settings, bool hits) {
+            const Vec3 sun_B = vectorsOf(sun, "sun").at(0), art_B = vectorsOf(articulationSun, "articulation_sun").at(0);
+            settings.recordHits = hits;
+            settings.cancel = &gCancel;
+            nb::gil_scoped_release release;
+            InterruptScope interrupt;
+            return s.model->compute(sun_B, art_B, settings);
+          },
+          nb::arg("sun"), nb::arg("articulation_sun"), nb::arg("settings"), nb::arg("hits") = false)
+      .def(
+          "sweep",
+          [](const Model& s, const std::string& kind, double step_deg, double perturb_deg, std::optional<Vectors> suns,
+             const TraceSettings& settings, std::optional<std::string> checkpoint, bool resume) {
+            SweepKind k = SweepKind::List;
+            std::vector<SweepDirection> directions;
+            if (kind == "grid") {
+              k = SweepKind::LatLonGrid;
+              directions = latLonGrid(step_deg);
+            } else if (kind == "eps") {
+              k = SweepKind::Eps;
+              directions = epsSweep(step_deg, perturb_deg);
+            } else if (kind == "dirs") {
+              if (!suns) throw std::invalid_argument("a list of directions needs its Sun vectors");
+              for (const Vec3& v : vectorsOf(*suns, "suns")) {
+                if (!v.allFinite() || v.norm() < 1e-12) throw std::invalid_argument("a Sun vector must be finite and not zero");
+                SweepDirection d;
+                d.sun_B = d.articulationSun_B = v.normalized();
+                latLonFromSun(d.sun_B, d.lat_deg, d.lon_deg);
+                directions.push_back(d);
+              }
+            } else {
+              throw std::invalid_argument("the sweep must be 'grid', 'eps' or 'dirs'");
+            }
+            RunControl control = controlOf(checkpoint, resume);
+            nb::gil_scoped_release release;
+            InterruptScope interrupt;
+            return runSweep(*s.model, k, step_deg, directions, settings, {}, control);
+          },
+          nb::arg("kind"), nb::arg("step_deg"), nb::arg("perturb_deg"), nb::arg("suns").none(), nb::arg("settings"),
+          nb::arg("checkpoint").none(), nb::arg("resume"))
+      .def(
+          "spin",
+          [](const Model& s, const Vectors& axis, int phases, double gammaStep_deg, const TraceSettings& settings,
+             std::optional<std::string> checkpoint, bool resume) {
+            SpinSettings spin;
+            spin.axis_B = vectorsOf(axis, "axis").at(0);
+            spin.phases = phases;
+            spin.gammaStep_deg = gammaStep_deg;
+            RunControl control = controlOf(checkpoint, resume);
+            nb::gil_scoped_release release;
+            InterruptScope interrupt;
+            return runSpinSweep(*s.model, spin, settings, {}, control);
+          },
+          nb::arg("axis"), nb::arg("phases"), nb::arg("gamma_step_deg"), nb::arg("settings"), nb::arg("checkpoint").none(),
+          nb::arg("resume"));
+
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const RunStopped& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    } catch (const TraceCancelled& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, "the trace was interrupted");
+    }
+  });
+}
+
+}  // namespace pixsrp::py

@@ -1,0 +1,192 @@
+// Tables: a sweep's table (traced or read back from its CSV), a spin table, the Fourier fit, and
+// their writers (SPEC 4).
+#include <fmt/format.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <nanobind/stl/filesystem.h>
+
+#include <filesystem>
+
+#include "bindings.h"
+#include "pixsrp/atomic_file.h"
+#include "pixsrp/error.h"
+#include "pixsrp/eval/table_file.h"
+#include "pixsrp/fourier.h"
+#include "pixsrp/spin.h"
+#include "pixsrp/sun.h"
+#include "pixsrp/sweep.h"
+#include "pixsrp/table_csv.h"
+#include "pixsrp/table_formats.h"
+
+namespace pixsrp::py {
+namespace {
+
+template <class Row, class F>
+nb::object columnOf(const std::vector<Row>& rows, F&& value) {
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const Row& r : rows) v.push_back(value(r));
+  return toNumpy(std::move(v), {rows.size()});
+}
+
+template <class Row, class F>
+nb::object vectorsOfRows(const std::vector<Row>& rows, F&& value) {
+  std::vector<Vec3> v;
+  v.reserve(rows.size());
+  for (const Row& r : rows) v.push_back(value(r));
+  return toNumpy(v);
+}
+
+std::map<std::string, std::string> metadataMap(const TableMetadata& m) {
+  return {{"pixsrp_version", m.version},
+          {"model_file", m.modelFile},
+          {"model_sha256", m.modelSha256},
+          {"mass_kg", fmt::format("{}", m.mass_kg)},
+          {"center_of_mass_m", fmt::format("[{}, {}, {}]", m.centerOfMass_m.x(), m.centerOfMass_m.y(), m.centerOfMass_m.z())},
+          {"flux_Wpm2", fmt::format("{}", m.flux_Wpm2)},
+          {"pitch_m", fmt::format("{}", m.pitch_m)},
+          {"bounces", fmt::format("{}", m.bounces)},
+          {"diffuse_rays", fmt::format("{}", m.diffuseRays)},
+          {"command_line", m.commandLine},
+          {"utc_time", m.utcTime}};
+}
+
+/// A table read back from the CSV `pixsrp grid`, `eps` or `dirs` (or SrpTable's write_csv) wrote.
+SrpTable readTable(const std::filesystem::path& path) {
+  const eval::TableFile t = eval::parseCsvTable(eval::readFile(path), path);
+  SrpTable table;
+  table.kind = t.kind == "eps" ? SweepKind::Eps : t.kind == "latlon_grid" ? SweepKind::LatLonGrid : SweepKind::List;
+  table.step_deg = t.step_deg;
+  table.metadata = tableMetadataFrom(t.metadata);
+  table.metadata.mass_kg = t.mass_kg;
+  for (const auto& r : t.rows) {
+    SweepRow row;
+    row.direction.sun_B = row.direction.articulationSun_B = r.sun_B;
+    if (table.kind == SweepKind::Eps) {
+      row.direction.eps_deg = r.label0;
+      row.direction.perturb_deg = r.label1;
+      row.direction.articulationSun_B = sunFromEps(r.label0);
+      latLonFromSun(r.sun_B, row.direction.lat_deg, row.direction.lon_deg);
+    } else {
+      row.direction.lat_deg = r.label0;
+      row.direction.lon_deg = r.label1;
+    }
+    row.force_N = r.force_N;
+    row.accel_mps2 = r.accel_mps2;
+    row.torque_Nm = r.torque_Nm;
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+void requireGrid(const SrpTable& t, const char* format) {
+  if (t.kind != SweepKind::LatLonGrid) throw std::invalid_argument(fmt::format("{} files hold lat/lon grids", format));
+}
+
+}  // namespace
+
+void bindTables(nb::module_& m) {
+  nb::class_<SrpTable>(m, "Table", "A sweep's table: one row per Sun direction (SPEC 4.1)")
+      .def_prop_ro("kind", [](const SrpTable& t) { return std::string(tableKindName(t.kind)); })
+      .def_ro("step_deg", &SrpTable::step_deg)
+      .def_prop_ro("mass_kg", [](const SrpTable& t) { return t.metadata.mass_kg; })
+      .def_prop_ro("metadata", [](const SrpTable& t) { return metadataMap(t.metadata); })
+      .def("__len__", [](const SrpTable& t) { return t.rows.size(); })
+      .def_prop_ro("lat_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.lat_deg; }); })
+      .def_prop_ro("lon_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.lon_deg; }); })
+      .def_prop_ro("eps_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.eps_deg; }); })
+      .def_prop_ro("perturb_deg",
+                   [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.perturb_deg; }); })
+      .def_prop_ro("sun_B", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.direction.sun_B; }); })
+      .def_prop_ro("force_N", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.force_N; }); })
+      .def_prop_ro("accel_mps2", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.accel_mps2; }); })
+      .def_prop_ro("torque_Nm", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.torque_Nm; }); })
+      .def(
+          "write_csv",
+          [](const SrpTable& t, const std::filesystem::path& path) {
+            writeFileAtomically(path, [&](std::ostream& out) { writeTableCsv(out, t); });
+          },
+          nb::arg("path"))
+      .def(
+          "write_spad",
+          [](const SrpTable& t, const std::filesystem::path& path, const std::string& systemName) {
+            requireGrid(t, "SPAD");
+            if (std::abs(t.step_deg - std::round(t.step_deg)) > 1e-12)
+              throw std::invalid_argument("SPAD files need a whole-degree step (GMAT reads it as an integer)");
+            writeFileAtomically(path, [&](std::ostream& out) { writeSpad(out, t, systemName); });
+          },
+          nb::arg("path"), nb::arg("system_name"))
+      .def(
+          "write_basilisk",
+          [](const SrpTable& t, const std::filesystem::path& path) {
+            writeFileAtomically(path, [&](std::ostream& out) { writeBasiliskXml(out, t); });
+          },
+          nb::arg("path"))
+      .def(
+          "write_surfer",
+          [](const SrpTable& t, const std::filesystem::path& path) {
+            requireGrid(t, "Surfer");
+            std::vector<std::string> written;
+            for (int axis = 0; axis < 3; ++axis) {
+              written.push_back(surferPathFor(path, axis));
+              writeFileAtomically(written.back(), [&](std::ostream& out) { writeSurferGrid(out, t, axis); });
+            }
+            return written;
+          },
+          nb::arg("path"), "The three DSAA grids TABLE_x.grd, _y, _z; returns their paths");
+  m.def("read_table", &readTable, nb::arg("path"), "A table (CSV) written by pixsrp grid, eps or dirs");
+
+  nb::class_<FourierModel>(m, "FourierModel", "Least-squares Fourier series of an EPS table's acceleration (SPEC 4.2)")
+      .def_ro("order", &FourierModel::order)
+      .def_prop_ro("a0", [](const FourierModel& f) { return toNumpy(f.a0); })
+      .def_prop_ro("a", [](const FourierModel& f) { return toNumpy(f.a); })
+      .def_prop_ro("b", [](const FourierModel& f) { return toNumpy(f.b); })
+      .def_prop_ro("rms_mps2", [](const FourierModel& f) { return toNumpy(f.rms_mps2); })
+      .def_prop_ro("max_residual_mps2", [](const FourierModel& f) { return toNumpy(f.maxResidual_mps2); })
+      .def_ro("points", &FourierModel::points)
+      .def_ro("perturb_deg", &FourierModel::perturb_deg)
+      .def(
+          "__call__",
+          [](const FourierModel& f, const std::vector<double>& eps_deg) {
+            std::vector<Vec3> v;
+            for (const double e : eps_deg) v.push_back(f(e * std::numbers::pi / 180.0));
+            return toNumpy(v);
+          },
+          nb::arg("eps_deg"), "Acceleration [m/s^2] at the EPS angles [deg], n x 3")
+      .def(
+          "write_json",
+          [](const FourierModel& f, const std::filesystem::path& path) {
+            writeFileAtomically(path, [&](std::ostream& out) { writeFourierJson(out, f); });
+          },
+          nb::arg("path"));
+  m.def(
+      "fit_fourier",
+      [](const SrpTable& t, std::optional<int> order) {
+        if (t.kind != SweepKind::Eps) throw std::invalid_argument("a Fourier fit needs an eps table");
+        return fitFourier(t, order.value_or(defaultFourierOrder(t.rows.size())));
+      },
+      nb::arg("table"), nb::arg("order").none() = nb::none(), "The fit `pixsrp eps` writes beside its table");
+
+  nb::class_<SpinTable>(m, "SpinTable", "Spin-averaged force and torque vs solar aspect angle, sun-spin-axis frame")
+      .def_prop_ro("gamma_deg", [](const SpinTable& t) { return columnOf(t.rows, [](const SpinRow& r) { return r.gamma_deg; }); })
+      .def_prop_ro("force_N", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.force_N; }); })
+      .def_prop_ro("accel_mps2", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.accel_mps2; }); })
+      .def_prop_ro("torque_Nm", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.torque_Nm; }); })
+      .def_prop_ro("axis_B", [](const SpinTable& t) { return toNumpy(t.axes.axis_B); })
+      .def_ro("phases", &SpinTable::phases)
+      .def_prop_ro("metadata", [](const SpinTable& t) { return metadataMap(t.metadata); })
+      .def(
+          "write_csv",
+          [](const SpinTable& t, const std::filesystem::path& path) {
+            writeFileAtomically(path, [&](std::ostream& out) { writeSpinCsv(out, t); });
+          },
+          nb::arg("path"));
+}
+
+}  // namespace pixsrp::py

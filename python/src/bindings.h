@@ -1,0 +1,35 @@
+#pragma once
+// pixsrp._core: the library under Python (nanobind). The pure-Python package python/pixsrp gives
+// it its keyword interface; this layer converts, releases the GIL while tracing, and maps errors:
+// pixsrp::InputError -> pixsrp.InputError (a ValueError), a sweep stopped by Ctrl-C ->
+// KeyboardInterrupt.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "pixsrp/vec.h"
+
+namespace pixsrp::py {
+
+namespace nb = nanobind;
+
+using Array = nb::ndarray<nb::numpy, double>;
+/// Read-only input: n x 3 (or 3) doubles, C-contiguous (the Python layer converts).
+using Vectors = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
+
+/// `values` as a numpy array of `shape`, which takes them over. Returned as a Python object, so
+/// that properties (whose policy would be reference_internal) hand it over as it is.
+nb::object toNumpy(std::vector<double>&& values, std::initializer_list<std::size_t> shape);
+/// n x 3 array of `vectors`.
+nb::object toNumpy(const std::vector<Vec3>& vectors);
+nb::object toNumpy(const Vec3& v);
+/// The rows of an n x 3 (or a 3-element) array.
+std::vector<Vec3> vectorsOf(const Vectors& a, const char* what);
+
+void bindModel(nb::module_& m);
+void bindTables(nb::module_& m);
+void bindEval(nb::module_& m);
+
+}  // namespace pixsrp::py

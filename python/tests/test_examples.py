@@ -1,0 +1,39 @@
+"""The scripts in examples/ run (coarse, with PIXSRP_EXAMPLE_QUICK=1) and print what they say they print."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+
+def run_example(name, *args, cwd):
+    env = {**os.environ, "PIXSRP_EXAMPLE_QUICK": "1", "MPLBACKEND": "Agg"}
+    done = subprocess.run([sys.executable, str(ROOT / "examples" / name), *map(str, args)], capture_output=True, text=True, env=env,
+                          cwd=cwd)
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_grid_and_plot(tmp_path):
+    out = run_example("grid_and_plot.py", tmp_path, cwd=tmp_path)
+    assert "nm/s^2" in out
+    for name in ("gnss_grid.csv", "gnss_grid.spo", "gnss_grid.png"):
+        assert (tmp_path / name).stat().st_size > 1000, name
+
+
+def test_orbit_loop(tmp_path):
+    out = run_example("orbit_loop.py", cwd=tmp_path)
+    moved = float(out.split("moves the spacecraft by ")[1].split(" m")[0])
+    assert 0.1 < moved < 1000.0  # 6 hours of GNSS-like SRP (~100 nm/s^2): metres, not kilometres
+    assert "ns per Sun vector" in out
+
+
+def test_native_vs_tessellated(tmp_path):
+    out = run_example("native_vs_tessellated.py", cwd=tmp_path)
+    lines = [l.split() for l in out.splitlines() if l.strip() and l.split()[0].isdigit()]
+    assert [int(l[0]) for l in lines] == [8, 32]
+    coarse, fine = (max(float(x) for x in l[1:]) for l in lines)
+    assert fine < coarse  # more segments, closer to the native surfaces

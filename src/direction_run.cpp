@@ -108,6 +108,22 @@ class TracingTeam {
   std::thread thread_;
 };
 
+/// What each rank traces with: the queue of directions handed to it, the results waiting to be
+/// passed on, the flag that gives up what is being traced, and the tracing threads.
+struct RankWork {
+  RankWork(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+           bool wholeDirections)
+      : team(model, directions, cancellable(settings), wholeDirections, queue, outbox, cancel) {}
+  TraceSettings cancellable(TraceSettings s) {
+    s.cancel = &cancel;
+    return s;
+  }
+  WorkQueue queue;
+  Outbox outbox;
+  std::atomic<bool> cancel = false;
+  TracingTeam team;  // last: it starts tracing at once
+};
+
 int signalOf(const RunControl& control) { return control.stopSignal ? control.stopSignal->load() : 0; }
 
 /// Each thread traces whole directions when there are enough of them to go round every thread
@@ -161,12 +177,11 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
 
   const bool whole = tracesWholeDirections(todo.size(), settings, ranks);
   const std::size_t depth = queueDepth(whole, settings, false);
-  WorkQueue queue;
-  Outbox outbox;
-  std::atomic<bool> cancel = false;
-  TraceSettings s = settings;
-  s.cancel = &cancel;
-  TracingTeam team(model, directions, s, whole, queue, outbox, cancel);
+  RankWork here(model, directions, settings, whole);
+  WorkQueue& queue = here.queue;
+  Outbox& outbox = here.outbox;
+  std::atomic<bool>& cancel = here.cancel;
+  TracingTeam& team = here.team;
 
   std::vector<std::uint64_t> wants(static_cast<std::size_t>(ranks));
   int lastReports = 0, stopping = 0;
@@ -246,12 +261,11 @@ void work(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& direc
   const std::size_t todo = link.broadcast(0);
   const bool whole = tracesWholeDirections(todo, settings, link.size());
   const std::size_t depth = queueDepth(whole, settings, true);
-  WorkQueue queue;
-  Outbox outbox;
-  std::atomic<bool> cancel = false;
-  TraceSettings s = settings;
-  s.cancel = &cancel;
-  TracingTeam team(model, directions, s, whole, queue, outbox, cancel);
+  RankWork here(model, directions, settings, whole);
+  WorkQueue& queue = here.queue;
+  Outbox& outbox = here.outbox;
+  std::atomic<bool>& cancel = here.cancel;
+  TracingTeam& team = here.team;
 
   std::size_t asked = 0;
   bool ended = false, stopSent = false;

@@ -76,13 +76,6 @@ RunControl controlOf(const std::optional<std::string>& checkpoint, bool resume) 
   return c;
 }
 
-template <class T>
-nb::object column(const std::vector<T>& values) {
-  auto* owned = new std::vector<T>(values);
-  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
-  return nb::ndarray<nb::numpy, T>(owned->data(), {owned->size()}, owner).cast();
-}
-
 }  // namespace
 
 void bindModel(nb::module_& m) {
@@ -107,7 +100,8 @@ void bindModel(nb::module_& m) {
       .def_ro("samples", &SrpResult::samples)
       .def_ro("rays", &SrpResult::rays)
       .def_ro("adaptive", &SrpResult::adaptive)
-      .def_prop_ro("hits_per_bounce", [](const SrpResult& r) { return column(r.hitsPerBounce); })
+      .def_prop_ro("hits_per_bounce",
+                   [](const SrpResult& r) { return scalarColumn(r.hitsPerBounce, [](std::uint64_t n) { return n; }); })
       .def_ro("incident_power_W", &SrpResult::incidentPower_W)
       .def_ro("absorbed_power_W", &SrpResult::absorbedPower_W)
       .def_ro("escaped_power_W", &SrpResult::escapedPower_W)
@@ -122,47 +116,19 @@ void bindModel(nb::module_& m) {
                      return names;
                    })
       .def_prop_ro("component_force_N",
-                   [](const SrpResult& r) {
-                     std::vector<Vec3> v;
-                     for (const auto& c : r.components) v.push_back(c.force_N);
-                     return toNumpy(v);
-                   })
+                   [](const SrpResult& r) { return vectorColumn(r.components, [](const ComponentResult& c) { return c.force_N; }); })
       .def_prop_ro("component_torque_Nm",
-                   [](const SrpResult& r) {
-                     std::vector<Vec3> v;
-                     for (const auto& c : r.components) v.push_back(c.torque_Nm);
-                     return toNumpy(v);
-                   })
+                   [](const SrpResult& r) { return vectorColumn(r.components, [](const ComponentResult& c) { return c.torque_Nm; }); })
       .def_prop_ro("hit_points_B",
-                   [](const SrpResult& r) {
-                     std::vector<Vec3> v;
-                     for (const auto& h : r.hits) v.push_back(h.point_B);
-                     return toNumpy(v);
-                   })
+                   [](const SrpResult& r) { return vectorColumn(r.hits, [](const HitRecord& h) { return h.point_B; }); })
       .def_prop_ro("hit_normals_B",
-                   [](const SrpResult& r) {
-                     std::vector<Vec3> v;
-                     for (const auto& h : r.hits) v.push_back(h.normal_B);
-                     return toNumpy(v);
-                   })
+                   [](const SrpResult& r) { return vectorColumn(r.hits, [](const HitRecord& h) { return h.normal_B; }); })
       .def_prop_ro("hit_forces_N",
-                   [](const SrpResult& r) {
-                     std::vector<Vec3> v;
-                     for (const auto& h : r.hits) v.push_back(h.force_N);
-                     return toNumpy(v);
-                   })
+                   [](const SrpResult& r) { return vectorColumn(r.hits, [](const HitRecord& h) { return h.force_N; }); })
       .def_prop_ro("hit_bounces",
-                   [](const SrpResult& r) {
-                     std::vector<std::int32_t> v;
-                     for (const auto& h : r.hits) v.push_back(h.bounce);
-                     return column(v);
-                   })
+                   [](const SrpResult& r) { return scalarColumn(r.hits, [](const HitRecord& h) { return std::int32_t{h.bounce}; }); })
       .def_prop_ro("hit_components",
-                   [](const SrpResult& r) {
-                     std::vector<std::int32_t> v;
-                     for (const auto& h : r.hits) v.push_back(h.component);
-                     return column(v);
-                   })
+                   [](const SrpResult& r) { return scalarColumn(r.hits, [](const HitRecord& h) { return std::int32_t{h.component}; }); })
       .def("report_json", &forceReportJson, "The JSON object `pixsrp force --json` prints")
       .def(
           "write_hits_ply",

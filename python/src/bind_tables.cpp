@@ -27,22 +27,6 @@
 namespace pixsrp::py {
 namespace {
 
-template <class Row, class F>
-nb::object columnOf(const std::vector<Row>& rows, F&& value) {
-  std::vector<double> v;
-  v.reserve(rows.size());
-  for (const Row& r : rows) v.push_back(value(r));
-  return toNumpy(std::move(v), {rows.size()});
-}
-
-template <class Row, class F>
-nb::object vectorsOfRows(const std::vector<Row>& rows, F&& value) {
-  std::vector<Vec3> v;
-  v.reserve(rows.size());
-  for (const Row& r : rows) v.push_back(value(r));
-  return toNumpy(v);
-}
-
 std::map<std::string, std::string> metadataMap(const TableMetadata& m) {
   return {{"pixsrp_version", m.version},
           {"model_file", m.modelFile},
@@ -98,15 +82,15 @@ void bindTables(nb::module_& m) {
       .def_prop_ro("mass_kg", [](const SrpTable& t) { return t.metadata.mass_kg; })
       .def_prop_ro("metadata", [](const SrpTable& t) { return metadataMap(t.metadata); })
       .def("__len__", [](const SrpTable& t) { return t.rows.size(); })
-      .def_prop_ro("lat_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.lat_deg; }); })
-      .def_prop_ro("lon_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.lon_deg; }); })
-      .def_prop_ro("eps_deg", [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.eps_deg; }); })
+      .def_prop_ro("lat_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.lat_deg; }); })
+      .def_prop_ro("lon_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.lon_deg; }); })
+      .def_prop_ro("eps_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.eps_deg; }); })
       .def_prop_ro("perturb_deg",
-                   [](const SrpTable& t) { return columnOf(t.rows, [](const SweepRow& r) { return r.direction.perturb_deg; }); })
-      .def_prop_ro("sun_B", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.direction.sun_B; }); })
-      .def_prop_ro("force_N", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.force_N; }); })
-      .def_prop_ro("accel_mps2", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.accel_mps2; }); })
-      .def_prop_ro("torque_Nm", [](const SrpTable& t) { return vectorsOfRows(t.rows, [](const SweepRow& r) { return r.torque_Nm; }); })
+                   [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.perturb_deg; }); })
+      .def_prop_ro("sun_B", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.direction.sun_B; }); })
+      .def_prop_ro("force_N", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.force_N; }); })
+      .def_prop_ro("accel_mps2", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.accel_mps2; }); })
+      .def_prop_ro("torque_Nm", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.torque_Nm; }); })
       .def(
           "write_csv",
           [](const SrpTable& t, const std::filesystem::path& path) {
@@ -174,10 +158,10 @@ void bindTables(nb::module_& m) {
       nb::arg("table"), nb::arg("order").none() = nb::none(), "The fit `pixsrp eps` writes beside its table");
 
   nb::class_<SpinTable>(m, "SpinTable", "Spin-averaged force and torque vs solar aspect angle, sun-spin-axis frame")
-      .def_prop_ro("gamma_deg", [](const SpinTable& t) { return columnOf(t.rows, [](const SpinRow& r) { return r.gamma_deg; }); })
-      .def_prop_ro("force_N", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.force_N; }); })
-      .def_prop_ro("accel_mps2", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.accel_mps2; }); })
-      .def_prop_ro("torque_Nm", [](const SpinTable& t) { return vectorsOfRows(t.rows, [](const SpinRow& r) { return r.torque_Nm; }); })
+      .def_prop_ro("gamma_deg", [](const SpinTable& t) { return scalarColumn(t.rows, [](const SpinRow& r) { return r.gamma_deg; }); })
+      .def_prop_ro("force_N", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.force_N; }); })
+      .def_prop_ro("accel_mps2", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.accel_mps2; }); })
+      .def_prop_ro("torque_Nm", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.torque_Nm; }); })
       .def_prop_ro("axis_B", [](const SpinTable& t) { return toNumpy(t.axes.axis_B); })
       .def_ro("phases", &SpinTable::phases)
       .def_prop_ro("metadata", [](const SpinTable& t) { return metadataMap(t.metadata); })

@@ -7,6 +7,7 @@
 #include <nanobind/ndarray.h>
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "pixsrp/vec.h"
@@ -25,6 +26,26 @@ nb::object toNumpy(std::vector<double>&& values, std::initializer_list<std::size
 /// n x 3 array of `vectors`.
 nb::object toNumpy(const std::vector<Vec3>& vectors);
 nb::object toNumpy(const Vec3& v);
+/// n x 3 array of `value(item)` for each of `items`.
+template <class Items, class F>
+nb::object vectorColumn(const Items& items, F&& value) {
+  std::vector<Vec3> v;
+  v.reserve(items.size());
+  for (const auto& item : items) v.push_back(value(item));
+  return toNumpy(v);
+}
+
+/// Array of `value(item)` for each of `items`, of the type `value` returns.
+template <class Items, class F>
+nb::object scalarColumn(const Items& items, F&& value) {
+  using T = std::decay_t<decltype(value(*items.begin()))>;
+  auto* owned = new std::vector<T>();
+  owned->reserve(items.size());
+  for (const auto& item : items) owned->push_back(value(item));
+  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
+  return nb::ndarray<nb::numpy, T>(owned->data(), {owned->size()}, owner).cast();
+}
+
 /// The rows of an n x 3 (or a 3-element) array.
 std::vector<Vec3> vectorsOf(const Vectors& a, const char* what);
 

@@ -228,6 +228,25 @@ def write_table(table: Table, path, format: str = "csv", system_name: Optional[s
 Table.write = write_table  # table.write(path, format=...)
 
 
+def _stats(r: ForceResult) -> dict:
+    """The trace's figures, as ``pixsrp force --json`` prints them beside the force."""
+    return {
+        "pixels": r.pixels,
+        "primary_rays": r.primary_rays,
+        "samples": r.samples,
+        "rays": r.rays,
+        "adaptive": r.adaptive,
+        "hits_per_bounce": r.hits_per_bounce,
+        "intercepted_area_m2": r.intercepted_area_m2,
+        "power_W": {"incident": r.incident_power_W, "absorbed": r.absorbed_power_W, "escaped": r.escaped_power_W,
+                    "untraced": r.untraced_power_W},
+        "seconds": r.seconds,
+    }
+
+
+ForceResult.stats = property(_stats)
+
+
 class Lookup:
     """A grid (CSV or SPAD), EPS table or Fourier model loaded once, evaluated as an orbit-determination code does
     (``pixsrp::eval``): bilinear on grids, linear in EPS, forces scaled by (AU/r)^2, thread-safe and vectorised."""

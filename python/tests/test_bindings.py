@@ -31,6 +31,9 @@ def test_force_is_the_command_lines(boxwing, cli, models, how, cli_args):
     assert r.rays == want["rays"] and r.pixels == want["pixels"]
     assert list(r.hits_per_bounce) == want["hits_per_bounce"]
     assert isinstance(r.force_N, np.ndarray) and r.force_N.shape == (3,)
+    stats = r.stats
+    assert stats["rays"] == want["rays"] and list(stats["hits_per_bounce"]) == want["hits_per_bounce"]
+    assert stats["power_W"]["incident"] == pytest.approx(want["power_W"]["incident"], rel=2e-9)
 
 
 def test_hit_cloud_is_the_command_lines(boxwing, cli, models, tmp_path):

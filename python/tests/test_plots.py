@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import matplotlib
 
@@ -95,7 +96,9 @@ def test_hit_cloud_colours_span_the_hit_forces(boxwing, tmp_path):
 
 
 def run_plot(*args):
-    return subprocess.run([sys.executable, "-m", "pixsrp.plot", *map(str, args)], capture_output=True, text=True)
+    """The installed ``pixsrp-plot`` command (beside this Python)."""
+    command = Path(sys.executable).with_name("pixsrp-plot")
+    return subprocess.run([str(command), *map(str, args)], capture_output=True, text=True)
 
 
 def test_the_pixsrp_plot_command_draws_every_kind_of_file(boxwing, grid, models, tmp_path):

@@ -53,6 +53,15 @@ std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool q
   };
 }
 
+std::function<void(const std::vector<std::size_t>&)> balanceReporter(bool quiet) {
+  return [quiet](const std::vector<std::size_t>& tracedByRank) {
+    if (quiet || tracedByRank.size() < 2) return;
+    std::string counts;
+    for (std::size_t r = 0; r < tracedByRank.size(); ++r) counts += fmt::format("{}rank {}: {}", r ? ", " : "", r, tracedByRank[r]);
+    std::cerr << fmt::format("pixsrp: directions traced by {}\n", counts);
+  };
+}
+
 void requireWritableOutput(const std::string& path, const char* option) {
   const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(parent))

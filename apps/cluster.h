@@ -13,6 +13,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "pixsrp/direction_run.h"
 
@@ -32,6 +33,10 @@ std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool q
 /// An InputError naming `path` unless its directory exists and may be written: found before a
 /// long sweep rather than at its end.
 void requireWritableOutput(const std::string& path, const char* option = "-o");
+
+/// What `RunControl::balance` reports (on stderr, unless `quiet` or alone): the directions each
+/// rank traced.
+std::function<void(const std::vector<std::size_t>&)> balanceReporter(bool quiet);
 
 /// Removes the checkpoint of a run whose table is written (nothing for an empty path).
 void removeFinishedCheckpoint(const std::string& path);

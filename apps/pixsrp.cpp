@@ -139,6 +139,7 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
   });
   app::ProgressBar bar(common.quiet || !cluster.isRoot(), "dirs/s", 1.0);
   p.control.resumed = app::resumeReporter(common.quiet, run.checkpoint);
+  p.control.balance = app::balanceReporter(common.quiet);
   SrpTable result = runSweep(*p.model, kind, step_deg, p.directions, p.settings,
                              [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();

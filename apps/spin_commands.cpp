@@ -129,6 +129,7 @@ int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) cons
   });
   ProgressBar bar(common_->quiet || !cluster.isRoot(), "dirs/s", 1.0);
   p.control.resumed = resumeReporter(common_->quiet, run_->checkpoint);
+  p.control.balance = balanceReporter(common_->quiet);
   SpinTable table =
       runSpinSweep(*p.model, p.spin, p.settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();

@@ -82,7 +82,7 @@ class TracingTeam {
               if (r) outbox.put(i, DirectionValues{r->force_N, r->accel_mps2, r->torque_Nm});
               queue.finished();
             },
-            wholeDirections);
+            wholeDirections, [&] { queue.close(true); });  // threads waiting for work end too
       } catch (...) {
         failure_ = std::current_exception();
       }
@@ -184,6 +184,7 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
   TracingTeam& team = here.team;
 
   std::vector<std::uint64_t> wants(static_cast<std::size_t>(ranks));
+  std::vector<std::size_t> tracedBy(static_cast<std::size_t>(ranks));
   int lastReports = 0, stopping = 0;
   std::size_t outstanding = 0;  // handed out, not yet back
   bool ended = false;
@@ -197,7 +198,7 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
   };
   for (;;) {
     bool teamDone = false;
-    for (const auto& [i, v] : outbox.take(kRound, teamDone)) record(i, v);
+    for (const auto& [i, v] : outbox.take(kRound, teamDone)) record(i, v), ++tracedBy[0];
     while (link) {
       const auto message = link->poll();
       if (!message) break;
@@ -205,6 +206,7 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
       if (reader.kind() != MessageKind::Report) throw std::logic_error("rank 0 received a message only rank 0 sends");
       const ReportMessage report = detail::decodeReport(reader);
       for (const auto& [i, v] : report.results) record(i, v);
+      tracedBy[static_cast<std::size_t>(message->first)] += report.results.size();
       if (report.stopping && !stopping) stopping = report.stopping;
       if (report.last) ++lastReports;
       else wants[static_cast<std::size_t>(message->first)] += report.want;
@@ -246,6 +248,7 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
   team.join();
   if (checkpoint) checkpoint->sync();
   if (link) link->flush();
+  if (control.balance) control.balance(tracedBy);
   if (stopping) throw RunStopped(stopping, done, total, control.checkpointPath);
   std::vector<DirectionValues> out;
   out.reserve(total);
@@ -296,6 +299,10 @@ void work(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& direc
       } else {
         throw std::logic_error("a rank received a message only rank 0 receives");
       }
+    }
+    if (teamDone && !ended && !stopSent) {  // the tracing threads failed
+      team.join();
+      throw std::logic_error("the tracing threads ended before the run");
     }
     if (ended && teamDone) {
       report.last = true;

@@ -114,7 +114,8 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
 
 void SrpModel::computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
                            const std::function<std::optional<std::size_t>()>& next,
-                           const std::function<void(std::size_t, const SrpResult*)>& done, bool wholeDirections) const {
+                           const std::function<void(std::size_t, const SrpResult*)>& done, bool wholeDirections,
+                           const std::function<void()>& onFailure) const {
   for (const auto& d : directions) validate(d.first, settings);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   TraceSettings each = settings;
@@ -140,8 +141,11 @@ void SrpModel::computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions,
       } catch (const TraceCancelled&) {
       } catch (...) {
         std::lock_guard<std::mutex> lock(failing);
-        if (!failure) failure = std::current_exception();
-        failed = true;
+        if (!failure) {
+          failure = std::current_exception();
+          failed = true;
+          if (onFailure) onFailure();
+        }
         continue;
       }
       std::lock_guard<std::mutex> lock(report);

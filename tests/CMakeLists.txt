@@ -42,7 +42,7 @@ target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"
   PIXSRP_SHARED_DATA="${PROJECT_SOURCE_DIR}/data"
   PIXSRP_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
-gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)  # a hang fails, not stalls the run
 
 # The command line: exit status 2 and no output file on bad input.
 if(TARGET pixsrp_cli)

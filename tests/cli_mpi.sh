@@ -22,8 +22,12 @@ grid=(grid "$model" --step 10 --pitch 1cm --quiet)
 run "$pixsrp" "${grid[@]}" -o "$work/grid1.csv"
 run "${mpi[@]}" -n 2 "$pixsrp" "${grid[@]}" -o "$work/grid2.csv"
 same "$work/grid1.csv" "$work/grid2.csv" "grid, 2 ranks"
-run "${mpi[@]}" -n 3 "$pixsrp" "${grid[@]}" --threads 1 -o "$work/grid3.csv"
+run "${mpi[@]}" -n 3 "$pixsrp" grid "$model" --step 10 --pitch 1cm --threads 1 -o "$work/grid3.csv"
 same "$work/grid1.csv" "$work/grid3.csv" "grid, 3 ranks of 1 thread"
+# Every rank took part, and between them they traced each of the 631 directions once.
+summary=$(grep -oE 'rank [0-9]+: [0-9]+' "$work/err" | awk '{n++; s += $3; if ($3 == 0) z = 1} END {print n, s, z + 0}')
+[ "$summary" = "3 631 0" ] ||
+  { echo "FAIL: the directions traced by rank are not reported as 3 non-zero counts adding up to 631:"; cat "$work/err"; fail=1; }
 run "${mpi[@]}" -n 2 "$pixsrp" grid "$model" --step 10 --pitch 1cm --quiet -o "$work/grid2.spo" --format spad
 run "$pixsrp" grid "$model" --step 10 --pitch 1cm --quiet -o "$work/grid1.spo" --format spad
 same "$work/grid1.spo" "$work/grid2.spo" "SPAD grid, 2 ranks"

@@ -206,6 +206,12 @@ TEST_F(DirectionRun, AStopOnAnyRankKeepsWhatIsDoneAndResumingGivesTheSameBits) {
   }
 }
 
+TEST_F(DirectionRun, TracingThatFailsEndsEveryRankWithoutWaiting) {
+  directions[5].first *= 2.0;  // not a unit vector: every rank's tracing threads refuse it
+  const Outcome o = runOn(3);
+  for (const auto& failure : o.failures) EXPECT_THROW(std::rethrow_exception(failure), std::invalid_argument);
+}
+
 TEST_F(DirectionRun, ACheckpointRank0CannotUseEndsEveryRank) {
   { std::ofstream(checkpoint) << "not a checkpoint\n"; }
   const Outcome o = runOn(3, [&](int, RunControl& c) {

@@ -52,6 +52,8 @@ struct RunControl {
   RankLink* ranks = nullptr;   // null: this process alone
   /// Called on rank 0 once the checkpoint is open, with the directions it already held.
   std::function<void(std::size_t saved, std::size_t total, std::size_t discardedLines)> resumed;
+  /// Called on rank 0 at the end (finished or stopped) with the directions each rank traced.
+  std::function<void(const std::vector<std::size_t>& tracedByRank)> balance;
 
   bool isRoot() const { return ranks == nullptr || ranks->rank() == 0; }
 };

@@ -73,10 +73,12 @@ class SrpModel {
   /// thread traces whole directions on a scene of its own, otherwise every thread traces each one
   /// in turn. `done(index, result)` follows each, one call at a time, with a null result for a
   /// direction given up on `settings.cancel`. `next()` may wait for work; it is called one call at
-  /// a time. The first exception of a trace stops the handing out and is rethrown at the end.
+  /// a time. The first exception of a trace stops the handing out and is rethrown at the end;
+  /// `failed()` is called at once then, so that a `next()` that waits can be woken (to return none).
   void computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
                    const std::function<std::optional<std::size_t>()>& next,
-                   const std::function<void(std::size_t index, const SrpResult* result)>& done, bool wholeDirections) const;
+                   const std::function<void(std::size_t index, const SrpResult* result)>& done, bool wholeDirections,
+                   const std::function<void()>& failed = {}) const;
 
  private:
   SrpResult computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;

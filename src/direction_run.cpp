@@ -207,11 +207,11 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
       const ReportMessage report = detail::decodeReport(reader);
       for (const auto& [i, v] : report.results) record(i, v);
       tracedBy[static_cast<std::size_t>(message->first)] += report.results.size();
-      if (report.stopping && !stopping) stopping = report.stopping;
+      if (report.stopping && !stopping && !ended) stopping = report.stopping;  // after the end: too late to matter
       if (report.last) ++lastReports;
       else wants[static_cast<std::size_t>(message->first)] += report.want;
     }
-    if (!stopping) stopping = signalOf(control);
+    if (!stopping && !ended) stopping = signalOf(control);
     if (stopping && !ended) {  // a signal here or on another rank stops every rank
       cancel = true;
       queue.close(true);

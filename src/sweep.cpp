@@ -68,6 +68,28 @@ std::vector<SweepDirection> epsSweep(double step_deg, double perturb_deg) {
   return out;
 }
 
+namespace {
+
+SweepDirection listDirectionTo(const Vec3& sun_B) {
+  SweepDirection d;
+  d.sun_B = d.articulationSun_B = sun_B;
+  latLonFromSun(d.sun_B, d.lat_deg, d.lon_deg);
+  return d;
+}
+
+}  // namespace
+
+SweepDirection listDirection(double lat_deg, double lon_deg) {
+  if (!(std::abs(lat_deg) <= 90.0)) throw std::invalid_argument(fmt::format("latitude {} is outside [-90, 90]", lat_deg));
+  return listDirectionTo(sunFromLatLon(lat_deg, lon_deg));
+}
+
+SweepDirection listDirection(const Vec3& sun_B) {
+  if (!sun_B.allFinite()) throw std::invalid_argument("the Sun vector must be finite");
+  if (sun_B.norm() < 1e-12) throw std::invalid_argument("the Sun vector must not be zero");
+  return listDirectionTo(sun_B.normalized());
+}
+
 std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std::string& fileName) {
   std::istringstream in(text);
   std::string line;
@@ -88,18 +110,11 @@ std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std
       throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", header.size(), cells.size()));
     std::vector<double> v;
     for (const auto& c : cells) v.push_back(detail::parseNumber(c, fileName, lineNo));
-    SweepDirection d;
-    if (v.size() == 2) {
-      if (std::abs(v[0]) > 90.0) throw InputError(fileName, lineNo, fmt::format("latitude {} is outside [-90, 90]", v[0]));
-      d.sun_B = sunFromLatLon(v[0], v[1]);
-    } else {
-      const Vec3 s(v[0], v[1], v[2]);
-      if (s.norm() < 1e-12) throw InputError(fileName, lineNo, "the Sun vector must not be zero");
-      d.sun_B = s.normalized();
+    try {
+      out.push_back(v.size() == 2 ? listDirection(v[0], v[1]) : listDirection(Vec3(v[0], v[1], v[2])));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fileName, lineNo, e.what());
     }
-    d.articulationSun_B = d.sun_B;
-    latLonFromSun(d.sun_B, d.lat_deg, d.lon_deg);
-    out.push_back(d);
   }
   if (header.empty()) throw InputError(fileName, lineNo, "no header row");
   if (out.empty()) throw InputError(fileName, lineNo, "no directions");

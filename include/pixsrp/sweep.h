@@ -29,6 +29,12 @@ std::vector<SweepDirection> latLonGrid(double step_deg);
 /// the nominal plane while the arrays stay set for the nominal Sun (SPEC 1). The step must divide 180.
 std::vector<SweepDirection> epsSweep(double step_deg, double perturb_deg = 0.0);
 
+/// One direction of a list (`pixsrp dirs`), arrays set for its Sun: from a latitude and longitude
+/// [deg], or from a Sun vector, normalised. Throws std::invalid_argument for a latitude outside
+/// [-90, 90], or a vector that is zero or not finite.
+SweepDirection listDirection(double lat_deg, double lon_deg);
+SweepDirection listDirection(const Vec3& sun_B);
+
 /// Directions from CSV text: a header row, then rows of either `lat_deg,lon_deg` or
 /// `sun_x,sun_y,sun_z` (normalised), chosen by the header. Throws InputError naming `fileName`
 /// and the line.

@@ -46,23 +46,15 @@ DEFAULT_SEED = 20040101
 
 Length = Union[str, float]
 
-_LENGTH_UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
-
 
 def length_m(value: Length) -> float:
-    """A length in metres from a number (metres) or a string such as ``"2mm"``, ``"0.5cm"``, ``"0.01"``."""
-    if isinstance(value, (int, float)):
-        v = float(value)
-    else:
-        text = str(value).strip()
-        for unit in ("mm", "cm", "m"):
-            if text.endswith(unit):
-                v = float(text[: -len(unit)]) * _LENGTH_UNITS[unit]
-                break
-        else:
-            v = float(text)
+    """A length in metres from a number (metres) or a string as ``--pitch`` reads it: ``"2mm"``, ``"0.5cm"``,
+    ``"3um"``, ``"0.01"``."""
+    if isinstance(value, str):
+        return _core.parse_length_m(value)
+    v = float(value)
     if not (v > 0.0 and math.isfinite(v)):
-        raise ValueError(f"a pitch must be a positive length, not {value!r}")
+        raise ValueError(f"{value!r} must be a positive length")
     return v
 
 
@@ -99,15 +91,16 @@ def _vectors(x, what: str) -> np.ndarray:
 
 
 def sun_from_latlon(lat_deg, lon_deg) -> np.ndarray:
-    """Sun unit vector(s) in B from latitude and longitude [deg] (SPEC 1)."""
-    lat, lon = np.radians(np.asarray(lat_deg, float)), np.radians(np.asarray(lon_deg, float))
-    return np.stack([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)], axis=-1)
+    """Sun unit vector(s) in B from latitude and longitude [deg] (SPEC 1), as the library computes them."""
+    lat, lon = np.broadcast_arrays(np.asarray(lat_deg, float), np.asarray(lon_deg, float))
+    out = np.array([_core.sun_from_latlon(a, b) for a, b in zip(lat.ravel(), lon.ravel())]).reshape(lat.shape + (3,))
+    return out
 
 
 def sun_from_eps(eps_deg, perturb_deg: float = 0.0) -> np.ndarray:
     """The Sun of a yaw-steered spacecraft at EPS angle(s) [deg], turned ``perturb_deg`` off the nominal plane (SPEC 1)."""
-    e, d = np.radians(np.asarray(eps_deg, float)), math.radians(perturb_deg)
-    return np.stack([math.cos(d) * np.sin(e), np.full_like(e, -math.sin(d)), math.cos(d) * np.cos(e)], axis=-1)
+    e = np.asarray(eps_deg, float)
+    return np.array([_core.sun_from_eps(x, float(perturb_deg)) for x in e.ravel()]).reshape(e.shape + (3,))
 
 
 class Model:
@@ -147,41 +140,31 @@ class Model:
         if perturb_deg and eps is None:
             raise ValueError("perturb_deg goes with eps")
         if sun is not None:
-            s = _vectors(sun, "sun")
-            if not np.all(np.isfinite(s)) or np.linalg.norm(s) < 1e-12:
-                raise ValueError("the Sun vector must be finite and not zero")
-            s = s / np.linalg.norm(s)
-            articulation = s
+            s = articulation = _core.direction_from_sun(_vectors(sun, "sun"))
         elif latlon is not None:
             lat, lon = (float(v) for v in latlon)
-            if abs(lat) > 90.0:
-                raise ValueError("latitude must lie in [-90, 90]")
-            s = articulation = sun_from_latlon(lat, lon)
+            s = articulation = _core.direction_from_latlon(lat, lon)
         else:
             if not 0.0 <= eps <= 180.0:
                 raise ValueError("the EPS angle must lie in [0, 180] deg")
-            articulation, s = sun_from_eps(eps), sun_from_eps(eps, perturb_deg)
-        return self._m.force(np.ascontiguousarray(s), np.ascontiguousarray(articulation), settings(**options), hits)
+            articulation, s = _core.sun_from_eps(eps, 0.0), _core.sun_from_eps(eps, perturb_deg)
+        return self._m.force(s, articulation, settings(**options), hits)
 
     def grid(self, step_deg: float = 2.5, *, checkpoint=None, resume: bool = False, **options) -> Table:
         """Lat/lon grid as ``pixsrp grid``: lon -180..180 (outer), lat -90..90 (inner), both ends included."""
-        return self._m.sweep("grid", float(step_deg), 0.0, None, settings(**options), _path(checkpoint), resume)
+        return self._m.sweep("grid", float(step_deg), 0.0, None, None, settings(**options), _path(checkpoint), resume)
 
     def eps(self, step_deg: float = 1.0, perturb_deg: float = 0.0, *, checkpoint=None, resume: bool = False, **options) -> Table:
         """EPS sweep 0..180 deg as ``pixsrp eps``; :func:`fit_fourier` gives the fit it writes beside its table."""
-        return self._m.sweep("eps", float(step_deg), float(perturb_deg), None, settings(**options), _path(checkpoint), resume)
+        return self._m.sweep("eps", float(step_deg), float(perturb_deg), None, None, settings(**options), _path(checkpoint), resume)
 
     def dirs(self, sun=None, *, latlon=None, checkpoint=None, resume: bool = False, **options) -> Table:
-        """Any list of directions as ``pixsrp dirs``: ``sun`` (n x 3, normalised here) or ``latlon`` (n x 2, [deg])."""
+        """Any list of directions as ``pixsrp dirs``: ``sun`` (n x 3, normalised) or ``latlon`` (n x 2, [deg])."""
         if (sun is None) == (latlon is None):
             raise ValueError("give one of sun and latlon")
-        if latlon is not None:
-            ll = np.asarray(latlon, float).reshape(-1, 2)
-            if np.any(np.abs(ll[:, 0]) > 90.0):
-                raise ValueError("latitudes must lie in [-90, 90]")
-            sun = sun_from_latlon(ll[:, 0], ll[:, 1])
-        suns = _vectors(sun, "sun").reshape(-1, 3)
-        return self._m.sweep("dirs", 0.0, 0.0, np.ascontiguousarray(suns), settings(**options), _path(checkpoint), resume)
+        suns = None if sun is None else _vectors(sun, "sun").reshape(-1, 3)
+        ll = None if latlon is None else np.ascontiguousarray(np.asarray(latlon, float).reshape(-1, 2))
+        return self._m.sweep("dirs", 0.0, 0.0, suns, ll, settings(**options), _path(checkpoint), resume)
 
     def spin(
         self, axis=(0.0, 0.0, 1.0), phases: int = 72, gamma_step_deg: float = 1.0, *, checkpoint=None, resume: bool = False, **options

@@ -20,6 +20,7 @@
 #include "pixsrp/spin.h"
 #include "pixsrp/sun.h"
 #include "pixsrp/sweep.h"
+#include "pixsrp/units.h"
 
 namespace pixsrp::py {
 namespace {
@@ -50,6 +51,15 @@ class InterruptScope {
  private:
   struct sigaction previous_ {};
 };
+
+/// The rows of an n x 2 (or a 2-element) array of latitudes and longitudes [deg].
+std::vector<std::pair<double, double>> latLonPairsOf(const Vectors& a) {
+  const bool one = a.ndim() == 1 && a.shape(0) == 2;
+  if (!one && !(a.ndim() == 2 && a.shape(1) == 2)) throw std::invalid_argument("latlon must be a pair or an n x 2 array");
+  std::vector<std::pair<double, double>> out(one ? 1 : a.shape(0));
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {a.data()[2 * i], a.data()[2 * i + 1]};
+  return out;
+}
 
 struct Model {
   std::unique_ptr<SrpModel> model;
@@ -137,6 +147,18 @@ void bindModel(nb::module_& m) {
           },
           nb::arg("path"), "The hit point cloud as a binary PLY file (SPEC 4.6)");
 
+  // The library's own conversions, so that Python gives the command line's directions and pitch
+  // to the bit.
+  m.def("parse_length_m", &parseLength_m, nb::arg("text"), "A length such as '2mm', '0.5cm', '3um' or '0.01' [m], as --pitch reads it");
+  m.def("sun_from_latlon", [](double lat_deg, double lon_deg) { return toNumpy(sunFromLatLon(lat_deg, lon_deg)); }, nb::arg("lat_deg"),
+        nb::arg("lon_deg"));
+  m.def("sun_from_eps", [](double eps_deg, double perturb_deg) { return toNumpy(sunFromEpsPerturbed(eps_deg, perturb_deg)); },
+        nb::arg("eps_deg"), nb::arg("perturb_deg"));
+  m.def("direction_from_sun", [](const Vectors& sun) { return toNumpy(listDirection(vectorsOf(sun, "sun").at(0)).sun_B); }, nb::arg("sun"),
+        "The Sun vector normalised, as --sun and `pixsrp dirs` take it (not zero)");
+  m.def("direction_from_latlon", [](double lat_deg, double lon_deg) { return toNumpy(listDirection(lat_deg, lon_deg).sun_B); },
+        nb::arg("lat_deg"), nb::arg("lon_deg"), "The Sun at a latitude and longitude [deg], as --latlon takes it (|lat| <= 90)");
+
   nb::class_<Model>(m, "Model", "A spacecraft file, checked and made ready to trace")
       .def_static("load", &loadModel, nb::arg("path"), nb::arg("threads") = 0, nb::arg("strict") = false)
       .def_static("parse", &parseModel, nb::arg("yaml"), nb::arg("file_name"), nb::arg("base_dir"), nb::arg("threads") = 0,
@@ -165,7 +187,7 @@ void bindModel(nb::module_& m) {
       .def(
           "sweep",
           [](const Model& s, const std::string& kind, double step_deg, double perturb_deg, std::optional<Vectors> suns,
-             const TraceSettings& settings, std::optional<std::string> checkpoint, bool resume) {
+             std::optional<Vectors> latlon, const TraceSettings& settings, std::optional<std::string> checkpoint, bool resume) {
             SweepKind k = SweepKind::List;
             std::vector<SweepDirection> directions;
             if (kind == "grid") {
@@ -175,14 +197,12 @@ void bindModel(nb::module_& m) {
               k = SweepKind::Eps;
               directions = epsSweep(step_deg, perturb_deg);
             } else if (kind == "dirs") {
-              if (!suns) throw std::invalid_argument("a list of directions needs its Sun vectors");
-              for (const Vec3& v : vectorsOf(*suns, "suns")) {
-                if (!v.allFinite() || v.norm() < 1e-12) throw std::invalid_argument("a Sun vector must be finite and not zero");
-                SweepDirection d;
-                d.sun_B = d.articulationSun_B = v.normalized();
-                latLonFromSun(d.sun_B, d.lat_deg, d.lon_deg);
-                directions.push_back(d);
-              }
+              // As `pixsrp dirs` reads its CSV rows: the same directions, to the bit.
+              if (suns.has_value() == latlon.has_value()) throw std::invalid_argument("a list of directions needs Sun vectors or lat/lon");
+              if (suns)
+                for (const Vec3& v : vectorsOf(*suns, "suns")) directions.push_back(listDirection(v));
+              else
+                for (const auto& [lat, lon] : latLonPairsOf(*latlon)) directions.push_back(listDirection(lat, lon));
             } else {
               throw std::invalid_argument("the sweep must be 'grid', 'eps' or 'dirs'");
             }
@@ -191,8 +211,8 @@ void bindModel(nb::module_& m) {
             InterruptScope interrupt;
             return runSweep(*s.model, k, step_deg, directions, settings, {}, control);
           },
-          nb::arg("kind"), nb::arg("step_deg"), nb::arg("perturb_deg"), nb::arg("suns").none(), nb::arg("settings"),
-          nb::arg("checkpoint").none(), nb::arg("resume"))
+          nb::arg("kind"), nb::arg("step_deg"), nb::arg("perturb_deg"), nb::arg("suns").none(), nb::arg("latlon").none(),
+          nb::arg("settings"), nb::arg("checkpoint").none(), nb::arg("resume"))
       .def(
           "spin",
           [](const Model& s, const Vectors& axis, int phases, double gammaStep_deg, const TraceSettings& settings,

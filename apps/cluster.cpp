@@ -38,13 +38,7 @@ int envInt(const char* name) {
   return v && *v ? std::atoi(v) : -1;
 }
 
-}  // namespace
-
-void RunOptions::addTo(CLI::App& cmd) {
-  cmd.add_option("--checkpoint", checkpoint, "Save each traced direction to this file as it finishes (crash-safe)");
-  cmd.add_flag("--resume", resume, "Continue the run saved in --checkpoint (a new one if the file is not there)");
-}
-
+/// How much of the run the checkpoint at `path` already held, and any torn end it left out.
 std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool quiet, const std::string& path) {
   return [quiet, path](std::size_t saved, std::size_t total, std::size_t discarded) {
     if (quiet) return;
@@ -53,6 +47,7 @@ std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool q
   };
 }
 
+/// The directions each rank traced (nothing when alone).
 std::function<void(const std::vector<std::size_t>&)> balanceReporter(bool quiet) {
   return [quiet](const std::vector<std::size_t>& tracedByRank) {
     if (quiet || tracedByRank.size() < 2) return;
@@ -62,11 +57,19 @@ std::function<void(const std::vector<std::size_t>&)> balanceReporter(bool quiet)
   };
 }
 
+/// An InputError naming `path` unless its directory exists and may be written.
 void requireWritableOutput(const std::string& path, const char* option) {
   const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(parent))
     throw InputError(option, 0, fmt::format("cannot write '{}': the directory '{}' does not exist", path, parent.string()));
   if (::access(parent.c_str(), W_OK) != 0) throw InputError(option, 0, fmt::format("cannot write '{}': the directory is not writable", path));
+}
+
+}  // namespace
+
+void RunOptions::addTo(CLI::App& cmd) {
+  cmd.add_option("--checkpoint", checkpoint, "Save each traced direction to this file as it finishes (crash-safe)");
+  cmd.add_flag("--resume", resume, "Continue the run saved in --checkpoint (a new one if the file is not there)");
 }
 
 void removeFinishedCheckpoint(const std::string& path) {
@@ -119,14 +122,20 @@ void Cluster::abortOthers(int) {}
 
 Cluster::~Cluster() = default;
 
-RunControl Cluster::control(const RunOptions& options) {
+RunControl Cluster::control(const RunOptions& options, const std::string& output, bool quiet) {
   if (options.resume && options.checkpoint.empty()) throw InputError("--resume", 0, "--resume needs --checkpoint FILE");
+  if (isRoot()) {
+    requireWritableOutput(output, "-o");
+    if (!options.checkpoint.empty()) requireWritableOutput(options.checkpoint, "--checkpoint");
+  }
   installStopHandlers();
   RunControl c;
   c.checkpointPath = options.checkpoint;
   c.resume = options.resume;
   c.stopSignal = &gStopSignal;
   c.ranks = link();
+  c.resumed = resumeReporter(quiet, options.checkpoint);
+  c.balance = balanceReporter(quiet);
   return c;
 }
 

@@ -26,18 +26,6 @@ struct RunOptions {
   void addTo(CLI::App& cmd);
 };
 
-/// What `RunControl::resumed` reports (on stderr, unless `quiet`): how much of the run the
-/// checkpoint at `path` already held, and any torn end it left out.
-std::function<void(std::size_t, std::size_t, std::size_t)> resumeReporter(bool quiet, const std::string& path);
-
-/// An InputError naming `path` unless its directory exists and may be written: found before a
-/// long sweep rather than at its end.
-void requireWritableOutput(const std::string& path, const char* option = "-o");
-
-/// What `RunControl::balance` reports (on stderr, unless `quiet` or alone): the directions each
-/// rank traced.
-std::function<void(const std::vector<std::size_t>&)> balanceReporter(bool quiet);
-
 /// Removes the checkpoint of a run whose table is written (nothing for an empty path).
 void removeFinishedCheckpoint(const std::string& path);
 
@@ -79,9 +67,12 @@ class Cluster {
     return std::move(*value);
   }
 
-  /// What traceDirections needs: the checkpoint options, the stop flag, the link to the others.
-  /// Installs the SIGINT and SIGTERM handlers that set the flag.
-  RunControl control(const RunOptions& options);
+  /// What traceDirections needs for a sweep that writes `output`: the checkpoint options, the
+  /// stop flag, the link to the others, and (unless `quiet`) reports on stderr of what a resumed
+  /// checkpoint held and of the directions each rank traced. On rank 0 it first checks that the
+  /// output's and the checkpoint's directories can be written: an InputError now, not after a
+  /// long sweep. Installs the SIGINT and SIGTERM handlers that set the flag.
+  RunControl control(const RunOptions& options, const std::string& output, bool quiet);
 
   /// After an internal error on this rank: the others would wait for it forever, so the whole job
   /// ends (MPI_Abort). Returns when this process is the only one.

@@ -128,18 +128,12 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
       throw InputError("--format", 0, fmt::format("{} files hold lat/lon grids: use pixsrp grid", format));
     if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
       throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
-    if (cluster.isRoot()) {
-      app::requireWritableOutput(table.output);
-      if (!run.checkpoint.empty()) app::requireWritableOutput(run.checkpoint, "--checkpoint");
-    }
+    q.control = cluster.control(run, table.output, common.quiet);
     q.settings = common.settings();
     q.model = std::make_unique<SrpModel>(common.loadForTracing(modelPath), common.threads);
-    q.control = cluster.control(run);
     return q;
   });
   app::ProgressBar bar(common.quiet || !cluster.isRoot(), "dirs/s", 1.0);
-  p.control.resumed = app::resumeReporter(common.quiet, run.checkpoint);
-  p.control.balance = app::balanceReporter(common.quiet);
   SrpTable result = runSweep(*p.model, kind, step_deg, p.directions, p.settings,
                              [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();

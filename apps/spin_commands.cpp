@@ -118,18 +118,12 @@ int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) cons
     const double steps = 180.0 / gammaStep_deg_;
     if (!(gammaStep_deg_ > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
       throw InputError("--gamma-step", 0, fmt::format("the step must divide 180 deg, not {}", gammaStep_deg_));
-    if (cluster.isRoot()) {
-      requireWritableOutput(output_);
-      if (!run_->checkpoint.empty()) requireWritableOutput(run_->checkpoint, "--checkpoint");
-    }
+    q.control = cluster.control(*run_, output_, common_->quiet);
     q.settings = common_->settings();
     q.model = std::make_unique<SrpModel>(common_->loadForTracing(model_), common_->threads);
-    q.control = cluster.control(*run_);
     return q;
   });
   ProgressBar bar(common_->quiet || !cluster.isRoot(), "dirs/s", 1.0);
-  p.control.resumed = resumeReporter(common_->quiet, run_->checkpoint);
-  p.control.balance = balanceReporter(common_->quiet);
   SpinTable table =
       runSpinSweep(*p.model, p.spin, p.settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();

@@ -2,7 +2,12 @@
 
 #include <mpi.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <deque>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 
 namespace pixsrp::mpi {

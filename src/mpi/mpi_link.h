@@ -1,13 +1,7 @@
 #pragma once
 // pixsrp_mpi: a distributed run's ranks over MPI (Debian's OpenMPI), for the command line. Kept
 // out of pixsrp::pixsrp so that the library and its users need no MPI.
-#include <cstddef>
-#include <cstdint>
-#include <deque>
 #include <memory>
-#include <optional>
-#include <utility>
-#include <vector>
 
 #include "pixsrp/direction_run.h"
 

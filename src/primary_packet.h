@@ -31,6 +31,24 @@ inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& d
   rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
 }
 
+/// Lane `lane` of `rh` left out of the cast: a well-formed ray with tnear > tfar. The lane's valid
+/// flag must be 0 too; the ray itself must still be valid because Embree's AVX2 build emulates
+/// rtcIntersect16 with 8-wide packets that check every lane's ray (its assertions abort on a lane
+/// with a NaN or a negative tnear), and a ray with tnear > tfar is one it skips.
+inline void disableLane(RTCRayHit16& rh, int lane) {
+  rh.ray.org_x[lane] = rh.ray.org_y[lane] = rh.ray.org_z[lane] = 0.0f;
+  rh.ray.dir_x[lane] = rh.ray.dir_y[lane] = 0.0f;
+  rh.ray.dir_z[lane] = 1.0f;
+  rh.ray.tnear[lane] = 1.0f;
+  rh.ray.tfar[lane] = 0.0f;
+  rh.ray.time[lane] = 0.0f;
+  rh.ray.mask[lane] = 0u;
+  rh.ray.id[lane] = static_cast<unsigned>(lane);
+  rh.ray.flags[lane] = 0;
+  rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+}
+
 /// Fills `rh` with rays along the array's direction from origin[0 .. 15] (in B), given to Embree
 /// in the scene's recentred frame (RayScene::sceneOrigin_B).
 inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, const Vec3& sceneOrigin_B, RTCRayHit16& rh) {
@@ -47,6 +65,8 @@ inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int 
     origin[lane] = pa.center_m(std::min(i, u1 - 1), std::min(j, v1 - 1));
   }
   fillParallelPacket(pa, origin, sceneOrigin_B, rh);
+  for (int lane = 0; lane < 16; ++lane)
+    if (!valid[lane]) disableLane(rh, lane);
 }
 
 }  // namespace pixsrp::detail

@@ -51,6 +51,13 @@ struct CommonOptions {
     return craft;
   }
 
+  /// How to run: the thread count (the rest the command sets).
+  TraceExecution execution() const {
+    TraceExecution e;
+    e.threads = threads;
+    return e;
+  }
+
   TraceSettings settings() const {
     TraceSettings s;
     try {
@@ -63,7 +70,6 @@ struct CommonOptions {
     s.diffuseRays = diffuseRays;
     s.seed = seed;
     s.flux_Wpm2 = flux;
-    s.threads = threads;
     s.adaptive = !uniform;
     return s;
   }

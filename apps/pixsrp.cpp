@@ -60,12 +60,13 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
     articulationSun_B = sunFromEps(*eps);
     sun_B = sunFromEpsPerturbed(*eps, perturb.value_or(0.0));
   }
-  settings.recordHits = !hitsPath.empty();
 
   const SrpModel model(common.loadForTracing(modelPath), common.threads);
   app::ProgressBar bar(common.quiet);
-  settings.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
-  const SrpResult result = model.compute(sun_B, articulationSun_B, settings);
+  TraceExecution execution = common.execution();
+  execution.recordHits = !hitsPath.empty();
+  execution.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
+  const SrpResult result = model.compute(sun_B, articulationSun_B, settings, execution);
   bar.finish();
   if (!hitsPath.empty()) writeFileAtomically(hitsPath, [&](std::ostream& out) { writeHitCloudPly(out, result.hits); }, true);
   std::cout << (json ? forceReportJson(result) : forceReportText(result));
@@ -129,6 +130,7 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
     if (format == "spad" && std::abs(step_deg - std::round(step_deg)) > 1e-12)
       throw InputError("--step", 0, fmt::format("SPAD files need a whole-degree step (GMAT reads it as an integer), not {}", step_deg));
     q.control = cluster.control(run, table.output, common.quiet);
+    q.control.threads = common.threads;
     q.settings = common.settings();
     q.model = std::make_unique<SrpModel>(common.loadForTracing(modelPath), common.threads);
     return q;
@@ -175,11 +177,12 @@ int runFit(const std::string& tablePath, int order, const std::string& output, b
 
 /// `pixsrp eval`: a table evaluated as an orbit-determination code would.
 int runEval(const std::string& tablePath, const std::optional<std::string>& sunText, const std::optional<double>& eps,
-            double distance_au, const std::optional<double>& mass, bool json) {
+            double distance_au, const std::optional<double>& mass, const std::optional<double>& flux, bool json) {
   if ((sunText ? 1 : 0) + (eps ? 1 : 0) != 1) throw InputError("eval", 0, "give exactly one of --sun and --eps");
   if (!(distance_au > 0.0) || !std::isfinite(distance_au)) throw InputError("--distance-au", 0, "the Sun distance must be positive");
   if (mass && !(*mass > 0.0)) throw InputError("--mass", 0, "the mass must be positive");
-  const eval::SrpLookup lookup = eval::SrpLookup::load(tablePath);
+  if (flux && (!(*flux > 0.0) || !std::isfinite(*flux))) throw InputError("--flux", 0, "the irradiance must be a positive number");
+  const eval::SrpLookup lookup = eval::SrpLookup::load(tablePath, flux.value_or(0.0));
   const double r_m = distance_au * kAstronomicalUnit_m, m = mass.value_or(0.0);
   eval::SrpValue v;
   if (sunText) {
@@ -286,7 +289,7 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   fitCmd->add_flag("--quiet", fitQuiet, "No report on stderr");
 
   std::optional<std::string> evalSun;
-  std::optional<double> evalEps, evalMass;
+  std::optional<double> evalEps, evalMass, evalFlux;
   double distanceAu = 1.0;
   bool evalJson = false;
   CLI::App* evalCmd = app.add_subcommand("eval", "Evaluate a table or Fourier model as an orbit-determination code would");
@@ -295,6 +298,9 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   evalCmd->add_option("--eps", evalEps, "EPS angle [deg] (eps tables and Fourier models)");
   evalCmd->add_option("--distance-au", distanceAu, "Sun distance [AU]")->capture_default_str();
   evalCmd->add_option("--mass", evalMass, "Spacecraft mass [kg] (default: the table's)");
+  evalCmd->add_option("--flux", evalFlux,
+                      "Solar irradiance at 1 AU [W/m^2] of your force model (default: a SPAD file's area vectors at 1361, a pixsrp "
+                      "table's forces as traced)");
   evalCmd->add_flag("--json", evalJson, "Print one JSON object");
 
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
@@ -333,7 +339,7 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   if (!cluster.isRoot()) return 0;
   if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
   if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
-  if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalJson);
+  if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalFlux, evalJson);
   if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
   return 1;
 }

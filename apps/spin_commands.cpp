@@ -119,6 +119,7 @@ int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) cons
     if (!(gammaStep_deg_ > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
       throw InputError("--gamma-step", 0, fmt::format("the step must divide 180 deg, not {}", gammaStep_deg_));
     q.control = cluster.control(*run_, output_, common_->quiet);
+    q.control.threads = common_->threads;
     q.settings = common_->settings();
     q.model = std::make_unique<SrpModel>(common_->loadForTracing(model_), common_->threads);
     return q;

@@ -97,9 +97,10 @@ int benchModel(const std::string& path, double pitch_m) {
           s.pitch_m = pitch_m;
           s.bounces = run.bounces;
           s.adaptive = run.adaptive;
-          s.threads = threads;
+          TraceExecution execution;
+          execution.threads = threads;
           const auto t0 = Clock::now();
-          const SrpResult r = model.compute(sun, s);
+          const SrpResult r = model.compute(sun, s, execution);
           f.seconds += seconds(t0);
           f.rays += r.rays, f.primaryRays += r.primaryRays;
           f.primaryHits += run.adaptive ? r.samples : r.hitsPerBounce[0];  // adaptive: fill not defined per ray

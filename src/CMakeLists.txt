@@ -1,6 +1,7 @@
 add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   articulation.cpp
   block_tracer.cpp
+  compute_each.cpp
   atomic_file.cpp
   checkpoint.cpp
   direction_run.cpp

@@ -12,6 +12,7 @@
 #include "pixsrp/sweep.h"
 #include "pixsrp/version.h"
 #include "run_messages.h"
+#include "compute_each.h"
 #include "work_queue.h"
 
 namespace pixsrp {
@@ -72,12 +73,15 @@ constexpr std::chrono::milliseconds kRound{1};
 class TracingTeam {
  public:
   TracingTeam(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
-              bool wholeDirections, WorkQueue& queue, Outbox& outbox, std::atomic<bool>& cancel)
+              int threads, bool wholeDirections, WorkQueue& queue, Outbox& outbox, std::atomic<bool>& cancel)
       : queue_(queue), cancel_(cancel) {
-    thread_ = std::thread([&, settings, wholeDirections] {
+    TraceExecution execution;
+    execution.threads = threads;
+    execution.cancel = &cancel;
+    thread_ = std::thread([&, settings, execution, wholeDirections] {
       try {
-        model.computeEach(
-            directions, settings, [&] { return queue.next(); },
+        detail::computeEach(
+            model, directions, settings, execution, [&] { return queue.next(); },
             [&](std::size_t i, const SrpResult* r) {
               if (r) outbox.put(i, DirectionValues{r->force_N, r->accel_mps2, r->torque_Nm});
               queue.finished();
@@ -111,32 +115,28 @@ class TracingTeam {
 /// What each rank traces with: the queue of directions handed to it, the results waiting to be
 /// passed on, the flag that gives up what is being traced, and the tracing threads.
 struct RankWork {
-  RankWork(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+  RankWork(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings, int threads,
            bool wholeDirections)
-      : team(model, directions, cancellable(settings), wholeDirections, queue, outbox, cancel) {}
-  TraceSettings cancellable(TraceSettings s) {
-    s.cancel = &cancel;
-    return s;
-  }
+      : team(model, directions, settings, threads, wholeDirections, queue, outbox, cancel) {}
   WorkQueue queue;
   Outbox outbox;
   std::atomic<bool> cancel = false;
   TracingTeam team;  // last: it starts tracing at once
 };
 
+int threadsOf(const RunControl& control) { return control.threads > 0 ? control.threads : omp_get_max_threads(); }
+
 int signalOf(const RunControl& control) { return control.stopSignal ? control.stopSignal->load() : 0; }
 
 /// Each thread traces whole directions when there are enough of them to go round every thread
 /// of every rank several times; otherwise each direction in turn has all the threads.
-bool tracesWholeDirections(std::size_t todo, const TraceSettings& settings, int ranks) {
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+bool tracesWholeDirections(std::size_t todo, int threads, int ranks) {
   return threads > 1 && todo >= 4 * static_cast<std::size_t>(threads) * static_cast<std::size_t>(ranks);
 }
 
 /// Directions kept queued on a rank: enough to keep every tracing thread busy while more are
 /// asked for.
-std::size_t queueDepth(bool wholeDirections, const TraceSettings& settings, bool remote) {
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+std::size_t queueDepth(bool wholeDirections, int threads, bool remote) {
   return (wholeDirections ? static_cast<std::size_t>(threads) : 1) + (remote ? 2 : 1);
 }
 
@@ -175,9 +175,10 @@ std::vector<DirectionValues> coordinate(const SrpModel& model, const std::vector
   std::size_t done = total - todo.size();
   if (progress && done > 0) progress(done, total);
 
-  const bool whole = tracesWholeDirections(todo.size(), settings, ranks);
-  const std::size_t depth = queueDepth(whole, settings, false);
-  RankWork here(model, directions, settings, whole);
+  const int threads = threadsOf(control);
+  const bool whole = tracesWholeDirections(todo.size(), threads, ranks);
+  const std::size_t depth = queueDepth(whole, threads, false);
+  RankWork here(model, directions, settings, threads, whole);
   WorkQueue& queue = here.queue;
   Outbox& outbox = here.outbox;
   std::atomic<bool>& cancel = here.cancel;
@@ -262,9 +263,10 @@ void work(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& direc
   RankLink& link = *control.ranks;
   if (link.minimum(1) == 0) throw PeerFailed();
   const std::size_t todo = link.broadcast(0);
-  const bool whole = tracesWholeDirections(todo, settings, link.size());
-  const std::size_t depth = queueDepth(whole, settings, true);
-  RankWork here(model, directions, settings, whole);
+  const int threads = threadsOf(control);
+  const bool whole = tracesWholeDirections(todo, threads, link.size());
+  const std::size_t depth = queueDepth(whole, threads, true);
+  RankWork here(model, directions, settings, threads, whole);
   WorkQueue& queue = here.queue;
   Outbox& outbox = here.outbox;
   std::atomic<bool>& cancel = here.cancel;
@@ -325,11 +327,8 @@ void work(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& direc
 std::vector<DirectionValues> traceDirections(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>& directions,
                                              const TraceSettings& settings, const RunControl& control, const std::string& sweep,
                                              const std::function<void(std::size_t, std::size_t)>& progress) {
-  TraceSettings s = settings;
-  s.recordHits = false;
-  s.progress = nullptr;
-  if (control.isRoot()) return coordinate(model, directions, s, control, sweep, progress);
-  work(model, directions, s, control);
+  if (control.isRoot()) return coordinate(model, directions, settings, control, sweep, progress);
+  work(model, directions, settings, control);
   return {};
 }
 

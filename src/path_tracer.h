@@ -27,9 +27,10 @@ class PathTracer {
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
   /// (mirror_escape.h).
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<OutlineMesh>& outlines,
-             const std::vector<std::vector<char>>& escapes, const PixelArray& pa, const TraceSettings& settings)
+             const std::vector<std::vector<char>>& escapes, const PixelArray& pa, const TraceSettings& settings,
+             bool recordHits)
       : scene_(scene), craft_(scene.craft()), optics_(optics), outlines_(outlines), escapes_(escapes), pa_(pa),
-        settings_(settings), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
+        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
 
   const PixelArray& pixelArray() const { return pa_; }
 
@@ -74,6 +75,7 @@ class PathTracer {
       valid[lane] = lane < n ? -1 : 0;
     }
     fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
+    for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     // Lane k records into its own run of bounces + 1 steps of the pool (a sample path has no
     // more), and the runs are closed up in lane order afterwards.
@@ -131,7 +133,7 @@ class PathTracer {
     sink.hit(hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque, power_W,
              power_W * optics.absorbed());
     if constexpr (Sink::kRecordsHits)
-      if (settings_.recordHits) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
+      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};
   }
 
@@ -239,7 +241,10 @@ class PathTracer {
           if (++src.issued == settings_.diffuseRays) ++packet.nextSource;
         }
         valid[lane] = packet.live[lane] ? -1 : 0;
-        if (!packet.live[lane]) continue;
+        if (!packet.live[lane]) {
+          disableLane(rh, lane);
+          continue;
+        }
         ++liveCount;
         setLane(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
@@ -274,6 +279,7 @@ class PathTracer {
   const std::vector<std::vector<char>>& escapes_;
   const PixelArray& pa_;
   const TraceSettings& settings_;
+  bool recordHits_;
   double pixelPower_W_;
 };
 

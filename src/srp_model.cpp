@@ -20,6 +20,7 @@
 #include "path_tracer.h"
 #include "pixsrp/articulation.h"
 #include "pixsrp/pixel_array.h"
+#include "compute_each.h"
 
 namespace pixsrp {
 
@@ -31,7 +32,8 @@ using detail::RayScene;
 
 struct SrpModel::Impl {
   Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads) {
-    scenes.push_back(std::make_unique<RayScene>(craft, threads));
+    all.push_back(std::make_unique<RayScene>(craft, threads));
+    idle.push_back(all.back().get());
     for (const auto& m : craft.materials) optics.push_back(m.optics);
     for (const auto& c : craft.components) {
       outlines.push_back(detail::outlineOf(c, optics));
@@ -42,16 +44,43 @@ struct SrpModel::Impl {
       if (o.curved) outlineEdges += 4 * detail::kOutlineSegments;
     }
   }
-  /// Scene k, built on first use: each direction traced at the same time needs its own pose.
-  RayScene& scene(std::size_t k) {
-    std::lock_guard<std::mutex> lock(mutex);
-    while (scenes.size() <= k) scenes.push_back(std::make_unique<RayScene>(craft, threads));
-    return *scenes[k];
-  }
+
+  /// A scene no other call is posing, for the length of one compute(): an idle one of the pool,
+  /// or a new one (built outside the lock, then kept).
+  class Lease {
+   public:
+    explicit Lease(Impl& impl) : impl_(impl) {
+      {
+        std::lock_guard<std::mutex> lock(impl_.mutex);
+        if (!impl_.idle.empty()) {
+          scene_ = impl_.idle.back();
+          impl_.idle.pop_back();
+          return;
+        }
+      }
+      auto built = std::make_unique<RayScene>(impl_.craft, impl_.threads);
+      scene_ = built.get();
+      std::lock_guard<std::mutex> lock(impl_.mutex);
+      impl_.all.push_back(std::move(built));
+    }
+    ~Lease() {
+      std::lock_guard<std::mutex> lock(impl_.mutex);
+      impl_.idle.push_back(scene_);
+    }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    RayScene& scene() const { return *scene_; }
+
+   private:
+    Impl& impl_;
+    RayScene* scene_ = nullptr;
+  };
+
   const Spacecraft& craft;
   int threads;
-  std::mutex mutex;
-  std::vector<std::unique_ptr<RayScene>> scenes;
+  mutable std::mutex mutex;
+  std::vector<std::unique_ptr<RayScene>> all;  // every scene built
+  std::vector<RayScene*> idle;                 // those no call is using
   std::vector<Optics> optics;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
@@ -61,8 +90,10 @@ namespace {
 
 constexpr std::size_t kBlocksPerBatch = 4096;  // blocks of 64 x 64 pixels between progress reports
 
-void validate(const Vec3& sun_B, const TraceSettings& s) {
+void validate(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& s) {
   if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");
+  if (!articulationSun_B.allFinite() || std::abs(articulationSun_B.norm() - 1.0) > 1e-9)
+    throw std::invalid_argument("the articulation Sun direction must be a unit vector");
   if (!(s.pitch_m > 0.0) || !std::isfinite(s.pitch_m)) throw std::invalid_argument("the pitch must be positive");
   if (s.bounces < 0) throw std::invalid_argument("the bounce count must not be negative");
   if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
@@ -75,17 +106,18 @@ SrpModel::SrpModel(Spacecraft craft, int threads) : craft_(std::move(craft)), im
 
 SrpModel::~SrpModel() = default;
 
-SrpResult SrpModel::compute(const Vec3& sun_B, const TraceSettings& settings) const {
-  return compute(sun_B, sun_B, settings);
+std::size_t SrpModel::sceneCount() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->all.size();
 }
 
-SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const {
-  return computeOn(0, sun_B, articulationSun_B, settings);
+SrpResult SrpModel::compute(const Vec3& sun_B, const TraceSettings& settings, const TraceExecution& execution) const {
+  return compute(sun_B, sun_B, settings, execution);
 }
 
 std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
-                                            const std::function<void(std::size_t, std::size_t)>& progress) const {
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+                                            int threadCount, const std::function<void(std::size_t, std::size_t)>& progress) const {
+  const int threads = threadCount > 0 ? threadCount : omp_get_max_threads();
   std::vector<SrpResult> results(directions.size());
   std::size_t handedOut = 0, done = 0;
   bool cancelled = false;
@@ -93,8 +125,10 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
   // directions on a scene of its own, and nothing runs serially between them. A direction's
   // result is the same either way (its blocks are summed in a fixed order).
   const bool whole = directions.size() >= 4 * static_cast<std::size_t>(threads) && threads > 1;
-  computeEach(
-      directions, settings,
+  TraceExecution execution;
+  execution.threads = threads;
+  detail::computeEach(
+      *this, directions, settings, execution,
       [&]() -> std::optional<std::size_t> {
         if (handedOut == directions.size()) return std::nullopt;
         return handedOut++;
@@ -112,71 +146,23 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
   return results;
 }
 
-void SrpModel::computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
-                           const std::function<std::optional<std::size_t>()>& next,
-                           const std::function<void(std::size_t, const SrpResult*)>& done, bool wholeDirections,
-                           const std::function<void()>& onFailure) const {
-  for (const auto& d : directions) validate(d.first, settings);
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-  TraceSettings each = settings;
-  each.progress = nullptr;
-  if (wholeDirections) {
-    each.threads = 1;
-    for (int k = 0; k < threads; ++k) impl_->scene(static_cast<std::size_t>(k));
-  }
-  std::exception_ptr failure;
-  std::atomic<bool> failed = false;
-  std::mutex handOut, report, failing;
-  const auto work = [&](std::size_t sceneIndex) {
-    for (;;) {
-      std::optional<std::size_t> i;
-      {
-        std::lock_guard<std::mutex> lock(handOut);
-        if (!failed) i = next();
-      }
-      if (!i) return;
-      std::optional<SrpResult> r;
-      try {
-        r = computeOn(sceneIndex, directions[*i].first, directions[*i].second, each);
-      } catch (const TraceCancelled&) {
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failing);
-        if (!failure) {
-          failure = std::current_exception();
-          failed = true;
-          if (onFailure) onFailure();
-        }
-        continue;
-      }
-      std::lock_guard<std::mutex> lock(report);
-      done(*i, r ? &*r : nullptr);
-    }
-  };
-  if (wholeDirections) {
-#pragma omp parallel num_threads(threads)
-    work(static_cast<std::size_t>(omp_get_thread_num()));
-  } else {
-    work(0);  // each direction in parallel over its blocks
-  }
-  if (failure) std::rethrow_exception(failure);
-}
-
-SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B,
-                              const TraceSettings& settings) const {
-  validate(sun_B, settings);
+SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
+                            const TraceExecution& execution) const {
+  validate(sun_B, articulationSun_B, settings);
   const auto start = std::chrono::steady_clock::now();
-  RayScene& scene = impl_->scene(sceneIndex);
+  const Impl::Lease lease(*impl_);
+  RayScene& scene = lease.scene();
   scene.setPose(poseFor(craft_, articulationSun_B));
   const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
   // Refinement traces sample paths, which neither scatter diffuse rays nor make a uniform cloud.
   // A mesh with more outline edges than one per 32 pixels (a dense mesh, whose every edge is a
   // crease) is refined nearly everywhere, and the edge mask costs more than sampling saves.
-  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !settings.recordHits &&
+  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !execution.recordHits &&
                         32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const PathTracer tracer(scene, impl_->optics, impl_->outlines, escapes, pa, settings);
+  const PathTracer tracer(scene, impl_->optics, impl_->outlines, escapes, pa, settings, execution.recordHits);
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 
   const std::size_t blockCount = footprint.blockCount();
@@ -185,7 +171,7 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
   total.reset(nComponents, settings.bounces);
   std::vector<Accumulator> partial(std::min(blockCount, kBlocksPerBatch));
   std::vector<char> used(partial.size());
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = execution.threads > 0 ? execution.threads : omp_get_max_threads();
 
   for (std::size_t first = 0; first < blockCount; first += kBlocksPerBatch) {
     const std::size_t count = std::min(kBlocksPerBatch, blockCount - first);
@@ -197,7 +183,7 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
       BlockTracer blocks(tracer, footprint, torqueScale_m);
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t k = 0; k < count; ++k) {
-        if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) continue;
+        if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;
         const std::size_t block = first + k;
         const int bu = static_cast<int>(block % static_cast<std::size_t>(footprint.blocksU()));
         const int bv = static_cast<int>(block / static_cast<std::size_t>(footprint.blocksU()));
@@ -209,10 +195,10 @@ SrpResult SrpModel::computeOn(std::size_t sceneIndex, const Vec3& sun_B, const V
         partial[k].takeFrom(local);
       }
     }
-    if (settings.cancel && settings.cancel->load()) throw TraceCancelled();
+    if (execution.cancel && execution.cancel->load()) throw TraceCancelled();
     for (std::size_t k = 0; k < count; ++k)
       if (used[k]) total.add(partial[k]);  // fixed order: thread-count independent
-    if (settings.progress) settings.progress(pa.size() * (first + count) / blockCount, pa.size());
+    if (execution.progress) execution.progress(pa.size() * (first + count) / blockCount, pa.size());
   }
 
   SrpResult r;

@@ -62,6 +62,8 @@ if(TARGET pixsrp_cli)
     add_test(NAME python.pytest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)
     set_tests_properties(python.pytest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   endif()
+  # Every table, fit, hit cloud and report of the bundled models, byte for byte (golden/).
+  add_test(NAME golden.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 

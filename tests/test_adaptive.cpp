@@ -17,11 +17,12 @@ struct Pair {
 Pair both(const SrpModel& model, const Vec3& sun, double pitch_m, int threads = 0) {
   TraceSettings s;
   s.pitch_m = pitch_m;
-  s.threads = threads;
+  TraceExecution run;
+  run.threads = threads;
   Pair p;
-  p.adaptive = model.compute(sun, s);
+  p.adaptive = model.compute(sun, s, run);
   s.adaptive = false;
-  p.uniform = model.compute(sun, s);
+  p.uniform = model.compute(sun, s, run);
   EXPECT_TRUE(p.adaptive.adaptive);
   EXPECT_FALSE(p.uniform.adaptive);
   return p;

@@ -106,10 +106,11 @@ TEST(Diffuse, SameSeedSameResultAnyThreadCount) {
   s.pitch_m = 1e-2;
   s.diffuseRays = 8;
   s.bounces = 3;
-  s.threads = 1;
-  const SrpResult one = model.compute(Vec3(0.3, 0.2, 1.0).normalized(), s);
-  s.threads = 2;
-  const SrpResult two = model.compute(Vec3(0.3, 0.2, 1.0).normalized(), s);
+  TraceExecution run;
+  run.threads = 1;
+  const SrpResult one = model.compute(Vec3(0.3, 0.2, 1.0).normalized(), s, run);
+  run.threads = 2;
+  const SrpResult two = model.compute(Vec3(0.3, 0.2, 1.0).normalized(), s, run);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(one.force_N[k], two.force_N[k]);  // bit-identical by design
   EXPECT_EQ(one.hitsPerBounce, two.hitsPerBounce);
   s.seed = 99;

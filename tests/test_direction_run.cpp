@@ -97,7 +97,6 @@ struct DirectionRun : ::testing::Test {
     for (const SweepDirection& d : latLonGrid(20.0))
       if (std::abs(d.lat_deg) < 90.0) directions.emplace_back(d.sun_B, d.articulationSun_B);
     settings.pitch_m = 0.04;
-    settings.threads = 1;
   }
   ~DirectionRun() override { fs::remove(checkpoint); }
 
@@ -121,6 +120,7 @@ struct DirectionRun : ::testing::Test {
     for (int r = 0; r < n; ++r)
       threads.emplace_back([&, r] {
         RunControl c;
+        c.threads = 1;
         c.ranks = n > 1 ? &ranks.link(r) : nullptr;
         c.resumed = [&](std::size_t saved, std::size_t, std::size_t) { out.resumedSaved = saved; };
         if (adjust) adjust(r, c);
@@ -137,9 +137,8 @@ struct DirectionRun : ::testing::Test {
 
   std::vector<SrpResult> reference() const {
     const SrpModel model(Spacecraft(craft), 2);
-    TraceSettings s = settings;
-    s.threads = 2;  // each direction by both threads, or whole directions per thread: the same bits
-    return model.computeAll(directions, s);
+    // Each direction by both threads, or whole directions per thread: the same bits.
+    return model.computeAll(directions, settings, 2);
   }
 };
 

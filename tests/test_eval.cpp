@@ -2,6 +2,7 @@
 // continuity across lon +-180 and at the poles, (AU/r)^2 and mass scaling, and the CSV round trip.
 #include <omp.h>
 
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "pixsrp/sun.h"
 #include "pixsrp/sweep.h"
 #include "pixsrp/table_csv.h"
+#include "pixsrp/table_formats.h"
 #include "test_util.h"
 
 namespace pixsrp::test {
@@ -137,7 +139,7 @@ TEST(Eval, EpsTableLinearBetweenRows) {
   const eval::SrpLookup lookup = eval::SrpLookup::fromCsv(csvOf(t), "e.csv");
   EXPECT_EQ(lookup.atEps(30.0).force_N, t.rows[3].force_N);
   EXPECT_LT((lookup.atEps(34.0).force_N - (0.6 * t.rows[3].force_N + 0.4 * t.rows[4].force_N)).norm(), 1e-20);
-  EXPECT_THROW(lookup.atEps(181.0), std::invalid_argument);
+  EXPECT_THROW(lookup.atEps(181.0), InputError);
   EXPECT_THROW(lookup.atSun(Vec3::UnitZ()), InputError);
 }
 
@@ -159,6 +161,59 @@ TEST(Eval, BadTables) {
   t = syntheticGrid(30.0);
   std::swap(t.rows[0], t.rows[1]);
   EXPECT_THROW(eval::SrpLookup::fromCsv(csvOf(t), "x.csv"), InputError);  // out of order
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();
+
+/// Bad arguments to the lookup are InputError, never undefined behaviour (a NaN once reached an
+/// int cast), and the lookup keeps working after.
+TEST(Eval, BadArgumentsAreInputErrors) {
+  SrpTable t = syntheticGrid(30.0);
+  t.metadata.flux_Wpm2 = 1361.0;
+  const eval::SrpLookup lookup = eval::SrpLookup::fromCsv(csvOf(t), "g.csv");
+  for (const Vec3& bad : {Vec3(NAN, 0, 0), Vec3(0, 0, 0), Vec3(INFINITY, 0, 0), Vec3(-INFINITY, NAN, 1)})
+    EXPECT_THROW(lookup.atSun(bad), InputError) << bad.transpose();
+  for (const double r : {0.0, -1.0, kNaN, kInf}) EXPECT_THROW(lookup.atSun(Vec3::UnitX(), r), InputError) << r;
+  for (const double m : {-1.0, kNaN, kInf}) EXPECT_THROW(lookup.atSun(Vec3::UnitX(), kAstronomicalUnit_m, m), InputError) << m;
+  for (const double lat : {kNaN, 90.5, -1e300}) EXPECT_THROW(lookup.atLatLon(lat, 0.0), InputError) << lat;
+  EXPECT_THROW(lookup.atLatLon(0.0, NAN), InputError);
+  EXPECT_THROW(lookup.atEps(10.0), InputError);  // a grid is not evaluated at an EPS angle
+  // A Sun vector need not be a unit vector, even one whose norm overflows or underflows.
+  const Vec3 unit = lookup.atSun(Vec3(1, 1, 0)).force_N;
+  EXPECT_EQ(lookup.atSun(Vec3(1e308, 1e308, 0)).force_N, unit);
+  EXPECT_EQ(lookup.atSun(Vec3(1e-320, 1e-320, 0)).force_N, unit);
+  // Longitudes beyond +-180 deg are taken modulo 360.
+  EXPECT_LT((lookup.atLatLon(20.0, 190.0).force_N - lookup.atLatLon(20.0, -170.0).force_N).norm(), 1e-20);
+  EXPECT_LT((lookup.atLatLon(20.0, -535.0).force_N - lookup.atLatLon(20.0, -175.0).force_N).norm(), 1e-20);
+
+  SrpTable e;
+  e.kind = SweepKind::Eps;
+  e.step_deg = 90.0;
+  e.metadata.mass_kg = 10.0;
+  for (const SweepDirection& d : epsSweep(90.0)) e.rows.push_back({d, field(d.sun_B), field(d.sun_B) / 10.0, Vec3::Zero()});
+  const eval::SrpLookup eps = eval::SrpLookup::fromCsv(csvOf(e), "e.csv");
+  for (const double bad : {kNaN, kInf, -0.5, 180.5}) EXPECT_THROW(eps.atEps(bad), InputError) << bad;
+  EXPECT_NO_THROW(eps.atEps(180.0));
+}
+
+/// SPAD files hold F / P: the force is P = flux / c times them at the flux the caller's model
+/// assumes; a pixsrp table's forces scale from the flux they were traced at.
+TEST(Eval, FluxOfTheCallersForceModel) {
+  SrpTable t = syntheticGrid(30.0);
+  t.metadata.flux_Wpm2 = 1361.0;
+  std::ostringstream spad;
+  writeSpad(spad, t, "synthetic");
+  const Vec3 sun = Vec3(0.3, -0.2, 0.9).normalized();
+  const Vec3 at1361 = eval::SrpLookup::fromSpad(spad.str(), "g.spo").atSun(sun, kAstronomicalUnit_m, 1000.0).force_N;
+  const eval::SrpLookup at1300 = eval::SrpLookup::fromSpad(spad.str(), "g.spo", 1300.0);
+  EXPECT_EQ(at1300.flux_Wpm2(), 1300.0);
+  EXPECT_LT(relErr(at1300.atSun(sun, kAstronomicalUnit_m, 1000.0).force_N, at1361 * (1300.0 / 1361.0)), 1e-14);
+  const Vec3 csv1361 = eval::SrpLookup::fromCsv(csvOf(t), "g.csv").atSun(sun).force_N;
+  EXPECT_LT(relErr(csv1361, at1361), 1e-9);  // the SPAD file holds 10 digits
+  EXPECT_LT(relErr(eval::SrpLookup::fromCsv(csvOf(t), "g.csv", 1300.0).atSun(sun).force_N, csv1361 * (1300.0 / 1361.0)), 1e-14);
+  for (const double bad : {-1.0, kNaN, kInf}) EXPECT_THROW(eval::SrpLookup::fromSpad(spad.str(), "g.spo", bad), InputError);
+  SrpTable unknown = syntheticGrid(30.0);  // no flux_Wpm2 recorded: nothing to scale from
+  EXPECT_THROW(eval::SrpLookup::fromCsv(csvOf(unknown), "u.csv", 1300.0), InputError);
 }
 
 }  // namespace

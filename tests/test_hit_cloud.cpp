@@ -14,9 +14,10 @@ namespace {
 TEST(HitCloud, RecordsMatchTheHits) {
   TraceSettings s;
   s.pitch_m = 0.05;
-  s.recordHits = true;
+  TraceExecution run;
+  run.recordHits = true;
   const SrpModel model(craftOf({makeBox(Vec3::Zero(), Vec3::Ones())}, {Optics{0.5, 1.0}}, {{0, 0}}));
-  const SrpResult r = model.compute(Vec3(1, 1, 1).normalized(), s);
+  const SrpResult r = model.compute(Vec3(1, 1, 1).normalized(), s, run);
   ASSERT_EQ(r.hits.size(), r.hitsPerBounce[0]);  // a convex box: primary hits only
   Vec3 sum = Vec3::Zero();
   for (const auto& h : r.hits) sum += h.force_N;

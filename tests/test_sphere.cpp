@@ -66,8 +66,9 @@ TEST(Sphere, RecordedHitsLieOnTheSurfaceWithRadialNormals) {
   const SrpModel model(craftOf({sphere}, {Optics{0.9, 1.0}}, {{0, 0}}));
   TraceSettings s;
   s.pitch_m = 1e-2;
-  s.recordHits = true;
-  const SrpResult r = model.compute(Vec3(0.2, 0.9, -0.4).normalized(), s);
+  TraceExecution run;
+  run.recordHits = true;
+  const SrpResult r = model.compute(Vec3(0.2, 0.9, -0.4).normalized(), s, run);
   ASSERT_GT(r.hits.size(), 10000u);
   double worstRadius = 0.0, worstNormal = 0.0;
   for (const HitRecord& h : r.hits) {

@@ -135,10 +135,11 @@ TEST(Sweep, TablesIdenticalForOneAndTwoThreads) {
   const SrpModel model(wingCraft(true));
   TraceSettings s;
   s.pitch_m = 1e-2;
-  s.threads = 1;
-  const SrpTable one = runSweep(model, SweepKind::LatLonGrid, 30.0, latLonGrid(30.0), s);
-  s.threads = 2;
-  const SrpTable two = runSweep(model, SweepKind::LatLonGrid, 30.0, latLonGrid(30.0), s);
+  RunControl run;
+  run.threads = 1;
+  const SrpTable one = runSweep(model, SweepKind::LatLonGrid, 30.0, latLonGrid(30.0), s, {}, run);
+  run.threads = 2;
+  const SrpTable two = runSweep(model, SweepKind::LatLonGrid, 30.0, latLonGrid(30.0), s, {}, run);
   ASSERT_EQ(one.rows.size(), two.rows.size());
   for (std::size_t i = 0; i < one.rows.size(); ++i) {
     EXPECT_EQ(one.rows[i].force_N, two.rows[i].force_N);  // bit-identical by design

@@ -44,6 +44,7 @@ class RankLink {
 };
 
 struct RunControl {
+  int threads = 0;             // tracing threads on this rank (0 = every core)
   std::string checkpointPath;  // empty: no checkpoint
   bool resume = false;         // continue the checkpoint at checkpointPath (a new one if there is none)
   /// Non-zero (the signal's number) asks the run to stop: directions being traced are given up,

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -14,6 +13,7 @@
 
 namespace pixsrp {
 
+/// What changes the answer: two traces with equal settings give the same bits.
 struct TraceSettings {
   double pitch_m = kDefaultPitch_m;     // pixel spacing
   int bounces = kDefaultBounces;        // reflections followed after the first hit
@@ -21,68 +21,67 @@ struct TraceSettings {
   /// primary hit and specular chain), sharing its diffusely reflected power. Each such ray then
   /// goes on as one ray carrying all the light reflected where it strikes, specularly with
   /// probability mu, diffusely otherwise. 0 = diffuse light is not traced (it is still counted in
-  /// the (2/3) term where it leaves). SPEC 1.
+  /// the (2/3) term where it leaves). See docs/how-it-works.md.
   int diffuseRays = 0;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
-  int threads = 0;                      // 0 = every core
-  bool recordHits = false;              // fill SrpResult::hits
-  /// Adaptive refinement of the pixel array (block_tracer.h): the uniform array's result where
-  /// anything changes inside a square, five samples where nothing does. Off = Ziebart's uniform
-  /// array. Used only with diffuse rays off, no hit cloud, and fewer outline edges than one per 32
-  /// pixels of the array (not a dense mesh); otherwise the array is uniform.
+  /// Adaptive refinement of the pixel array: the uniform array's result where anything changes
+  /// inside a square, five samples where nothing does. Off = Ziebart's uniform array. Used only
+  /// with diffuse rays off, no hit cloud, and fewer outline edges than one per 32 pixels of the
+  /// array (not a dense mesh); otherwise the array is uniform.
   bool adaptive = true;
+};
+
+/// How a trace runs: none of these change the force, torque or ray counts, except that recording
+/// the hit cloud traces the uniform array (a cloud of samples would not be one of pixels).
+struct TraceExecution {
+  int threads = 0;          // 0 = every core
+  bool recordHits = false;  // fill SrpResult::hits
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   /// When it turns true, a direction being traced is given up between blocks (TraceCancelled).
   const std::atomic<bool>* cancel = nullptr;
 };
 
-/// Thrown by SrpModel::compute when TraceSettings::cancel turned true before it finished.
+/// Thrown by SrpModel::compute when TraceExecution::cancel turned true before it finished.
 struct TraceCancelled : std::runtime_error {
   TraceCancelled() : std::runtime_error("the trace was cancelled") {}
 };
 
-/// A spacecraft made ready to trace: its Embree scene is built once and posed per Sun direction.
-/// One direction is traced in parallel; calls on one SrpModel must not overlap.
+/// A spacecraft made ready to trace. Reentrant: any number of threads may call compute() on one
+/// SrpModel at once, each getting the result a serial call gives, bit for bit. Each call poses
+/// an Embree scene of its own, taken from a pool that grows to the number of calls that have run
+/// at once (one scene is built per concurrent caller, then kept).
 class SrpModel {
  public:
-  /// `threads` caps Embree's build threads (0 = every core).
-  explicit SrpModel(Spacecraft craft, int threads = 0);
+  /// `buildThreads` caps Embree's build threads (0 = every core).
+  explicit SrpModel(Spacecraft craft, int buildThreads = 0);
   ~SrpModel();
   SrpModel(const SrpModel&) = delete;
   SrpModel& operator=(const SrpModel&) = delete;
 
   const Spacecraft& spacecraft() const { return craft_; }
 
-  /// Force and torque for the Sun direction `sun_B`, articulations set for that same Sun.
-  SrpResult compute(const Vec3& sun_B, const TraceSettings& settings) const;
+  /// Force and torque for the Sun direction `sun_B`, articulations set for that same Sun. Throws
+  /// std::invalid_argument for a Sun that is not a finite unit vector or settings out of range.
+  SrpResult compute(const Vec3& sun_B, const TraceSettings& settings, const TraceExecution& execution = {}) const;
 
   /// Articulations set for `articulationSun_B`, light from `sun_B`: Ziebart's non-nominal
-  /// attitude, where arrays track the nominal Sun while the body is perturbed (SPEC 1).
-  SrpResult compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;
+  /// attitude, where arrays track the nominal Sun while the body is perturbed.
+  SrpResult compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
+                    const TraceExecution& execution = {}) const;
 
-  /// Many directions (Sun, articulation Sun) at once, results in the same order; with many
-  /// directions each thread traces whole directions on a posed scene of its own (built once, kept).
-  /// Results are those of compute(), whatever the thread count. `progress(done, total)` is called
-  /// after each direction, one call at a time; `settings.progress` is not used.
+  /// Many directions (Sun, articulation Sun) at once on `threads` threads (0 = every core),
+  /// results in the same order and equal to those of compute(), whatever the thread count.
+  /// `progress(done, total)` is called after each direction, one call at a time.
   std::vector<SrpResult> computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                                    int threads = 0,
                                     const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr) const;
 
-  /// The directions that `next()` hands out, until it returns none: with `wholeDirections` each
-  /// thread traces whole directions on a scene of its own, otherwise every thread traces each one
-  /// in turn. `done(index, result)` follows each, one call at a time, with a null result for a
-  /// direction given up on `settings.cancel`. `next()` may wait for work; it is called one call at
-  /// a time. The first exception of a trace stops the handing out and is rethrown at the end;
-  /// `failed()` is called at once then, so that a `next()` that waits can be woken (to return none).
-  void computeEach(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
-                   const std::function<std::optional<std::size_t>()>& next,
-                   const std::function<void(std::size_t index, const SrpResult* result)>& done, bool wholeDirections,
-                   const std::function<void()>& failed = {}) const;
+  /// The scenes built so far (one per call that has run at the same time as others).
+  std::size_t sceneCount() const;
 
  private:
-  SrpResult computeOn(std::size_t sceneIndex, const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings) const;
-
   struct Impl;
   Spacecraft craft_;
   std::unique_ptr<Impl> impl_;

@@ -67,7 +67,9 @@ def settings(
     threads: int = 0,
     uniform: bool = False,
 ) -> TraceSettings:
-    """The tracing options of every command (``--pitch``, ``--bounces``, ...), with their defaults."""
+    """The tracing options of every command (``--pitch``, ``--bounces``, ...), with their defaults.
+
+    ``threads`` is how the trace runs, not what it computes: the library takes it apart from the rest."""
     if bounces < 0 or diffuse_rays < 0 or threads < 0:
         raise ValueError("bounces, diffuse_rays and threads must not be negative")
     if not (flux_Wpm2 > 0.0 and math.isfinite(flux_Wpm2)):
@@ -106,7 +108,8 @@ def sun_from_eps(eps_deg, perturb_deg: float = 0.0) -> np.ndarray:
 class Model:
     """A spacecraft file (SPEC 2), read, checked (errors refused; warnings too with ``strict``) and ready to trace.
 
-    ``threads`` caps Embree's build threads (0: every core). Calls on one Model must not overlap.
+    ``threads`` caps Embree's build threads (0: every core). Any number of Python threads may trace
+    one Model at once (the GIL is released while tracing); each gets the result a lone call gets.
     """
 
     def __init__(self, path: Union[str, os.PathLike], threads: int = 0, strict: bool = False, *, _core_model=None):
@@ -234,10 +237,13 @@ class Lookup:
     """A grid (CSV or SPAD), EPS table or Fourier model loaded once, evaluated as an orbit-determination code does
     (``pixsrp::eval``): bilinear on grids, linear in EPS, forces scaled by (AU/r)^2, thread-safe and vectorised."""
 
-    def __init__(self, path):
-        self._l = _core.Lookup.load(os.fspath(path))
+    def __init__(self, path, flux_Wpm2: float = 0.0):
+        """``flux_Wpm2``: the irradiance at 1 AU your force model assumes; a SPAD file's area vectors become forces at it
+        (0: 1361 W/m^2), a pixsrp table's forces are scaled to it from the flux they were traced at (0: as traced)."""
+        self._l = _core.Lookup.load(os.fspath(path), float(flux_Wpm2))
 
     kind = property(lambda self: self._l.kind)
+    flux_Wpm2 = property(lambda self: self._l.flux_Wpm2, doc="The irradiance at 1 AU the forces are for [W/m^2]")
     mass_kg = property(lambda self: self._l.mass_kg, doc="The table's own mass [kg], 0 if it has none (SPAD)")
 
     @staticmethod

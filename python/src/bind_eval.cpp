@@ -46,7 +46,8 @@ std::vector<double> scalarsOf(const Vectors& a, std::size_t n, const char* what)
 
 void bindEval(nb::module_& m) {
   nb::class_<SrpLookup>(m, "Lookup", "A grid, EPS table or Fourier model, loaded once and evaluated as an OD code does (SPEC 5)")
-      .def_static("load", &SrpLookup::load, nb::arg("path"))
+      .def_static("load", &SrpLookup::load, nb::arg("path"), nb::arg("flux_Wpm2") = 0.0)
+      .def_prop_ro("flux_Wpm2", &SrpLookup::flux_Wpm2)
       .def_prop_ro("kind",
                    [](const SrpLookup& l) {
                      return l.kind() == SrpLookup::Kind::LatLonGrid ? "latlon_grid" : l.kind() == SrpLookup::Kind::Eps ? "eps" : "fourier";

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <memory>
+#include <mutex>
 
 #include <nanobind/stl/filesystem.h>
 
@@ -34,9 +35,13 @@ extern "C" void onInterrupt(int signal) {
 
 /// While tracing with the GIL released, Ctrl-C stops the trace (Python's own handler would only
 /// run once the trace is over): SIGINT sets the stop flags, and the old handler comes back after.
+/// Python threads may trace at once: the first scope in installs the handler, the last one out
+/// puts Python's back.
 class InterruptScope {
  public:
   InterruptScope() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_++ > 0) return;
     gInterrupt = 0;
     gCancel = false;
     struct sigaction action {};
@@ -44,12 +49,17 @@ class InterruptScope {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &previous_);
   }
-  ~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
+  ~InterruptScope() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (--active_ == 0) sigaction(SIGINT, &previous_, nullptr);
+  }
   InterruptScope(const InterruptScope&) = delete;
   InterruptScope& operator=(const InterruptScope&) = delete;
 
  private:
-  struct sigaction previous_ {};
+  static inline std::mutex mutex_;
+  static inline int active_ = 0;
+  static inline struct sigaction previous_ {};
 };
 
 /// The rows of an n x 2 (or a 2-element) array of latitudes and longitudes [deg].
@@ -60,6 +70,12 @@ std::vector<std::pair<double, double>> latLonPairsOf(const Vectors& a) {
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {a.data()[2 * i], a.data()[2 * i + 1]};
   return out;
 }
+
+/// The settings as Python holds them: what changes the answer, and the thread count, which the
+/// library takes apart (TraceExecution, RunControl).
+struct PyTraceSettings : TraceSettings {
+  int threads = 0;
+};
 
 struct Model {
   std::unique_ptr<SrpModel> model;
@@ -89,15 +105,15 @@ RunControl controlOf(const std::optional<std::string>& checkpoint, bool resume) 
 }  // namespace
 
 void bindModel(nb::module_& m) {
-  nb::class_<TraceSettings>(m, "TraceSettings", "How a direction is traced (SPEC 3's common options)")
+  nb::class_<PyTraceSettings>(m, "TraceSettings", "How a direction is traced (the tracing commands' common options)")
       .def(nb::init<>())
-      .def_rw("pitch_m", &TraceSettings::pitch_m)
-      .def_rw("bounces", &TraceSettings::bounces)
-      .def_rw("diffuse_rays", &TraceSettings::diffuseRays)
-      .def_rw("seed", &TraceSettings::seed)
-      .def_rw("flux_Wpm2", &TraceSettings::flux_Wpm2)
-      .def_rw("threads", &TraceSettings::threads)
-      .def_rw("adaptive", &TraceSettings::adaptive);
+      .def_rw("pitch_m", &PyTraceSettings::pitch_m)
+      .def_rw("bounces", &PyTraceSettings::bounces)
+      .def_rw("diffuse_rays", &PyTraceSettings::diffuseRays)
+      .def_rw("seed", &PyTraceSettings::seed)
+      .def_rw("flux_Wpm2", &PyTraceSettings::flux_Wpm2)
+      .def_rw("threads", &PyTraceSettings::threads)
+      .def_rw("adaptive", &PyTraceSettings::adaptive);
 
   nb::class_<SrpResult>(m, "ForceResult", "Force, acceleration and torque of one direction, with the trace's figures")
       .def_prop_ro("sun_B", [](const SrpResult& r) { return toNumpy(r.sun_B); })
@@ -175,19 +191,21 @@ void bindModel(nb::module_& m) {
                    })
       .def(
           "force",
-          [](const Model& s, const Vectors& sun, const Vectors& articulationSun, TraceSettings settings, bool hits) {
+          [](const Model& s, const Vectors& sun, const Vectors& articulationSun, const PyTraceSettings& settings, bool hits) {
             const Vec3 sun_B = vectorsOf(sun, "sun").at(0), art_B = vectorsOf(articulationSun, "articulation_sun").at(0);
-            settings.recordHits = hits;
-            settings.cancel = &gCancel;
+            TraceExecution execution;
+            execution.threads = settings.threads;
+            execution.recordHits = hits;
+            execution.cancel = &gCancel;
             nb::gil_scoped_release release;
             InterruptScope interrupt;
-            return s.model->compute(sun_B, art_B, settings);
+            return s.model->compute(sun_B, art_B, settings, execution);
           },
           nb::arg("sun"), nb::arg("articulation_sun"), nb::arg("settings"), nb::arg("hits") = false)
       .def(
           "sweep",
           [](const Model& s, const std::string& kind, double step_deg, double perturb_deg, std::optional<Vectors> suns,
-             std::optional<Vectors> latlon, const TraceSettings& settings, std::optional<std::string> checkpoint, bool resume) {
+             std::optional<Vectors> latlon, const PyTraceSettings& settings, std::optional<std::string> checkpoint, bool resume) {
             SweepKind k = SweepKind::List;
             std::vector<SweepDirection> directions;
             if (kind == "grid") {
@@ -207,6 +225,7 @@ void bindModel(nb::module_& m) {
               throw std::invalid_argument("the sweep must be 'grid', 'eps' or 'dirs'");
             }
             RunControl control = controlOf(checkpoint, resume);
+            control.threads = settings.threads;
             nb::gil_scoped_release release;
             InterruptScope interrupt;
             return runSweep(*s.model, k, step_deg, directions, settings, {}, control);
@@ -215,13 +234,14 @@ void bindModel(nb::module_& m) {
           nb::arg("settings"), nb::arg("checkpoint").none(), nb::arg("resume"))
       .def(
           "spin",
-          [](const Model& s, const Vectors& axis, int phases, double gammaStep_deg, const TraceSettings& settings,
+          [](const Model& s, const Vectors& axis, int phases, double gammaStep_deg, const PyTraceSettings& settings,
              std::optional<std::string> checkpoint, bool resume) {
             SpinSettings spin;
             spin.axis_B = vectorsOf(axis, "axis").at(0);
             spin.phases = phases;
             spin.gammaStep_deg = gammaStep_deg;
             RunControl control = controlOf(checkpoint, resume);
+            control.threads = settings.threads;
             nb::gil_scoped_release release;
             InterruptScope interrupt;
             return runSpinSweep(*s.model, spin, settings, {}, control);

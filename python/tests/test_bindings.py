@@ -137,3 +137,56 @@ def test_bad_input_raises_one_clear_error(models, tmp_path):
         pixsrp.Model(models / "gnss_boxwing.yaml").grid(step_deg=7)
     with pytest.raises(pixsrp.InputError):
         pixsrp.Lookup(tmp_path / "none.csv")
+
+
+def test_python_threads_may_trace_one_model_at_once(boxwing):
+    """Four Python threads on one Model (the GIL released while tracing): each direction's result is the serial one, bit for bit."""
+    import threading
+
+    suns = [pixsrp.sun_from_latlon(lat, lon) for lat in (-60.0, -20.0, 15.0, 50.0, 80.0) for lon in (-170.0, -90.0, 0.0, 45.0, 135.0)]
+    serial = [boxwing.force(sun=s, pitch="6cm", threads=1) for s in suns]
+    got = [None] * len(suns)
+    start = threading.Barrier(4)
+
+    def work(t):
+        start.wait()
+        for i in range(t, len(suns), 4):
+            got[i] = boxwing.force(sun=suns[i], pitch="6cm", threads=1)
+
+    threads = [threading.Thread(target=work, args=(t,)) for t in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(got, serial):
+        np.testing.assert_array_equal(a.force_N, b.force_N)
+        np.testing.assert_array_equal(a.torque_Nm, b.torque_Nm)
+        assert a.rays == b.rays
+
+
+def test_lookup_refuses_bad_sun_vectors_and_distances(boxwing, tmp_path):
+    """A NaN, infinite or zero Sun vector, or a distance that is not positive, is an InputError, never a crash."""
+    boxwing.grid(step_deg=30, pitch="8cm").write_csv(tmp_path / "g.csv")
+    lookup = pixsrp.Lookup(tmp_path / "g.csv")
+    for bad in ([np.nan, 0, 0], [np.inf, 0, 0], [0, 0, 0], [-np.inf, np.nan, 1]):
+        with pytest.raises(pixsrp.InputError, match="Sun vector"):
+            lookup.at_sun(np.array([bad], dtype=float))
+    with pytest.raises(ValueError, match="distance"):
+        lookup.at_sun([1, 0, 0], distance_m=np.nan)
+    # Vectors whose norm is no double still have a direction.
+    np.testing.assert_array_equal(lookup.at_sun([[1e308, 1e308, 0], [1e-320, 1e-320, 0]])["force_N"], lookup.at_sun([[1, 1, 0], [1, 1, 0]])["force_N"])
+
+
+def test_lookup_takes_the_flux_of_the_callers_force_model(boxwing, tmp_path):
+    """SPAD area vectors become forces at the flux given; a pixsrp table's forces scale from the flux they were traced at."""
+    table = boxwing.grid(step_deg=30, pitch="8cm")
+    table.write_spad(tmp_path / "g.spo", "boxwing")
+    table.write_csv(tmp_path / "g.csv")
+    sun = [[0.3, -0.2, 0.9]]
+    at1361 = pixsrp.Lookup(tmp_path / "g.spo").at_sun(sun, mass_kg=1000.0)["force_N"]
+    at1000 = pixsrp.Lookup(tmp_path / "g.spo", flux_Wpm2=1000.0).at_sun(sun, mass_kg=1000.0)["force_N"]
+    np.testing.assert_allclose(at1000, at1361 * 1000.0 / 1361.0, rtol=1e-14)
+    csv1000 = pixsrp.Lookup(tmp_path / "g.csv", flux_Wpm2=1000.0).at_sun(sun)["force_N"]
+    np.testing.assert_allclose(csv1000, pixsrp.Lookup(tmp_path / "g.csv").at_sun(sun)["force_N"] * 1000.0 / 1361.0, rtol=1e-14)
+    with pytest.raises(pixsrp.InputError, match="flux"):
+        pixsrp.Lookup(tmp_path / "g.spo", flux_Wpm2=-5.0)

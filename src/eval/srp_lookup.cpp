@@ -13,21 +13,41 @@
 namespace pixsrp::eval {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// The factor from a table's forces, traced at `tableFlux_Wpm2`, to those at `flux_Wpm2` (0: as traced).
+double fluxScale(double flux_Wpm2, double tableFlux_Wpm2, const std::string& fileName) {
+  if (!(flux_Wpm2 >= 0.0) || !std::isfinite(flux_Wpm2)) throw InputError(fileName, 0, fmt::format("the flux must be positive, not {}", flux_Wpm2));
+  if (flux_Wpm2 == 0.0) return 1.0;
+  if (!(tableFlux_Wpm2 > 0.0) || !std::isfinite(tableFlux_Wpm2))
+    throw InputError(fileName, 0, "the table does not say the flux it was traced at (flux_Wpm2), so it cannot be scaled to another");
+  return flux_Wpm2 / tableFlux_Wpm2;
 }
 
-SrpLookup SrpLookup::load(const std::string& path) {
+double tableFlux(const std::map<std::string, std::string>& metadata) {
+  const auto it = metadata.find("flux_Wpm2");
+  if (it == metadata.end()) return 0.0;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  return end && *end == '\0' ? v : 0.0;
+}
+
+}  // namespace
+
+SrpLookup SrpLookup::load(const std::string& path, double flux_Wpm2) {
   const std::string text = readFile(path);
   const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') return fromFourierJson(text, path);
-  if (text.find("Analysis Type") != std::string::npos && text.find("Motion") != std::string::npos) return fromSpad(text, path);
-  return fromCsv(text, path);
+  if (first != std::string::npos && text[first] == '{') return fromFourierJson(text, path, flux_Wpm2);
+  if (text.find("Analysis Type") != std::string::npos && text.find("Motion") != std::string::npos) return fromSpad(text, path, flux_Wpm2);
+  return fromCsv(text, path, flux_Wpm2);
 }
 
-SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileName) {
+SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileName, double flux_Wpm2) {
   const TableFile t = parseCsvTable(text, fileName);
   SrpLookup l;
   l.source_ = fileName;
   l.mass_kg_ = t.mass_kg;
+  const double scale = fluxScale(flux_Wpm2, tableFlux(t.metadata), fileName);
+  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : tableFlux(t.metadata);
   if (t.kind == "latlon_grid") {
     l.kind_ = Kind::LatLonGrid;
     l.lonStep_deg_ = l.latStep_deg_ = t.step_deg;
@@ -44,8 +64,8 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
         throw InputError(fileName, 0,
                          fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
                                      r.label0, r.label1));
-      l.force_N_.push_back(r.force_N);
-      l.torque_Nm_.push_back(r.torque_Nm);
+      l.force_N_.push_back(scale * r.force_N);
+      l.torque_Nm_.push_back(scale * r.torque_Nm);
     }
   } else if (t.kind == "eps") {
     l.kind_ = Kind::Eps;
@@ -53,8 +73,8 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
       if (!l.eps_deg_.empty() && !(r.label0 > l.eps_deg_.back()))
         throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");
       l.eps_deg_.push_back(r.label0);
-      l.force_N_.push_back(r.force_N);
-      l.torque_Nm_.push_back(r.torque_Nm);
+      l.force_N_.push_back(scale * r.force_N);
+      l.torque_Nm_.push_back(scale * r.torque_Nm);
     }
   } else {
     throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", t.kind));
@@ -62,9 +82,11 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
   return l;
 }
 
-SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName) {
+SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2) {
   const SpadFile f = parseSpad(text, fileName);
+  fluxScale(flux_Wpm2, kDefaultFlux_Wpm2, fileName);  // checks the flux
   SrpLookup l;
+  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : kDefaultFlux_Wpm2;
   l.source_ = fileName;
   l.kind_ = Kind::LatLonGrid;
   l.lonStep_deg_ = f.azimuthStep_deg;
@@ -72,7 +94,7 @@ SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileNa
   l.nLat_ = 180 / f.elevationStep_deg;
   l.nLon_ = 360 / f.azimuthStep_deg;
   l.hasTorque_ = f.hasTorque;
-  const double pressure = kDefaultFlux_Wpm2 / kSpeedOfLight_mps;
+  const double pressure = l.flux_Wpm2_ / kSpeedOfLight_mps;  // N/m^2 at 1 AU: force = P x area
   for (const auto& r : f.records) {
     l.force_N_.push_back(pressure * r.area_m2);
     l.torque_Nm_.push_back(pressure * r.arm_m3);
@@ -80,22 +102,26 @@ SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileNa
   return l;
 }
 
-SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string& fileName) {
+SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string& fileName, double flux_Wpm2) {
   const FourierFile f = parseFourierJson(text, fileName);
   SrpLookup l;
   l.source_ = fileName;
   l.kind_ = Kind::Fourier;
   l.mass_kg_ = f.mass_kg;
   l.order_ = f.order;
-  l.fourier_.push_back(f.a0);
-  for (int k = 0; k < f.order; ++k) l.fourier_.push_back(f.a[k]), l.fourier_.push_back(f.b[k]);
+  const double scale = fluxScale(flux_Wpm2, f.flux_Wpm2, fileName);
+  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : f.flux_Wpm2;
+  l.fourier_.push_back(scale * f.a0);
+  for (int k = 0; k < f.order; ++k) l.fourier_.push_back(scale * f.a[k]), l.fourier_.push_back(scale * f.b[k]);
   return l;
 }
 
 SrpValue SrpLookup::finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const {
+  if (!(mass_kg >= 0.0) || !std::isfinite(mass_kg)) throw InputError(source_, 0, fmt::format("the mass must be positive, not {}", mass_kg));
   const double mass = mass_kg > 0.0 ? mass_kg : mass_kg_;
   if (!(mass > 0.0)) throw InputError(source_, 0, "the table holds no mass: give one (--mass)");
-  if (!(distance_m > 0.0)) throw std::invalid_argument("the Sun distance must be positive");
+  if (!(distance_m > 0.0) || !std::isfinite(distance_m))
+    throw InputError(source_, 0, fmt::format("the Sun distance must be positive and finite, not {} m", distance_m));
   const double scale = (kAstronomicalUnit_m / distance_m) * (kAstronomicalUnit_m / distance_m);
   SrpValue v;
   v.force_N = scale * force_N;
@@ -106,12 +132,20 @@ SrpValue SrpLookup::finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasT
 }
 
 SrpValue SrpLookup::atSun(const Vec3& sun_B, double distance_m, double mass_kg) const {
-  const Vec3 s = sun_B.normalized();
+  // Scaled by its largest component first, so that a vector too long or too short for its norm
+  // to be a double still has a direction.
+  const double largest = sun_B.cwiseAbs().maxCoeff();
+  if (!std::isfinite(largest) || !(largest > 0.0))
+    throw InputError(source_, 0, fmt::format("the Sun vector must be finite and not zero, not [{}, {}, {}]", sun_B.x(), sun_B.y(), sun_B.z()));
+  const Vec3 s = (sun_B / largest).normalized();
   return atLatLon(std::asin(std::clamp(s.z(), -1.0, 1.0)) / kDeg, std::atan2(s.y(), s.x()) / kDeg, distance_m, mass_kg);
 }
 
 SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, double mass_kg) const {
   if (kind_ != Kind::LatLonGrid) throw InputError(source_, 0, "an EPS table or Fourier model is evaluated at an EPS angle (--eps)");
+  if (!(std::abs(lat_deg) <= 90.0)) throw InputError(source_, 0, fmt::format("the latitude must lie in [-90, 90] deg, not {}", lat_deg));
+  if (!std::isfinite(lon_deg)) throw InputError(source_, 0, fmt::format("the longitude must be finite, not {}", lon_deg));
+  if (std::abs(lon_deg) > 180.0) lon_deg = std::remainder(lon_deg, 360.0);
   // Cell (i, j) and the fractions (fu, fv) within it; the last node row and column are reached
   // with a fraction of exactly 1, so the wrap at lon = +-180 and the poles need no special case:
   // the table holds both lon = -180 and 180, and a pole row holds one value.
@@ -129,6 +163,7 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
 
 SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) const {
   if (kind_ == Kind::LatLonGrid) throw InputError(source_, 0, "a lat/lon grid is evaluated for a Sun direction (--sun)");
+  if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
   if (kind_ == Kind::Fourier) {
     const double e = eps_deg * kDeg;
     Vec3 a = fourier_[0];
@@ -137,7 +172,7 @@ SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) con
     return finish(a * mass_kg_, Vec3::Zero(), false, distance_m, mass_kg);
   }
   if (eps_deg < eps_deg_.front() || eps_deg > eps_deg_.back())
-    throw std::invalid_argument(fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));
+    throw InputError(source_, 0, fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));
   const auto it = std::upper_bound(eps_deg_.begin(), eps_deg_.end(), eps_deg);
   const std::size_t hi = std::min<std::size_t>(static_cast<std::size_t>(it - eps_deg_.begin()), eps_deg_.size() - 1), lo = hi - 1;
   const double f = (eps_deg - eps_deg_[lo]) / (eps_deg_[hi] - eps_deg_[lo]);

@@ -103,7 +103,10 @@ FourierFile parseFourierJson(const std::string& text, const std::string& fileNam
       for (int k = 0; k < f.order; ++k) f.a[k][c] = a[k], f.b[k][c] = b[k];
     }
     f.perturb_deg = j.value("perturb_deg", 0.0);
-    if (j.contains("metadata")) f.mass_kg = j["metadata"].value("mass_kg", 0.0);
+    if (j.contains("metadata")) {
+      f.mass_kg = j["metadata"].value("mass_kg", 0.0);
+      f.flux_Wpm2 = j["metadata"].value("flux_Wpm2", 0.0);
+    }
     return f;
   } catch (const json::exception& e) {
     throw InputError(fileName, 0, fmt::format("Fourier model: {}", e.what()));

@@ -1,7 +1,9 @@
 #pragma once
-// pixsrp::eval (SPEC 5): load an SRP table once, then evaluate it as an orbit-determination code
-// does: for a Sun direction in the body frame (or an EPS angle) and a Sun distance, thread-safe
-// (every evaluation is const) and without allocating.
+// pixsrp::eval: load an SRP table once, then evaluate it as an orbit-determination code does: for
+// a Sun direction in the body frame (or an EPS angle) and a Sun distance, thread-safe (every
+// evaluation is const) and without allocating. Bad arguments (a Sun vector that is zero, NaN or
+// infinite, a distance or mass that is not positive) throw pixsrp::InputError; nothing reaches an
+// index unchecked. See docs/library.md.
 #include <string>
 #include <vector>
 
@@ -21,33 +23,41 @@ class SrpLookup {
  public:
   enum class Kind { LatLonGrid, Eps, Fourier };
 
-  /// Reads a CSV table (`pixsrp grid` or `pixsrp eps`) or a Fourier model (JSON), by content.
-  /// Throws pixsrp::InputError on a file it cannot use.
-  static SrpLookup load(const std::string& path);
-  static SrpLookup fromCsv(const std::string& text, const std::string& fileName);
-  static SrpLookup fromFourierJson(const std::string& text, const std::string& fileName);
-  /// A SPAD file holds area vectors F / P; forces are taken at 1 AU with P = 1361 W/m^2 / c, and
-  /// the mass must be given at evaluation (SPAD files hold none).
-  static SrpLookup fromSpad(const std::string& text, const std::string& fileName);
+  /// Reads a CSV table (`pixsrp grid` or `pixsrp eps`), a SPAD file or a Fourier model (JSON), by
+  /// content. `flux_Wpm2` is the irradiance at 1 AU the caller's force model assumes: a SPAD file
+  /// holds area vectors F / P, whose force is P = flux / c times them (0: 1361 W/m^2); a pixsrp
+  /// table or fit holds forces traced at its own `flux_Wpm2`, scaled by flux / that (0: as
+  /// traced). Throws pixsrp::InputError on a file it cannot use, or a flux that is negative or not
+  /// finite.
+  static SrpLookup load(const std::string& path, double flux_Wpm2 = 0.0);
+  static SrpLookup fromCsv(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
+  static SrpLookup fromFourierJson(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
+  /// SPAD files hold no mass: it must be given at evaluation.
+  static SrpLookup fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
 
   Kind kind() const { return kind_; }
   /// The table's own mass [kg], 0 if it has none.
   double mass_kg() const { return mass_kg_; }
+  /// The irradiance at 1 AU the forces are for [W/m^2].
+  double flux_Wpm2() const { return flux_Wpm2_; }
 
   /// Grids: bilinear in (lon, lat) between the four nodes around the Sun's direction, continuous
   /// across lon +-180 and at the poles (a pole row is one direction). Equal to the node value at a
-  /// node, as GMAT's SPAD interpolation is. `mass_kg` = 0 uses the table's mass. Forces scale as
-  /// (AU / r)^2.
+  /// node, as GMAT's SPAD interpolation is. `sun_B` need not be a unit vector but must be finite
+  /// and not zero; a latitude outside [-90, 90] or a longitude that is not finite is refused, and
+  /// a longitude outside [-180, 180] is taken modulo 360. `mass_kg` = 0 uses the table's mass.
+  /// Forces scale as (AU / r)^2.
   SrpValue atSun(const Vec3& sun_B, double distance_m = kAstronomicalUnit_m, double mass_kg = 0.0) const;
   SrpValue atLatLon(double lat_deg, double lon_deg, double distance_m = kAstronomicalUnit_m, double mass_kg = 0.0) const;
 
-  /// EPS tables (linear in eps between rows) and Fourier models.
+  /// EPS tables (linear in eps between rows, refused outside them) and Fourier models.
   SrpValue atEps(double eps_deg, double distance_m = kAstronomicalUnit_m, double mass_kg = 0.0) const;
 
  private:
   SrpValue finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const;
   Kind kind_ = Kind::LatLonGrid;
   double mass_kg_ = 0.0;
+  double flux_Wpm2_ = kDefaultFlux_Wpm2;
   double lonStep_deg_ = 0.0, latStep_deg_ = 0.0;
   int nLat_ = 0, nLon_ = 0;              // grid cells: nodes are (nLon_ + 1) x (nLat_ + 1)
   bool hasTorque_ = true;

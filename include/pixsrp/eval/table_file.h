@@ -34,6 +34,7 @@ struct FourierFile {
   Vec3 a0 = Vec3::Zero();
   std::vector<Vec3> a, b;
   double mass_kg = 0.0;
+  double flux_Wpm2 = 0.0;  // of the table it was fitted to; 0 when the file does not say
   double perturb_deg = 0.0;
   Vec3 rms_mps2 = Vec3::Zero(), maxResidual_mps2 = Vec3::Zero();
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Where a sweep command runs (SPEC 3, README "Running on a cluster"): alone, or as one rank of an
+// Where a sweep command runs (see docs/commands.md, README "Running on a cluster"): alone, or as one rank of an
 // MPI job started by mpirun or srun; with a checkpoint; stopped cleanly by SIGINT and SIGTERM.
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The options every tracing sub-command shares (SPEC 3): pitch, bounces, diffuse rays, seed, flux,
+// The options every tracing sub-command shares (see docs/commands.md): pitch, bounces, diffuse rays, seed, flux,
 // threads, quiet, uniform.
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-// pixsrp: the command line over the library (SPEC 3). Parses arguments, calls the library, prints.
+// pixsrp: the command line over the library (see docs/commands.md). Parses arguments, calls the library, prints.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 

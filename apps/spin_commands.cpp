@@ -26,7 +26,7 @@ namespace {
 
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
-/// Prints `values` as one JSON object or as `key: value` lines (SPEC 3).
+/// Prints `values` as one JSON object or as `key: value` lines (see docs/commands.md).
 void printValues(const Metadata& values, bool json) {
   if (json) {
     std::cout << "{";

@@ -1,5 +1,5 @@
 #pragma once
-// `pixsrp spin`, `drift` and `spinrate` (SPEC 3): spinning spacecraft after van der Ha & Lappas
+// `pixsrp spin`, `drift` and `spinrate` (see docs/commands.md): spinning spacecraft after van der Ha & Lappas
 // (2007) and Fedor (1963). Options in, library calls, results out.
 #include <CLI/CLI.hpp>
 

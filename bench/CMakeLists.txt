@@ -3,21 +3,21 @@ add_executable(pixsrp_bench pixsrp_bench.cpp)
 target_link_libraries(pixsrp_bench PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
-# Native curved primitives against their tessellations (issue 3).
+# Native curved primitives against their tessellations.
 add_executable(pixsrp_bench_curved native_vs_tessellated.cpp)
 target_link_libraries(pixsrp_bench_curved PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_curved PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
-# Sweep rate of a lat/lon grid (issue 4).
+# Sweep rate of a lat/lon grid.
 add_executable(pixsrp_bench_grid grid_rate.cpp)
 target_link_libraries(pixsrp_bench_grid PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_grid PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
-# Adaptive refinement against the uniform array and a fine reference (issue 5).
+# Adaptive refinement against the uniform array and a fine reference.
 add_executable(pixsrp_bench_adaptive adaptive_accuracy.cpp)
 target_link_libraries(pixsrp_bench_adaptive PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_adaptive PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
-# A two-million-triangle mesh: load and trace time, memory (issue 5).
+# A two-million-triangle mesh: load and trace time, memory.
 add_executable(pixsrp_bench_mesh large_mesh.cpp)
 target_link_libraries(pixsrp_bench_mesh PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_warnings)

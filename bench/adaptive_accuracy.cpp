@@ -1,4 +1,4 @@
-// Adaptive refinement against the uniform array (issue 5): on N Sun directions (a Fibonacci
+// Adaptive refinement against the uniform array: on N Sun directions (a Fibonacci
 // lattice of the sphere), the force of the adaptive array at a target pitch and of the uniform array
 // at that pitch, both against a uniform reference at a quarter of it; errors and rays cast.
 // Prints figures; asserts nothing. Usage: pixsrp_bench_adaptive [MODEL] [PITCH] [DIRECTIONS]

@@ -1,4 +1,4 @@
-// pixsrp grid bench (issue 4): directions per second of a lat/lon sweep of a bundled model at a
+// pixsrp grid bench: directions per second of a lat/lon sweep of a bundled model at a
 // pitch, on every k-th direction of the 2.5 deg grid, and the time the whole grid would take at
 // that rate. Prints figures; asserts nothing.
 #include <fmt/format.h>

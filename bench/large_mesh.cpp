@@ -1,4 +1,4 @@
-// A model of some two million triangles (issue 5): a sphere tessellated into a mesh, loaded and
+// A model of some two million triangles: a sphere tessellated into a mesh, loaded and
 // traced; time and memory. Usage: pixsrp_bench_mesh [TRIANGLES] [PITCH]. Prints figures.
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-// pixsrp native-vs-tessellated bench (issue 3): ray rates through the curved primitives in their
+// pixsrp native-vs-tessellated bench: ray rates through the curved primitives in their
 // native geometry and through the same shapes tessellated ever finer, until the tessellated force
 // agrees with the native one within 1e-4 in every direction. Prints figures; asserts nothing.
 #include <fmt/format.h>

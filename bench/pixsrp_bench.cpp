@@ -1,4 +1,4 @@
-// pixsrp bench (issues 2 and 5): for each model, the tracer against bare Embree on the same scene
+// pixsrp bench: for each model, the tracer against bare Embree on the same scene
 // (coherent rtcIntersect16 over the whole pixel array of the projected bounding box, no force
 // kernel): rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
 // (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive one.

@@ -1,4 +1,4 @@
-// pixsrp::eval's CSV table reader (SPEC 4.1) and the lookup built on what it read.
+// pixsrp::eval's CSV table reader (see docs/tables.md) and the lookup built on what it read.
 #include "fuzz_target.h"
 #include "pixsrp/eval/table_file.h"
 

@@ -1,4 +1,4 @@
-// pixsrp::eval's Fourier model reader (SPEC 4.2 JSON).
+// pixsrp::eval's Fourier model reader (see docs/tables.md JSON).
 #include "fuzz_target.h"
 #include "pixsrp/eval/table_file.h"
 

@@ -1,4 +1,4 @@
-// The spacecraft file reader (SPEC 2) and the fast model checks run before tracing.
+// The spacecraft file reader (see docs/spacecraft-file.md) and the fast model checks run before tracing.
 #include "fuzz_target.h"
 #include "pixsrp/model_check.h"
 #include "pixsrp/spacecraft_loader.h"

@@ -1,4 +1,4 @@
-// pixsrp::eval's SPAD reader (GMAT/STK .spo files, SPEC 4.3).
+// pixsrp::eval's SPAD reader (GMAT/STK .spo files, docs/tables.md).
 #include "fuzz_target.h"
 #include "pixsrp/eval/spad_file.h"
 

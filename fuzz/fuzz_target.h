@@ -1,5 +1,5 @@
 #pragma once
-// libFuzzer targets (issue 7): each feeds its bytes to one reader as the text of a file. Bad input
+// libFuzzer targets: each feeds its bytes to one reader as the text of a file. Bad input
 // must end in pixsrp::InputError and nothing else: any other exception, a crash, a leak or
 // undefined behaviour (the targets are built with ASan and UBSan) is a finding.
 #include <cstddef>

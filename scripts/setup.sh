@@ -23,7 +23,7 @@ fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
 
-# The Python package (issue 9): `pip install .` into a virtual environment of its own,
+# The Python package: `pip install .` into a virtual environment of its own,
 # build-py/venv, with the test extras (pytest); scikit-build-core keeps its build tree in build-py/,
 # so that a second run rebuilds only what changed. The main test run runs its tests (python.pytest).
 # PIXSRP_PYTHON=0 skips it.
@@ -32,7 +32,7 @@ if [ "${PIXSRP_PYTHON:-1}" != 0 ]; then
   build-py/venv/bin/python -m pip install -q --disable-pip-version-check ".[test]"
 fi
 
-# The checking build (issue 7): the library, tests and libFuzzer targets built with clang,
+# The checking build: the library, tests and libFuzzer targets built with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer, in build-check/. The main test run runs its
 # suite and a short run of every fuzz target (test `checked.suite`). PIXSRP_CHECK_BUILD=0 skips it.
 if [ "${PIXSRP_CHECK_BUILD:-1}" != 0 ]; then

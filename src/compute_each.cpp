@@ -12,6 +12,7 @@ void computeEach(const SrpModel& model, const std::vector<std::pair<Vec3, Vec3>>
                  const TraceExecution& execution, const std::function<std::optional<std::size_t>()>& next,
                  const std::function<void(std::size_t, const SrpResult*)>& done, bool wholeDirections,
                  const std::function<void()>& onFailure) {
+  for (const auto& [sun_B, articulationSun_B] : directions) validateTrace(sun_B, articulationSun_B, settings);
   const int threads = execution.threads > 0 ? execution.threads : omp_get_max_threads();
   TraceExecution each = execution;
   each.progress = nullptr;

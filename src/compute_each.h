@@ -11,7 +11,12 @@
 
 namespace pixsrp::detail {
 
-/// Traces the directions that `next()` hands out until it returns none: with `wholeDirections`
+/// Throws std::invalid_argument for a Sun or articulation Sun that is not a finite unit vector, or
+/// settings out of range: what SrpModel::compute checks before it traces.
+void validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings);
+
+/// Every direction is checked first (validateTrace), so that a bad one fails every rank and
+/// thread at once rather than whichever is handed it. Then it traces the directions that `next()` hands out until it returns none: with `wholeDirections`
 /// each of `execution.threads` threads traces whole directions (SrpModel::compute on one thread,
 /// each call on a scene of its own), otherwise every thread traces each one in turn.
 /// `done(index, result)` follows each, one call at a time, with a null result for a direction

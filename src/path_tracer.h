@@ -118,7 +118,7 @@ class PathTracer {
     Interaction out;
   };
 
-  /// Refines the hit in double, applies the force kernel of SPEC 1 and books force, torque, power.
+  /// Refines the hit in double, applies the force kernel of docs/conventions.md and books force, torque, power.
   template <class Sink>
   Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, Sink& sink) const {
     const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);

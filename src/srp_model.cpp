@@ -90,7 +90,9 @@ namespace {
 
 constexpr std::size_t kBlocksPerBatch = 4096;  // blocks of 64 x 64 pixels between progress reports
 
-void validate(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& s) {
+}  // namespace
+
+void detail::validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& s) {
   if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");
   if (!articulationSun_B.allFinite() || std::abs(articulationSun_B.norm() - 1.0) > 1e-9)
     throw std::invalid_argument("the articulation Sun direction must be a unit vector");
@@ -99,8 +101,6 @@ void validate(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSetti
   if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
   if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
 }
-
-}  // namespace
 
 SrpModel::SrpModel(Spacecraft craft, int threads) : craft_(std::move(craft)), impl_(std::make_unique<Impl>(craft_, threads)) {}
 
@@ -148,7 +148,7 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
 
 SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
                             const TraceExecution& execution) const {
-  validate(sun_B, articulationSun_B, settings);
+  detail::validateTrace(sun_B, articulationSun_B, settings);
   const auto start = std::chrono::steady_clock::now();
   const Impl::Lease lease(*impl_);
   RayScene& scene = lease.scene();

@@ -42,7 +42,15 @@ target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"
   PIXSRP_SHARED_DATA="${PROJECT_SOURCE_DIR}/data"
   PIXSRP_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions")
-gtest_discover_tests(pixsrp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)  # a hang fails, not stalls the run
+# The long physics runs: convergence against closed forms over several pitches, phase counts or
+# ray counts, and the largest meshes. They carry the label `long` and run once, in the main build;
+# the checking build (sanitizers) runs every other test, whose code paths are the same ones, and
+# the golden outputs cover every primitive there (run_checked_suite.sh: ctest -LE long).
+set(PIXSRP_LONG_TESTS
+  "*ErrorShrinks*:*Converge*:*TendsTo*:*ErrorFalls*:SpinAverage.Element*:EdgeCases.MeshOfTwoMillionTriangles:Adaptive.MatchesUniform*")
+# A hang fails, not stalls the run.
+gtest_discover_tests(pixsrp_tests TEST_FILTER "-${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(pixsrp_tests TEST_FILTER "${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS long)
 
 # The command line: exit status 2 and no output file on bad input.
 if(TARGET pixsrp_cli)
@@ -64,6 +72,11 @@ if(TARGET pixsrp_cli)
   endif()
   # Every table, fit, hit cloud and report of the bundled models, byte for byte (golden/).
   add_test(NAME golden.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  # Every command line the README and docs/ show runs, or is marked as an example (docs/).
+  if(NOT PIXSRP_SANITIZE)
+    add_test(NAME docs.commands COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)
+    set_tests_properties(docs.commands PROPERTIES TIMEOUT 900)
+  endif()
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# --checkpoint and --resume on one process (issue 8): a run stopped by SIGTERM or SIGINT says so
+# --checkpoint and --resume on one process: a run stopped by SIGTERM or SIGINT says so
 # in one line, exits 128 + the signal, writes no table and keeps what it traced; one killed by
 # SIGKILL leaves a checkpoint that resumes; every resumed table equals the uninterrupted one
 # (metadata lines aside); checkpoints that cannot be used are refused with exit status 2.

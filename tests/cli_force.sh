@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `pixsrp force --json` prints the keys of SPEC 3 and writes the hit cloud; `pixsrp check` runs.
+# `pixsrp force --json` prints the keys of docs/commands.md and writes the hit cloud; `pixsrp check` runs.
 set -eu
 pixsrp=$1
 models=$2

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Distributed sweeps under mpirun (issue 8): tables of 2 and 3 ranks byte-identical to the single
+# Distributed sweeps under mpirun: tables of 2 and 3 ranks byte-identical to the single
 # process's (metadata lines of time and command line aside) for grid, eps, dirs and spin; a job
 # killed with SIGKILL mid-way, and one stopped by SIGTERM, resumed into the identical table; bad
 # input that every rank sees reported once, with every rank exiting non-zero.

@@ -1,7 +1,7 @@
 #pragma once
 // Closed forms and quadratures of the SRP force on curved surfaces, for the tests of the native
 // primitives. Notation: P = E / c; rho_s = mu nu (specular), rho_d = nu (1 - mu) (diffuse);
-// s = unit vector to the Sun, d = -s; SPEC 1 kernel per element of area dA with lit normal n and
+// s = unit vector to the Sun, d = -s; docs/conventions.md kernel per element of area dA with lit normal n and
 // cos i = s.n > 0:
 //   dF = P cos i [ (1 - rho_s) d - (2 rho_s cos i + (2/3) rho_d) n ] dA.            (K)
 // Every surface below is convex on its lit side or is lit where nothing shadows it, so the force
@@ -83,7 +83,7 @@ inline Vec3 cylinderSideForce(double r, double h, const Vec3& axis, const Vec3& 
 /// spin-averaged force on a plate of area A, <F> = -P A { f1 x_s + f2 z_s } with
 ///   f1 = sin(g) [ (1 + rho/3) sin(g) / pi + sigma / 4 ],  f2 = (1 - rho) sin(g) cos(g) / pi,
 /// g the solar aspect angle, x_s the Sun's direction across the spin axis z_s. Their Eq. (9a)
-/// writes the diffuse term as sigma (n.s) n where SPEC 1 has (2/3) rho_d (n.s) n, so their
+/// writes the diffuse term as sigma (n.s) n where docs/conventions.md has (2/3) rho_d (n.s) n, so their
 /// sigma = (2/3) rho_d; their rho = rho_s.
 inline Vec3 vanDerHaLappasSideForce(double area, const Vec3& spinAxis, const Vec3& sun, const Optics& o) {
   const SunFrame f(spinAxis, sun);

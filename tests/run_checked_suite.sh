@@ -11,5 +11,5 @@ fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # The consumer project builds against an installed tree without the sanitizers: it is the main
-# build's test, not this one's.
-exec ctest --test-dir "$dir" --output-on-failure -j2 -E '^consumer\.'
+# build's test, not this one's. The long physics runs (label `long`) run once, in the main build.
+exec ctest --test-dir "$dir" --output-on-failure -j2 -E '^consumer\.' -LE long

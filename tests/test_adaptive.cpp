@@ -1,4 +1,4 @@
-// Adaptive refinement of the pixel array (issue 5): it reproduces the uniform array wherever
+// Adaptive refinement of the pixel array: it reproduces the uniform array wherever
 // anything changes inside a square and costs five samples where nothing does. For flat surfaces
 // the five-point rule is exact (force constant, torque affine over a square whose paths strike the
 // same facets), so adaptive and uniform agree to rounding; on curved ones to the smoothness

@@ -8,7 +8,7 @@
 // came from, strikes M's front at 45 deg again, and leaves along +x, back to the Sun.
 //
 // With W = E L^2 cos(45) the power M intercepts (Ziebart's W = E x pixel area, summed), and
-// rho_s, rho_d of M (index 1) and R (index 2), the force of each bounce level is (SPEC 1):
+// rho_s, rho_d of M (index 1) and R (index 2), the force of each bounce level is (see docs/conventions.md):
 //   level 0 (M, primary):    F0 = (W/c)   [(1 - rho_s1) d  - (2 rho_s1 cos + 2/3 rho_d1) n_M]
 //   level 1 (R, W1 = W rho_s1 along +y, cos = 1, n = -y):
 //                            F1 = (W1/c)  [(1 - rho_s2) y  + (2 rho_s2 + 2/3 rho_d2) y]

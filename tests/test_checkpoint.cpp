@@ -1,4 +1,4 @@
-// The checkpoint file (issue 8): exact round trip, a torn or damaged end left out and cut off, a
+// The checkpoint file: exact round trip, a torn or damaged end left out and cut off, a
 // checkpoint of another run refused.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// traceDirections (issue 8): the same values, bit for bit, for one process and for any number of
+// traceDirections: the same values, bit for bit, for one process and for any number of
 // ranks; a run stopped by a signal on any rank keeps every finished direction in its checkpoint,
 // and resuming it, with any number of ranks, gives the same values again. The ranks here are
 // threads of one process joined by an in-memory RankLink, so that the protocol is tested in

@@ -1,4 +1,4 @@
-// Numeric edge cases (issue 7): the Sun exactly along an axis or a face, grazing incidence, rays
+// Numeric edge cases: the Sun exactly along an axis or a face, grazing incidence, rays
 // through the shared edges and vertices of a mesh, a tiny part at a fine pitch, a 100 m truss at a
 // coarse one, and a model far from the origin. Each against its closed form (or the silhouette
 // oracle) for a fully absorbing model: F = -P A_sil s.

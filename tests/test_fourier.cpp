@@ -1,4 +1,4 @@
-// The least-squares Fourier fit in the EPS angle (SPEC 4.2), its JSON file, and its evaluation.
+// The least-squares Fourier fit in the EPS angle (see docs/tables.md), its JSON file, and its evaluation.
 #include <sstream>
 
 #include "pixsrp/error.h"

@@ -1,4 +1,4 @@
-// The hit point cloud (SPEC 4.6): a binary PLY whose records hold what the tracer recorded.
+// The hit point cloud (see docs/tables.md): a binary PLY whose records hold what the tracer recorded.
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -1,4 +1,4 @@
-// The force kernel of one ray (SPEC 1, Ziebart 2004 Eqs. 5-6) and the two optical notations.
+// The force kernel of one ray (see docs/conventions.md, Ziebart 2004 Eqs. 5-6) and the two optical notations.
 #include <gtest/gtest.h>
 
 #include "pixsrp/constants.h"

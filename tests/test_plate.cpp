@@ -1,4 +1,4 @@
-// A flat plate against the closed form of SPEC 1 at several incidences, orientations, optics and
+// A flat plate against the closed form of docs/conventions.md at several incidences, orientations, optics and
 // pitches: the pixel array's error must shrink with the pitch and be below 1e-3 at 1 mm (1 m^2).
 #include <fmt/format.h>
 

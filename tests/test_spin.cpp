@@ -3,7 +3,7 @@
 // (Eqs. 41 and 43), both as the leading terms f1, f2, g1, g2 of their Table 1 and Eq. (45):
 //   <F> = -P A {f1 x_s + f2 z_s},   <T> = -P A {g1 r_z - g2 r_p} y_s,
 // in their notation rho = specular and sigma = diffuse coefficient of the normal force, so that
-// their force -P (n.s) {(1 - rho) s + [sigma + 2 rho (n.s)] n} (Eq. 9a) is SPEC 1's with
+// their force -P (n.s) {(1 - rho) s + [sigma + 2 rho (n.s)] n} (Eq. 9a) is docs/conventions.md's with
 // rho = rho_s and sigma = (2/3) rho_d. r_z is the lever arm along the spin axis (r sin chi),
 // r_p its part across the axis along the element's normal (r cos chi, nu = tau).
 //

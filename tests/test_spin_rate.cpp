@@ -6,7 +6,7 @@
 // same four paddles, each moved along the spin axis (which changes no torque about it) far enough
 // that none falls in another's shadow for phi in 30..150 deg. Its ray-traced spin average must
 // equal the phase average of the exact flat-plate torque of each paddle, [h r x F]_z with
-// F = P A0 |n.s| [(1 - rho) d - 2 rho (n.s) n] (SPEC 1), computed here by quadrature.
+// F = P A0 |n.s| [(1 - rho) d - 2 rho (n.s) n] (see docs/conventions.md), computed here by quadrature.
 //
 // Fedor's approximate Eq. (11), I dw/dt = -beta I K sin(2 phi) with
 // beta I = 2 (1 + rho) A0 p0 (h1 cos nz1 + h2 cos nz2) / pi, drops the N^2 terms of the projected

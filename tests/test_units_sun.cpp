@@ -1,4 +1,4 @@
-// Command-line lengths and Sun directions of SPEC 1.
+// Command-line lengths and Sun directions of docs/conventions.md.
 #include <gtest/gtest.h>
 
 #include <numbers>

@@ -57,7 +57,7 @@ inline Spacecraft craftOf(std::vector<Shape> shapes, std::vector<Optics> optics,
   return c;
 }
 
-/// SPEC 1 / Ziebart 2004 Eqs. (5)-(6) integrated over a fully lit flat surface of area A with unit
+/// docs/conventions.md / Ziebart 2004 Eqs. (5)-(6) integrated over a fully lit flat surface of area A with unit
 /// normal n of the lit side: F = P A cos(theta) [(1 - rho_s) d - (2 rho_s cos(theta) + 2/3 rho_d) n].
 inline Vec3 flatPlateForce(double area_m2, const Vec3& normalLit, const Vec3& sun_B, const Optics& o, double pressure = kP) {
   const Vec3 d = -sun_B;

@@ -12,7 +12,7 @@ double articulationAngle_rad(const Articulation& art, const Vec3& sun_B);
 /// Body-from-group transform for rotation `angle_rad` about the axis through the pivot.
 Rigid3 articulationTransform(const Articulation& art, double angle_rad);
 
-/// The transform of every articulation for the Sun direction `sun_B` (SPEC 2).
+/// The transform of every articulation for the Sun direction `sun_B` (see docs/spacecraft-file.md).
 std::vector<Rigid3> poseFor(const Spacecraft& craft, const Vec3& sun_B);
 
 }  // namespace pixsrp

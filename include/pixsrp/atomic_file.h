@@ -6,7 +6,7 @@
 namespace pixsrp {
 
 /// Writes a file through `write` to a temporary name beside it and renames it into place when
-/// complete, so that a failed run leaves no partial output (SPEC 3). Throws std::runtime_error.
+/// complete, so that a failed run leaves no partial output (see docs/commands.md). Throws std::runtime_error.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary = false);
 
 }  // namespace pixsrp

@@ -1,5 +1,5 @@
 #pragma once
-// Physical constants and defaults of SPEC 1.
+// Physical constants and defaults of docs/conventions.md.
 
 namespace pixsrp {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Least-squares Fourier series of the acceleration in the EPS angle (SPEC 4.2):
+// Least-squares Fourier series of the acceleration in the EPS angle (see docs/tables.md):
 //   a(eps) = a0 + sum_{k=1..N} (a_k cos(k eps) + b_k sin(k eps)),  eps in radians, m/s^2 at 1 AU,
 // fitted per axis to an EPS sweep.
 #include <ostream>
@@ -31,7 +31,7 @@ FourierModel fitFourier(const SrpTable& epsTable, int order);
 /// The default order of `pixsrp eps`: 8, or the highest a sweep of `points` rows supports.
 int defaultFourierOrder(std::size_t points);
 
-/// SPEC 4.2 JSON: {"format": "pixsrp-fourier", "order", "eps_unit": "rad", "accel_unit": "m/s^2",
+/// docs/tables.md JSON: {"format": "pixsrp-fourier", "order", "eps_unit": "rad", "accel_unit": "m/s^2",
 /// "x"/"y"/"z": {"a0", "a": [..], "b": [..]}, "rms_mps2": [3], "max_residual_mps2": [3],
 /// "points", "perturb_deg", "metadata": {...}}.
 void writeFourierJson(std::ostream& out, const FourierModel& model);

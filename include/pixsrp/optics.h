@@ -3,7 +3,7 @@
 
 namespace pixsrp {
 
-/// Optical properties of one side of a surface in Ziebart's notation (SPEC 1):
+/// Optical properties of one side of a surface in Ziebart's notation (see docs/conventions.md):
 /// reflectivity nu (fraction of incident energy reflected) and specularity mu
 /// (fraction of the reflected energy reflected specularly).
 struct Optics {
@@ -28,7 +28,7 @@ struct Interaction {
   double reflectedPower_W;  // W mu nu, carried by the specular ray
 };
 
-/// Ziebart 2004 Eqs. (5)-(6) in vector form (SPEC 1), for a ray of power `power_W` travelling
+/// Ziebart 2004 Eqs. (5)-(6) in vector form (see docs/conventions.md), for a ray of power `power_W` travelling
 /// along unit `dir` that strikes a side with unit normal `normalLit` (dir . normalLit < 0):
 ///   F = (W / c) [ (1 - mu nu) d - (2 mu nu cos(theta) + (2/3) nu (1 - mu)) n ],  cos(theta) = -d.n
 Interaction interact(const Optics& optics, const Vec3& normalLit, const Vec3& dir, double power_W);

@@ -6,7 +6,7 @@
 namespace pixsrp {
 
 /// Ziebart's pixel array: a grid of parallel rays in a plane perpendicular to the Sun direction,
-/// on the Sun side of the spacecraft, sized from its projected bounds (SPEC 1, Ziebart 2004
+/// on the Sun side of the spacecraft, sized from its projected bounds (see docs/conventions.md, Ziebart 2004
 /// "Modeling of the Photon Flux-Spacecraft Interaction"). Pixel (i, j) launches one ray from its
 /// centre along `dir`.
 struct PixelArray {

@@ -6,7 +6,7 @@
 
 namespace pixsrp {
 
-/// `pixsrp force --json`: one JSON object with the keys of SPEC 3.
+/// `pixsrp force --json`: one JSON object with the keys of docs/commands.md.
 std::string forceReportJson(const SrpResult& result);
 
 /// `pixsrp force`: the same values as `key: value` lines and a per-component table.

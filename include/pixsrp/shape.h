@@ -14,7 +14,7 @@ namespace pixsrp {
 
 /// The closed set of surface kinds the tracer knows. Triangle meshes go to Embree's own
 /// triangle geometry; every other kind is an Embree user geometry intersected in double in
-/// its native form (SPEC 2), one user primitive per part. A new kind is a new struct here plus
+/// its native form (see docs/spacecraft-file.md), one user primitive per part. A new kind is a new struct here plus
 /// its file in shapes/ with: partCount, bounds, partBounds, area_m2, partArea_m2, frontNormal and
 /// tessellate, plus its side as a quadric of revolution (detail::sideQuadric, src/shapes/
 /// axial_quadric.h), which is what the tracer intersects and refines.

@@ -1,5 +1,5 @@
 #pragma once
-// An exact oracle for the intercepted area of a polyhedral model (issue 7): the area of the union of
+// An exact oracle for the intercepted area of a polyhedral model: the area of the union of
 // its faces projected along the Sun line, by CGAL's 2D Boolean set operations in exact arithmetic.
 // A fully absorbing model feels exactly F = -P A s, self-shadowing included, so this is an exact
 // reference for the pixel array on arbitrarily complex meshes.

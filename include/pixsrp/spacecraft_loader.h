@@ -5,7 +5,7 @@
 
 namespace pixsrp {
 
-/// Reads a spacecraft file (SPEC 2). Every problem is an InputError naming the file and line.
+/// Reads a spacecraft file (see docs/spacecraft-file.md). Every problem is an InputError naming the file and line.
 Spacecraft loadSpacecraft(const std::string& path);
 
 /// Parses spacecraft YAML held in memory; `fileName` is used in messages, mesh paths are

@@ -1,5 +1,5 @@
 #pragma once
-// Spin-averaged force and torque of a spinning spacecraft (van der Ha & Lappas 2007), SPEC 3
+// Spin-averaged force and torque of a spinning spacecraft (van der Ha & Lappas 2007), docs/commands.md
 // `pixsrp spin`: for each solar aspect angle gamma, the force and the torque about the centre of
 // mass traced at evenly spaced spin phases and averaged, in the sun-spin-axis frame of their Eq. (4):
 //   z_s = a (the spin axis), x_s = (s - cos(gamma) a) / sin(gamma), y_s = z_s x x_s,
@@ -64,7 +64,7 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
                        const std::function<void(std::size_t done, std::size_t total)>& progress = {},
                        const RunControl& control = {});
 
-/// SPEC 4.1-style CSV: the metadata lines of writeTableCsv with `table: spin`, `spin_axis_B`,
+/// docs/tables.md-style CSV: the metadata lines of writeTableCsv with `table: spin`, `spin_axis_B`,
 /// `phase_reference_B`, `phases`, `step_deg` and `frame`, then
 ///   gamma_deg,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm
 /// with x, y, z the sun-spin-axis frame's x_s, y_s, z_s.

@@ -7,7 +7,7 @@
 
 namespace pixsrp {
 
-/// One ray-surface hit, for the point cloud of SPEC 4.6.
+/// One ray-surface hit, for the point cloud of docs/tables.md.
 struct HitRecord {
   Vec3 point_B;
   Vec3 normal_B;      // normal of the lit side

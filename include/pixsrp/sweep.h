@@ -1,5 +1,5 @@
 #pragma once
-// Sweeps of the Sun direction (SPEC 3): EPS sweeps, lat/lon grids and lists of directions, each
+// Sweeps of the Sun direction (see docs/commands.md): EPS sweeps, lat/lon grids and lists of directions, each
 // traced with the articulations set per direction, into a table of force, acceleration and torque.
 #include <cstdint>
 #include <functional>
@@ -26,7 +26,7 @@ enum class SweepKind { Eps, LatLonGrid, List };
 std::vector<SweepDirection> latLonGrid(double step_deg);
 
 /// eps 0..180 (both ends) for a yaw-steered spacecraft; with `perturb_deg` the Sun is turned off
-/// the nominal plane while the arrays stay set for the nominal Sun (SPEC 1). The step must divide 180.
+/// the nominal plane while the arrays stay set for the nominal Sun (see docs/conventions.md). The step must divide 180.
 std::vector<SweepDirection> epsSweep(double step_deg, double perturb_deg = 0.0);
 
 /// One direction of a list (`pixsrp dirs`), arrays set for its Sun: from a latitude and longitude
@@ -47,7 +47,7 @@ struct SweepRow {
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
 };
 
-/// What a table file records about how it was made (SPEC 4.1 metadata).
+/// What a table file records about how it was made (see docs/tables.md metadata).
 struct TableMetadata {
   std::string version;
   std::string modelFile;

@@ -7,7 +7,7 @@
 
 namespace pixsrp {
 
-/// SPEC 4.1: `# key: value` metadata lines (pixsrp_version, model_file, model_sha256, mass_kg,
+/// docs/tables.md: `# key: value` metadata lines (pixsrp_version, model_file, model_sha256, mass_kg,
 /// center_of_mass_m, flux_Wpm2, pitch_m, bounces, diffuse_rays, command_line, utc_time, table,
 /// step_deg), one header row, one row a direction:
 ///   lat_deg,lon_deg,sun_x,sun_y,sun_z,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm

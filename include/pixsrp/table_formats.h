@@ -1,5 +1,5 @@
 #pragma once
-// The table formats other tools load (SPEC 4.3-4.5). Each writer takes a lat/lon grid table.
+// The table formats other tools load (see docs/tables.md-4.5). Each writer takes a lat/lon grid table.
 #include <ostream>
 #include <string>
 
@@ -7,7 +7,7 @@
 
 namespace pixsrp {
 
-/// SPEC 4.3: NASA SPAD "Tabulated Area Vector" file for GMAT's SPADFileReader and STK: header
+/// docs/tables.md: NASA SPAD "Tabulated Area Vector" file for GMAT's SPADFileReader and STK: header
 /// (Analysis Type : Area, Pressure : 1, Reflections, Pixel Size, Center of Mass), two Motion
 /// blocks (Azimuth -180..180, Elevation -90..90, Method : Step), Record count, then Azimuth,
 /// Elevation, Force(X..Z) in m^2 = F / P and Torque(X..Z) in m^3 = T / P (about the centre of
@@ -15,13 +15,13 @@ namespace pixsrp {
 /// degrees, so the grid's step must be one; throws std::invalid_argument otherwise.
 void writeSpad(std::ostream& out, const SrpTable& grid, const std::string& systemName);
 
-/// SPEC 4.4: Basilisk's lookup XML: <srp_values> with <sHatBValues>, <forceBValues> and
+/// docs/tables.md: Basilisk's lookup XML: <srp_values> with <sHatBValues>, <forceBValues> and
 /// <torqueBValues>, entries <sHat_B index="i">, <force_B ...>, <torque_B ...> of <value_1..3>:
 /// the Sun unit vector in B, the force in N at 1 AU, and the torque in N m about the body-frame
 /// origin (Basilisk's convention; the table's torque is about the centre of mass).
 void writeBasiliskXml(std::ostream& out, const SrpTable& table);
 
-/// SPEC 4.5: one Surfer DSAA text grid of acceleration component `axis` (0 = x) in m/s^2:
+/// docs/tables.md: one Surfer DSAA text grid of acceleration component `axis` (0 = x) in m/s^2:
 /// x = longitude -180..180, y = latitude -90..90, rows from the southernmost up.
 void writeSurferGrid(std::ostream& out, const SrpTable& grid, int axis);
 

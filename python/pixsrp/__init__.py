@@ -12,7 +12,7 @@ The C++ library under Python. Load a spacecraft file once, then trace one Sun di
     lookup = pixsrp.Lookup("grid.csv")            # pixsrp::eval: load once, evaluate many
     lookup.at_sun(suns_B, distance_au=1.0)["accel_mps2"]
 
-Conventions are the command line's (SPEC 1): the body frame B, Sun vectors pointing to the Sun,
+Conventions are the command line's (see docs/conventions.md): the body frame B, Sun vectors pointing to the Sun,
 lat = asin(s_z), lon = atan2(s_y, s_x), force at 1 AU unless the flux says otherwise, torque about
 the centre of mass. Pictures: :mod:`pixsrp.plot` (and the ``pixsrp-plot`` command).
 """
@@ -93,20 +93,20 @@ def _vectors(x, what: str) -> np.ndarray:
 
 
 def sun_from_latlon(lat_deg, lon_deg) -> np.ndarray:
-    """Sun unit vector(s) in B from latitude and longitude [deg] (SPEC 1), as the library computes them."""
+    """Sun unit vector(s) in B from latitude and longitude [deg] (see docs/conventions.md), as the library computes them."""
     lat, lon = np.broadcast_arrays(np.asarray(lat_deg, float), np.asarray(lon_deg, float))
     out = np.array([_core.sun_from_latlon(a, b) for a, b in zip(lat.ravel(), lon.ravel())]).reshape(lat.shape + (3,))
     return out
 
 
 def sun_from_eps(eps_deg, perturb_deg: float = 0.0) -> np.ndarray:
-    """The Sun of a yaw-steered spacecraft at EPS angle(s) [deg], turned ``perturb_deg`` off the nominal plane (SPEC 1)."""
+    """The Sun of a yaw-steered spacecraft at EPS angle(s) [deg], turned ``perturb_deg`` off the nominal plane (see docs/conventions.md)."""
     e = np.asarray(eps_deg, float)
     return np.array([_core.sun_from_eps(x, float(perturb_deg)) for x in e.ravel()]).reshape(e.shape + (3,))
 
 
 class Model:
-    """A spacecraft file (SPEC 2), read, checked (errors refused; warnings too with ``strict``) and ready to trace.
+    """A spacecraft file (see docs/spacecraft-file.md), read, checked (errors refused; warnings too with ``strict``) and ready to trace.
 
     ``threads`` caps Embree's build threads (0: every core). Any number of Python threads may trace
     one Model at once (the GIL is released while tracing); each gets the result a lone call gets.

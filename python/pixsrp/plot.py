@@ -188,7 +188,7 @@ _PLY_DTYPE = np.dtype(
 
 
 def read_hits(path) -> dict:
-    """A hit point cloud (binary PLY, SPEC 4.6) written by ``pixsrp force --hits``: points, normals, forces (n x 3),
+    """A hit point cloud (binary PLY, docs/tables.md) written by ``pixsrp force --hits``: points, normals, forces (n x 3),
     bounce and component (n)."""
     with open(path, "rb") as f:
         header = []

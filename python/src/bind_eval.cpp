@@ -45,7 +45,7 @@ std::vector<double> scalarsOf(const Vectors& a, std::size_t n, const char* what)
 }  // namespace
 
 void bindEval(nb::module_& m) {
-  nb::class_<SrpLookup>(m, "Lookup", "A grid, EPS table or Fourier model, loaded once and evaluated as an OD code does (SPEC 5)")
+  nb::class_<SrpLookup>(m, "Lookup", "A grid, EPS table or Fourier model, loaded once and evaluated as an OD code does (see docs/library.md)")
       .def_static("load", &SrpLookup::load, nb::arg("path"), nb::arg("flux_Wpm2") = 0.0)
       .def_prop_ro("flux_Wpm2", &SrpLookup::flux_Wpm2)
       .def_prop_ro("kind",

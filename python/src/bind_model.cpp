@@ -161,7 +161,7 @@ void bindModel(nb::module_& m) {
           [](const SrpResult& r, const std::filesystem::path& path) {
             writeFileAtomically(path, [&](std::ostream& out) { writeHitCloudPly(out, r.hits); }, true);
           },
-          nb::arg("path"), "The hit point cloud as a binary PLY file (SPEC 4.6)");
+          nb::arg("path"), "The hit point cloud as a binary PLY file (see docs/tables.md)");
 
   // The library's own conversions, so that Python gives the command line's directions and pitch
   // to the bit.

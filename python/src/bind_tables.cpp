@@ -1,5 +1,5 @@
 // Tables: a sweep's table (traced or read back from its CSV), a spin table, the Fourier fit, and
-// their writers (SPEC 4).
+// their writers (see docs/tables.md).
 #include <fmt/format.h>
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/optional.h>
@@ -76,7 +76,7 @@ void requireGrid(const SrpTable& t, const char* format) {
 }  // namespace
 
 void bindTables(nb::module_& m) {
-  nb::class_<SrpTable>(m, "Table", "A sweep's table: one row per Sun direction (SPEC 4.1)")
+  nb::class_<SrpTable>(m, "Table", "A sweep's table: one row per Sun direction (see docs/tables.md)")
       .def_prop_ro("kind", [](const SrpTable& t) { return std::string(tableKindName(t.kind)); })
       .def_ro("step_deg", &SrpTable::step_deg)
       .def_prop_ro("mass_kg", [](const SrpTable& t) { return t.metadata.mass_kg; })
@@ -126,7 +126,7 @@ void bindTables(nb::module_& m) {
           nb::arg("path"), "The three DSAA grids TABLE_x.grd, _y, _z; returns their paths");
   m.def("read_table", &readTable, nb::arg("path"), "A table (CSV) written by pixsrp grid, eps or dirs");
 
-  nb::class_<FourierModel>(m, "FourierModel", "Least-squares Fourier series of an EPS table's acceleration (SPEC 4.2)")
+  nb::class_<FourierModel>(m, "FourierModel", "Least-squares Fourier series of an EPS table's acceleration (see docs/tables.md)")
       .def_ro("order", &FourierModel::order)
       .def_prop_ro("a0", [](const FourierModel& f) { return toNumpy(f.a0); })
       .def_prop_ro("a", [](const FourierModel& f) { return toNumpy(f.a); })

@@ -1,4 +1,4 @@
-"""The bindings return what the command line returns for the same run (issue 9)."""
+"""The bindings return what the command line returns for the same run."""
 
 import json
 

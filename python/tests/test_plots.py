@@ -1,4 +1,4 @@
-"""Each plot renders a PNG of the expected size, not blank, whose colour range is the table's data range (issue 9)."""
+"""Each plot renders a PNG of the expected size, not blank, whose colour range is the table's data range."""
 
 import subprocess
 import sys

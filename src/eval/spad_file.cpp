@@ -1,4 +1,4 @@
-// Reading SPAD "Tabulated Area Vector" files (SPEC 4.3) with the checks GMAT's SPADFileReader
+// Reading SPAD "Tabulated Area Vector" files (see docs/tables.md) with the checks GMAT's SPADFileReader
 // makes, so that a file pixsrp accepts GMAT accepts too.
 #include "pixsrp/eval/spad_file.h"
 

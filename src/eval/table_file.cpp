@@ -48,7 +48,7 @@ TableFile parseCsvTable(const std::string& text, const std::string& fileName) {
       for (int i = 0; ok && i < 12; ++i) ok = cells[2 + i] == kTail[i];
       if (!ok)
         throw InputError(fileName, lineNo,
-                         "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm (SPEC 4.1)");
+                         "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm (see docs/tables.md)");
       header = true;
       continue;
     }

@@ -1,9 +1,7 @@
 // Loads the bundled model and computes one direction through the installed library.
 #include <cstdio>
 
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
-#include "pixsrp/sun.h"
+#include "pixsrp/pixsrp.h"  // the umbrella header, as a user includes it
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

@@ -1,5 +1,5 @@
 #pragma once
-// SPAD "Tabulated Area Vector" files (SPEC 4.3), as NASA's SPAD tool and pixsrp write them.
+// SPAD "Tabulated Area Vector" files (see docs/tables.md), as NASA's SPAD tool and pixsrp write them.
 #include <map>
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Long-term drift of a spin axis under the spin-averaged SRP torque (van der Ha & Lappas 2007,
-// Sec. VI), SPEC 3 `pixsrp drift`. The spin axis z follows the angular momentum H = I w z: over a
+// Sec. VI), docs/commands.md `pixsrp drift`. The spin axis z follows the angular momentum H = I w z: over a
 // revolution dH = <T> dt (Eq. 47), and with the spin rate held fixed the axis moves as
 //   dz/dt = (T_x x_s + T_y y_s) / (I w)                                          (Eqs. 47-51)
 // with the torque's components across the axis taken from the spin table at the instantaneous

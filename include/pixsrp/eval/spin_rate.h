@@ -1,5 +1,5 @@
 #pragma once
-// Spin-rate change under the SRP torque about the spin axis (Fedor 1963), SPEC 3 `pixsrp
+// Spin-rate change under the SRP torque about the spin axis (Fedor 1963), docs/commands.md `pixsrp
 // spinrate`: I dw/dt = T_z (Fedor Eq. 1), with T_z the spin-averaged torque about the axis from a
 // ray-traced spin table at the sunline-spin axis angle phi = gamma, in place of Fedor's paddle
 // formula (Eqs. 2-4) and his shadow factor K, and scaled by the Earth-Sun distance of Eqs. (5)-(6):

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a spin table (`pixsrp spin`, SPEC 3) and its spin-averaged force and torque at any solar
+// Reading a spin table (`pixsrp spin`, docs/commands.md) and its spin-averaged force and torque at any solar
 // aspect angle, for the spin-axis analyses (spin_drift.h, spin_rate.h). Eigen only.
 #include <map>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading the tables pixsrp writes (SPEC 4.1 CSV, 4.2 Fourier JSON), for pixsrp::eval. This part
+// Reading the tables pixsrp writes (see docs/tables.md CSV, 4.2 Fourier JSON), for pixsrp::eval. This part
 // of pixsrp depends on Eigen alone: no Embree, assimp or CGAL.
 #include <map>
 #include <string>
@@ -28,7 +28,7 @@ struct TableFile {
 /// Parses CSV text; throws pixsrp::InputError naming `fileName` and the line.
 TableFile parseCsvTable(const std::string& text, const std::string& fileName);
 
-/// Fourier coefficients of SPEC 4.2 (acceleration in m/s^2 at 1 AU against eps in radians).
+/// Fourier coefficients of docs/tables.md (acceleration in m/s^2 at 1 AU against eps in radians).
 struct FourierFile {
   int order = 0;
   Vec3 a0 = Vec3::Zero();

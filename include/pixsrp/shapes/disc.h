@@ -6,7 +6,7 @@
 
 namespace pixsrp {
 
-/// A flat disc, or a ring when innerRadius_m > 0, in its native geometry (SPEC 2).
+/// A flat disc, or a ring when innerRadius_m > 0, in its native geometry (see docs/spacecraft-file.md).
 /// Front side = the side `normal` points to. One part (part 0).
 struct Disc {
   Vec3 center_m = Vec3::Zero();

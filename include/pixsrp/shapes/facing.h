@@ -2,7 +2,7 @@
 
 namespace pixsrp {
 
-/// Which side of a curved surface is its front (SPEC 2): `Outward` = away from the axis (or the
+/// Which side of a curved surface is its front (see docs/spacecraft-file.md): `Outward` = away from the axis (or the
 /// centre), the convex side of a dish; `Inward` = towards it, the concave side of a dish.
 enum class Facing { Outward, Inward };
 

@@ -11,7 +11,7 @@
 
 #include "pixsrp/error.h"
 #ifdef PIXSRP_WITH_MPI
-#include "mpi/mpi_link.h"
+#include "cluster/mpi/mpi_link.h"
 #endif
 
 namespace pixsrp::app {

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "pixsrp/direction_run.h"
+#include "pixsrp/cluster/direction_run.h"
 
 namespace pixsrp::app {
 

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "pixsrp/error.h"
-#include "pixsrp/model_check.h"
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
+#include "pixsrp/geometry/model_check.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/trace/srp_model.h"
 #include "pixsrp/units.h"
 
 namespace pixsrp::app {

@@ -16,8 +16,8 @@
 #include "pixsrp/eval/spin_rate.h"
 #include "pixsrp/eval/spin_table.h"
 #include "pixsrp/eval/table_file.h"
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/spin.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/sweep/spin.h"
 #include "pixsrp/units.h"
 #include "progress_bar.h"
 

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <string>
 
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/trace/srp_model.h"
 #include "pixsrp/units.h"
 
 int main(int argc, char** argv) {

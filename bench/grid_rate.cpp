@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/sweep.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/sweep/sweep.h"
 #include "pixsrp/units.h"
 
 int main(int argc, char** argv) {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
-#include "pixsrp/sun.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/trace/srp_model.h"
+#include "pixsrp/sweep/sun.h"
 #include "pixsrp/units.h"
 
 namespace {

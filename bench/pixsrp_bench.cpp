@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "../src/embree_scene.h"
-#include "../src/primary_packet.h"
-#include "pixsrp/articulation.h"
-#include "pixsrp/pixel_array.h"
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
-#include "pixsrp/sun.h"
+#include "trace/embree_scene.h"
+#include "trace/primary_packet.h"
+#include "pixsrp/geometry/articulation.h"
+#include "pixsrp/trace/pixel_array.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/trace/srp_model.h"
+#include "pixsrp/sweep/sun.h"
 #include "pixsrp/units.h"
 
 namespace {

@@ -1,7 +1,7 @@
 // The spacecraft file reader (see docs/spacecraft-file.md) and the fast model checks run before tracing.
 #include "fuzz_target.h"
-#include "pixsrp/model_check.h"
-#include "pixsrp/spacecraft_loader.h"
+#include "pixsrp/geometry/model_check.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return pixsrp::fuzz::feed(data, size, [](const std::string& text) {

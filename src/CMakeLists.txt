@@ -1,45 +1,52 @@
 add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
-  articulation.cpp
-  block_tracer.cpp
-  compute_each.cpp
+  # geometry: the spacecraft file, its shapes, meshes, articulations, model checks, silhouette
+  geometry/articulation.cpp
+  geometry/mesh_checks.cpp
+  geometry/mesh_import.cpp
+  geometry/model_check.cpp
+  geometry/polygon.cpp
+  geometry/shapes/cone.cpp
+  geometry/shapes/cylinder.cpp
+  geometry/shapes/disc.cpp
+  geometry/shapes/paraboloid.cpp
+  geometry/shapes/sphere.cpp
+  geometry/shapes/triangle_mesh.cpp
+  geometry/silhouette.cpp
+  geometry/spacecraft.cpp
+  geometry/spacecraft_loader.cpp
+  # trace: scene, pixel array, footprint, outline, mirror escape, block and path tracers, optics, model
+  trace/block_tracer.cpp
+  trace/embree_scene.cpp
+  trace/footprint.cpp
+  trace/mirror_escape.cpp
+  trace/optics.cpp
+  trace/outline.cpp
+  trace/pixel_array.cpp
+  trace/srp_model.cpp
+  # sweep: directions, sweeps, spin averages, the Fourier fit, checkpoints
+  sweep/checkpoint.cpp
+  sweep/fourier.cpp
+  sweep/spin.cpp
+  sweep/sun.cpp
+  sweep/sweep.cpp
+  # cluster: how directions are handed out to threads and ranks
+  cluster/compute_each.cpp
+  cluster/direction_run.cpp
+  # tables: the writers, hit clouds, reports
+  tables/hit_cloud.cpp
+  tables/report.cpp
+  tables/table_csv.cpp
+  tables/table_formats.cpp
+  # helpers
   atomic_file.cpp
-  checkpoint.cpp
-  direction_run.cpp
-  embree_scene.cpp
-  footprint.cpp
-  fourier.cpp
-  hit_cloud.cpp
-  mesh_checks.cpp
-  mesh_import.cpp
-  mirror_escape.cpp
-  model_check.cpp
-  optics.cpp
-  outline.cpp
-  pixel_array.cpp
-  polygon.cpp
-  report.cpp
-  shapes/cone.cpp
-  shapes/cylinder.cpp
-  shapes/disc.cpp
-  shapes/paraboloid.cpp
-  shapes/sphere.cpp
-  shapes/triangle_mesh.cpp
-  spacecraft.cpp
-  spacecraft_loader.cpp
-  srp_model.cpp
-  sun.cpp
-  silhouette.cpp
-  spin.cpp
-  sweep.cpp
-  table_csv.cpp
-  table_formats.cpp
   units.cpp
 )
 add_library(pixsrp::pixsrp ALIAS pixsrp)
 target_include_directories(pixsrp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # internal headers by stage: "trace/embree_scene.h"
 target_compile_features(pixsrp PUBLIC cxx_std_20)
 target_link_libraries(pixsrp
   PUBLIC Eigen3::Eigen
@@ -66,7 +73,8 @@ add_library(pixsrp::eval ALIAS pixsrp_eval)
 set_target_properties(pixsrp_eval PROPERTIES EXPORT_NAME eval VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(pixsrp_eval PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(pixsrp_eval PUBLIC cxx_std_20)
 target_link_libraries(pixsrp_eval PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pixsrp_warnings>)
 install(TARGETS pixsrp_eval EXPORT pixsrpTargets
@@ -78,7 +86,7 @@ install(TARGETS pixsrp_eval EXPORT pixsrpTargets
 # pixsrp_mpi: the ranks of a distributed run over MPI, for the command line only (not installed):
 # pixsrp::pixsrp itself needs no MPI.
 if(PIXSRP_WITH_MPI)
-  add_library(pixsrp_mpi STATIC mpi/mpi_link.cpp)
+  add_library(pixsrp_mpi STATIC cluster/mpi/mpi_link.cpp)
   target_include_directories(pixsrp_mpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(pixsrp_mpi PUBLIC pixsrp MPI::MPI_CXX PRIVATE pixsrp_warnings)
 endif()
@@ -87,13 +95,13 @@ endif()
 # in their filtered iterators, which UBSan's vptr check reports; it is the library's own design, not
 # an error of ours, so that one check is off for the one file that instantiates them.
 if(PIXSRP_SANITIZE)
-  set_source_files_properties(silhouette.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+  set_source_files_properties(geometry/silhouette.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()
 
 # The fuzz targets' coverage feedback comes from the readers they feed; the tracer itself is left
 # uninstrumented (the comparison hooks would slow the sanitized test suite many times over).
 if(PIXSRP_FUZZ)
-  set_property(SOURCE spacecraft_loader.cpp polygon.cpp mesh_import.cpp units.cpp model_check.cpp mesh_checks.cpp
-               checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
+  set_property(SOURCE geometry/spacecraft_loader.cpp geometry/polygon.cpp geometry/mesh_import.cpp units.cpp
+               geometry/model_check.cpp geometry/mesh_checks.cpp sweep/checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

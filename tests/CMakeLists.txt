@@ -2,40 +2,41 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(pixsrp_tests
-  test_optics.cpp
-  test_plate.cpp
-  test_cube.cpp
-  test_bounces.cpp
-  test_torque.cpp
-  test_mesh.cpp
-  test_articulation.cpp
-  test_polygon.cpp
-  test_input_errors.cpp
-  test_check.cpp
-  test_threads.cpp
-  test_adaptive.cpp
-  test_units_sun.cpp
-  test_hit_cloud.cpp
-  test_sphere.cpp
-  test_cylinder.cpp
-  test_cone_dish.cpp
-  test_energy.cpp
-  test_tessellation.cpp
-  test_diffuse.cpp
-  test_curved_scene.cpp
-  test_sweep.cpp
-  test_fourier.cpp
-  test_eval.cpp
-  test_table_formats.cpp
-  test_spin.cpp
-  test_spin_drift.cpp
-  test_spin_rate.cpp
-  test_silhouette.cpp
-  test_edge_cases.cpp
-  test_fuzz_regressions.cpp
-  test_checkpoint.cpp
-  test_direction_run.cpp
+  geometry/test_polygon.cpp
+  geometry/test_mesh.cpp
+  geometry/test_articulation.cpp
+  geometry/test_input_errors.cpp
+  geometry/test_check.cpp
+  geometry/test_silhouette.cpp
+  trace/test_optics.cpp
+  trace/test_plate.cpp
+  trace/test_cube.cpp
+  trace/test_bounces.cpp
+  trace/test_torque.cpp
+  trace/test_threads.cpp
+  trace/test_adaptive.cpp
+  trace/test_hit_cloud.cpp
+  trace/test_sphere.cpp
+  trace/test_cylinder.cpp
+  trace/test_cone_dish.cpp
+  trace/test_energy.cpp
+  trace/test_tessellation.cpp
+  trace/test_diffuse.cpp
+  trace/test_curved_scene.cpp
+  trace/test_edge_cases.cpp
+  sweep/test_sweep.cpp
+  sweep/test_fourier.cpp
+  sweep/test_spin.cpp
+  sweep/test_checkpoint.cpp
+  sweep/test_units_sun.cpp
+  cluster/test_direction_run.cpp
+  tables/test_table_formats.cpp
+  eval/test_eval.cpp
+  eval/test_spin_drift.cpp
+  eval/test_spin_rate.cpp
+  eval/test_fuzz_regressions.cpp
 )
+target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)  # test_util.h; internal headers
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

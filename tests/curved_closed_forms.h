@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "pixsrp/optics.h"
+#include "pixsrp/trace/optics.h"
 #include "test_util.h"
 
 namespace pixsrp::test {

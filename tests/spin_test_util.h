@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "pixsrp/eval/spin_table.h"
-#include "pixsrp/spin.h"
+#include "pixsrp/sweep/spin.h"
 
 namespace pixsrp::test {
 

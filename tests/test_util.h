@@ -10,9 +10,9 @@
 #include <string>
 
 #include "pixsrp/constants.h"
-#include "pixsrp/spacecraft.h"
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/srp_model.h"
+#include "pixsrp/geometry/spacecraft.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/trace/srp_model.h"
 
 namespace pixsrp::test {
 

@@ -6,21 +6,21 @@
 
 // Geometry: the spacecraft file, its shapes and materials, the model checks.
 #include "pixsrp/error.h"
-#include "pixsrp/model_check.h"
-#include "pixsrp/spacecraft.h"
-#include "pixsrp/spacecraft_loader.h"
+#include "pixsrp/geometry/model_check.h"
+#include "pixsrp/geometry/spacecraft.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
 
 // Trace: one Sun direction.
-#include "pixsrp/srp_model.h"
-#include "pixsrp/srp_result.h"
-#include "pixsrp/sun.h"
+#include "pixsrp/trace/srp_model.h"
+#include "pixsrp/trace/srp_result.h"
+#include "pixsrp/sweep/sun.h"
 
 // Sweep: many directions into tables, spin averages, the Fourier fit.
-#include "pixsrp/fourier.h"
-#include "pixsrp/spin.h"
-#include "pixsrp/sweep.h"
+#include "pixsrp/sweep/fourier.h"
+#include "pixsrp/sweep/spin.h"
+#include "pixsrp/sweep/sweep.h"
 
 // Tables: the writers of every format, the hit cloud.
-#include "pixsrp/hit_cloud.h"
-#include "pixsrp/table_csv.h"
-#include "pixsrp/table_formats.h"
+#include "pixsrp/tables/hit_cloud.h"
+#include "pixsrp/tables/table_csv.h"
+#include "pixsrp/tables/table_formats.h"

@@ -14,13 +14,13 @@
 
 #include "bindings.h"
 #include "pixsrp/atomic_file.h"
-#include "pixsrp/hit_cloud.h"
-#include "pixsrp/model_check.h"
-#include "pixsrp/report.h"
-#include "pixsrp/spacecraft_loader.h"
-#include "pixsrp/spin.h"
-#include "pixsrp/sun.h"
-#include "pixsrp/sweep.h"
+#include "pixsrp/tables/hit_cloud.h"
+#include "pixsrp/geometry/model_check.h"
+#include "pixsrp/tables/report.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/sweep/spin.h"
+#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sweep/sweep.h"
 #include "pixsrp/units.h"
 
 namespace pixsrp::py {

@@ -17,12 +17,12 @@
 #include "pixsrp/atomic_file.h"
 #include "pixsrp/error.h"
 #include "pixsrp/eval/table_file.h"
-#include "pixsrp/fourier.h"
-#include "pixsrp/spin.h"
-#include "pixsrp/sun.h"
-#include "pixsrp/sweep.h"
-#include "pixsrp/table_csv.h"
-#include "pixsrp/table_formats.h"
+#include "pixsrp/sweep/fourier.h"
+#include "pixsrp/sweep/spin.h"
+#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sweep/sweep.h"
+#include "pixsrp/tables/table_csv.h"
+#include "pixsrp/tables/table_formats.h"
 
 namespace pixsrp::py {
 namespace {

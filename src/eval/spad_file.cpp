@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "../text_fields.h"
+#include "text_fields.h"
 #include "pixsrp/error.h"
 
 namespace pixsrp::eval {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "../text_fields.h"
+#include "text_fields.h"
 #include "pixsrp/error.h"
 
 namespace pixsrp::eval {

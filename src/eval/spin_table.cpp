@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "../text_fields.h"
+#include "text_fields.h"
 #include "pixsrp/error.h"
 #include "pixsrp/eval/table_file.h"
 

@@ -1,0 +1,62 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pixsrp/trace/optics.h"
+#include "pixsrp/geometry/shape.h"
+
+namespace pixsrp {
+
+struct Material {
+  std::string name;
+  Optics optics;
+};
+
+/// One named surface of the spacecraft, in the body frame at articulation angle 0.
+struct Component {
+  std::string name;        // given, or kind#position (1-based) when unnamed
+  std::string kind;        // "box", "polygon", "disc", "mesh", ...
+  Shape shape;
+  int frontMaterial = -1;  // index into Spacecraft::materials
+  int backMaterial = -1;
+  int articulation = -1;   // index into Spacecraft::articulations, -1 = fixed to the body
+  int sourceLine = 0;      // line of the component in the spacecraft file
+  int tessellation = 0;    // segments of a curved primitive turned into triangles, 0 = native
+
+  /// Material of the side of primitive `prim` that is lit (front when `front`).
+  int materialOf(std::size_t prim, bool front) const {
+    if (const auto* mesh = std::get_if<TriangleMesh>(&shape)) {
+      const auto& perTri = front ? mesh->frontMaterialOfTriangle : mesh->backMaterialOfTriangle;
+      if (!perTri.empty()) return perTri[prim];
+    }
+    return front ? frontMaterial : backMaterial;
+  }
+};
+
+/// How an articulated group is set for a Sun direction.
+struct Articulation {
+  enum class Mode { SunTracking, Fixed };
+  std::string name;
+  std::vector<int> components;
+  Vec3 axis = Vec3::UnitY();   // unit
+  Vec3 pivot_m = Vec3::Zero();
+  Vec3 normal = Vec3::UnitX(); // unit, perpendicular to axis: the group's front normal at angle 0
+  Mode mode = Mode::SunTracking;
+  double fixedAngle_rad = 0.0;
+};
+
+struct Spacecraft {
+  std::string name;
+  std::string sourceFile;   // the spacecraft file it was read from
+  double mass_kg = 0.0;
+  Vec3 centerOfMass_m = Vec3::Zero();
+  std::vector<Material> materials;
+  std::vector<Component> components;
+  std::vector<Articulation> articulations;
+
+  /// Bounds of every surface at articulation angle 0.
+  Bounds3 bounds() const;
+};
+
+}  // namespace pixsrp

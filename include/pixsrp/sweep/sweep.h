@@ -1,0 +1,89 @@
+#pragma once
+// Sweeps of the Sun direction (see docs/commands.md): EPS sweeps, lat/lon grids and lists of directions, each
+// traced with the articulations set per direction, into a table of force, acceleration and torque.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pixsrp/cluster/direction_run.h"
+#include "pixsrp/trace/srp_model.h"
+
+namespace pixsrp {
+
+/// One Sun direction of a sweep, with the labels its table row carries.
+struct SweepDirection {
+  Vec3 sun_B = Vec3::UnitZ();              // light from here
+  Vec3 articulationSun_B = Vec3::UnitZ();  // arrays set for this Sun (the nominal one in an EPS sweep)
+  double lat_deg = 0.0, lon_deg = 0.0;     // of sun_B
+  double eps_deg = 0.0, perturb_deg = 0.0; // EPS sweeps only
+};
+
+enum class SweepKind { Eps, LatLonGrid, List };
+
+/// lon -180..180 (outer) and lat -90..90 (inner, ascending), both ends included: 145 x 73 rows at
+/// 2.5 deg. The step must divide 180 exactly. This is the order of SPAD files (azimuth-major).
+std::vector<SweepDirection> latLonGrid(double step_deg);
+
+/// eps 0..180 (both ends) for a yaw-steered spacecraft; with `perturb_deg` the Sun is turned off
+/// the nominal plane while the arrays stay set for the nominal Sun (see docs/conventions.md). The step must divide 180.
+std::vector<SweepDirection> epsSweep(double step_deg, double perturb_deg = 0.0);
+
+/// One direction of a list (`pixsrp dirs`), arrays set for its Sun: from a latitude and longitude
+/// [deg], or from a Sun vector, normalised. Throws std::invalid_argument for a latitude outside
+/// [-90, 90], or a vector that is zero or not finite.
+SweepDirection listDirection(double lat_deg, double lon_deg);
+SweepDirection listDirection(const Vec3& sun_B);
+
+/// Directions from CSV text: a header row, then rows of either `lat_deg,lon_deg` or
+/// `sun_x,sun_y,sun_z` (normalised), chosen by the header. Throws InputError naming `fileName`
+/// and the line.
+std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std::string& fileName);
+
+struct SweepRow {
+  SweepDirection direction;
+  Vec3 force_N = Vec3::Zero();
+  Vec3 accel_mps2 = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+};
+
+/// What a table file records about how it was made (see docs/tables.md metadata).
+struct TableMetadata {
+  std::string version;
+  std::string modelFile;
+  std::string modelSha256;
+  double mass_kg = 0.0;
+  Vec3 centerOfMass_m = Vec3::Zero();
+  double flux_Wpm2 = 0.0;
+  double pitch_m = 0.0;
+  int bounces = 0;
+  int diffuseRays = 0;
+  std::string commandLine;
+  std::string utcTime;  // ISO 8601
+};
+
+struct SrpTable {
+  SweepKind kind = SweepKind::List;
+  double step_deg = 0.0;  // grids and EPS sweeps
+  TableMetadata metadata;
+  std::vector<SweepRow> rows;
+};
+
+/// Traces every direction (traceDirections, under `control`: here or across ranks, with a
+/// checkpoint). Directions that repeat an earlier Sun and articulation Sun exactly (a grid's pole
+/// rows) are traced once and copied. `progress(done, total)` is called after each direction, from
+/// the calling thread. On the ranks other than rank 0 the table has no rows.
+SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const std::vector<SweepDirection>& directions,
+                  const TraceSettings& settings,
+                  const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const RunControl& control = {});
+
+/// Metadata of a table traced from `model` (version, model file and its SHA-256 when the file is
+/// there to read, mass, centre of mass, settings, UTC now); the caller fills in the command line.
+TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
+
+/// SHA-256 of a file's bytes, in hex. Throws std::runtime_error if it cannot be read.
+std::string sha256OfFile(const std::string& path);
+/// SHA-256 of `bytes`, in hex.
+std::string sha256OfBytes(const std::string& bytes);
+
+}  // namespace pixsrp

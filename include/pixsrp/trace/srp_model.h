@@ -1,0 +1,90 @@
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "pixsrp/constants.h"
+#include "pixsrp/geometry/spacecraft.h"
+#include "pixsrp/trace/srp_result.h"
+
+namespace pixsrp {
+
+/// What changes the answer: two traces with equal settings give the same bits.
+struct TraceSettings {
+  double pitch_m = kDefaultPitch_m;     // pixel spacing
+  int bounces = kDefaultBounces;        // reflections followed after the first hit
+  /// Cosine-distributed rays sent from each diffuse reflection on a pixel's own light path (its
+  /// primary hit and specular chain), sharing its diffusely reflected power. Each such ray then
+  /// goes on as one ray carrying all the light reflected where it strikes, specularly with
+  /// probability mu, diffusely otherwise. 0 = diffuse light is not traced (it is still counted in
+  /// the (2/3) term where it leaves). See docs/how-it-works.md.
+  int diffuseRays = 0;
+  std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
+  double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
+  /// Adaptive refinement of the pixel array: the uniform array's result where anything changes
+  /// inside a square, five samples where nothing does. Off = Ziebart's uniform array. Used only
+  /// with diffuse rays off, no hit cloud, and fewer outline edges than one per 32 pixels of the
+  /// array (not a dense mesh); otherwise the array is uniform.
+  bool adaptive = true;
+};
+
+/// How a trace runs: none of these change the force, torque or ray counts, except that recording
+/// the hit cloud traces the uniform array (a cloud of samples would not be one of pixels).
+struct TraceExecution {
+  int threads = 0;          // 0 = every core
+  bool recordHits = false;  // fill SrpResult::hits
+  /// Called from the calling thread with the primary rays done and in all; may be empty.
+  std::function<void(std::uint64_t done, std::uint64_t total)> progress;
+  /// When it turns true, a direction being traced is given up between blocks (TraceCancelled).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by SrpModel::compute when TraceExecution::cancel turned true before it finished.
+struct TraceCancelled : std::runtime_error {
+  TraceCancelled() : std::runtime_error("the trace was cancelled") {}
+};
+
+/// A spacecraft made ready to trace. Reentrant: any number of threads may call compute() on one
+/// SrpModel at once, each getting the result a serial call gives, bit for bit. Each call poses
+/// an Embree scene of its own, taken from a pool that grows to the number of calls that have run
+/// at once (one scene is built per concurrent caller, then kept).
+class SrpModel {
+ public:
+  /// `buildThreads` caps Embree's build threads (0 = every core).
+  explicit SrpModel(Spacecraft craft, int buildThreads = 0);
+  ~SrpModel();
+  SrpModel(const SrpModel&) = delete;
+  SrpModel& operator=(const SrpModel&) = delete;
+
+  const Spacecraft& spacecraft() const { return craft_; }
+
+  /// Force and torque for the Sun direction `sun_B`, articulations set for that same Sun. Throws
+  /// std::invalid_argument for a Sun that is not a finite unit vector or settings out of range.
+  SrpResult compute(const Vec3& sun_B, const TraceSettings& settings, const TraceExecution& execution = {}) const;
+
+  /// Articulations set for `articulationSun_B`, light from `sun_B`: Ziebart's non-nominal
+  /// attitude, where arrays track the nominal Sun while the body is perturbed.
+  SrpResult compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
+                    const TraceExecution& execution = {}) const;
+
+  /// Many directions (Sun, articulation Sun) at once on `threads` threads (0 = every core),
+  /// results in the same order and equal to those of compute(), whatever the thread count.
+  /// `progress(done, total)` is called after each direction, one call at a time.
+  std::vector<SrpResult> computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                                    int threads = 0,
+                                    const std::function<void(std::size_t done, std::size_t total)>& progress = nullptr) const;
+
+  /// The scenes built so far (one per call that has run at the same time as others).
+  std::size_t sceneCount() const;
+
+ private:
+  struct Impl;
+  Spacecraft craft_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pixsrp

@@ -1,0 +1,92 @@
+#include "trace/block_tracer.h"
+
+#include <algorithm>
+
+namespace pixsrp::detail {
+
+void BlockTracer::tracePixels(int ou, int ov, int s, Accumulator& acc) const {
+  const PixelArray& pa = tracer_.pixelArray();
+  const int u0 = bu_ * Footprint::kBlock + ou, v0 = bv_ * Footprint::kBlock + ov;
+  const int u1 = std::min(u0 + s, pa.countU), v1 = std::min(v0 + s, pa.countV);
+  for (int pv = v0; pv < v1; pv += kPacketSide)
+    for (int pu = u0; pu < u1; pu += kPacketSide) tracer_.tracePacket(pu, pv, u1, v1, acc);
+}
+
+void BlockTracer::traceUniform(int bu, int bv, Accumulator& acc) {
+  bu_ = bu, bv_ = bv;
+  tracePixels(0, 0, Footprint::kBlock, acc);
+}
+
+void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
+  bu_ = bu, bv_ = bv;
+  pool_.clear();
+  samples_.clear();
+  slot_.fill(-1);
+  squares_.assign(1, {0, 0, Footprint::kBlock, false});
+  // Breadth first, one level of the quadtree at a time, so that the sample rays of a level go to
+  // Embree in packets of 16.
+  while (!squares_.empty()) {
+    const std::size_t firstNew = samples_.size();
+    pendingX_.clear(), pendingY_.clear();
+    for (Square& q : squares_) {
+      q.edge = footprint_.edgeNear(bu_, bv_, q.ou, q.ov, q.s);
+      if (q.edge) continue;
+      const int h = q.s / 2;
+      request(q.ou + h, q.ov + h), request(q.ou, q.ov), request(q.ou + q.s, q.ov), request(q.ou, q.ov + q.s);
+      request(q.ou + q.s, q.ov + q.s);
+    }
+    for (std::size_t k = 0; k < pendingX_.size(); k += 16) {
+      const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
+      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k]);
+    }
+    for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
+
+    next_.clear();
+    for (const Square& q : squares_) {
+      const int h = q.s / 2;
+      if (!q.edge) {
+        const SamplePath& centre = samples_[slotAt(q.ou + h, q.ov + h)];
+        const std::array<const SamplePath*, 4> corners{&samples_[slotAt(q.ou, q.ov)], &samples_[slotAt(q.ou + q.s, q.ov)],
+                                                       &samples_[slotAt(q.ou, q.ov + q.s)], &samples_[slotAt(q.ou + q.s, q.ov + q.s)]};
+        if (stands(centre, corners)) {
+          const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
+          const double m = static_cast<double>(pixels);
+          addPath(pool_, centre, 2.0 * m / 3.0, pixels, acc);
+          for (const SamplePath* p : corners) addPath(pool_, *p, m / 12.0, 0, acc);
+          continue;
+        }
+      }
+      if (q.s <= kFinest) {
+        tracePixels(q.ou, q.ov, q.s, acc);
+        continue;
+      }
+      next_.push_back({q.ou, q.ov, h, false});
+      next_.push_back({q.ou + h, q.ov, h, false});
+      next_.push_back({q.ou, q.ov + h, h, false});
+      next_.push_back({q.ou + h, q.ov + h, h, false});
+    }
+    std::swap(squares_, next_);
+  }
+}
+
+void BlockTracer::request(int x, int y) {
+  int& slot = slot_[slotIndex(x, y)];
+  if (slot >= 0) return;
+  slot = static_cast<int>(samples_.size());
+  samples_.emplace_back();
+  pendingX_.push_back(bu_ * Footprint::kBlock + x);
+  pendingY_.push_back(bv_ * Footprint::kBlock + y);
+}
+
+bool BlockTracer::stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const {
+  for (const SamplePath* c : corners)
+    if (!sameSurfaces(pool_, centre, *c)) return false;
+  if (!centre.curved) return true;
+  Vec3 meanForce = Vec3::Zero(), meanTorque = Vec3::Zero();
+  for (const SamplePath* c : corners) meanForce += 0.25 * c->force_N, meanTorque += 0.25 * c->torque_Nm;
+  const double f = centre.force_N.norm();
+  return (meanForce - centre.force_N).norm() <= kSmoothness * f &&
+         (meanTorque - centre.torque_Nm).norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_);
+}
+
+}  // namespace pixsrp::detail

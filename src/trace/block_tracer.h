@@ -1,0 +1,60 @@
+#pragma once
+// One 64 x 64-pixel block of the pixel array (internal), traced either uniformly (every pixel, in
+// 4 x 4 packets: Ziebart's array) or adaptively. The adaptive block is a quadtree: a square is
+// sampled at its four corners and its centre, and it stands as one piece when no outline edge
+// passes through it (Footprint), the five paths strike the same surfaces in the same order, and,
+// on curved surfaces, the force varies smoothly across it. Its force and torque are then the
+// five-point rule (2 f_centre + mean f_corners) / 3 times its pixel count, exact for a flat path
+// (force constant, torque affine) and to third order on a curved one. Otherwise it splits into
+// four; a 4 x 4 square that does not stand is traced pixel by pixel, exactly as the uniform array
+// traces it. Refinement thus reproduces the uniform array wherever anything changes inside a
+// square, and costs five samples where nothing does.
+#include <array>
+#include <vector>
+
+#include "trace/footprint.h"
+#include "trace/path_tracer.h"
+#include "trace/sample_path.h"
+
+namespace pixsrp::detail {
+
+class BlockTracer {
+ public:
+  /// `torqueScale_m`: a length of the model's size, to compare torque variation with force.
+  BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m)
+      : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m) {}
+
+  void traceUniform(int bu, int bv, Accumulator& acc);
+  void traceAdaptive(int bu, int bv, Accumulator& acc);
+
+  /// Relative variation of force (and torque) between a square's centre and its corners' mean
+  /// above which a square of curved surface is split.
+  static constexpr double kSmoothness = 1e-3;
+  static constexpr int kFinest = 4;  // squares of 4 x 4 pixels are traced pixel by pixel
+
+ private:
+  static constexpr int kSlots = Footprint::kBlock / 2 + 1;  // sample lattice: every 2 pixels
+
+  struct Square {
+    int ou, ov, s;  // pixels from the block's corner, side
+    bool edge;      // an outline edge passes near it
+  };
+  /// Queues the sample at lattice point (x, y) of the block unless it is traced or queued.
+  void request(int x, int y);
+  static std::size_t slotIndex(int x, int y) { return static_cast<std::size_t>((y / 2) * kSlots + x / 2); }
+  std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
+  bool stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
+  void tracePixels(int ou, int ov, int s, Accumulator& acc) const;
+
+  const PathTracer& tracer_;
+  const Footprint& footprint_;
+  double torqueScale_m_;
+  int bu_ = 0, bv_ = 0;
+  std::vector<PathStep> pool_;
+  std::vector<SamplePath> samples_;
+  std::array<int, kSlots * kSlots> slot_{};
+  std::vector<Square> squares_, next_;
+  std::vector<double> pendingX_, pendingY_;
+};
+
+}  // namespace pixsrp::detail

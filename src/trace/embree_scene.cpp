@@ -1,0 +1,274 @@
+#include "trace/embree_scene.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <stdexcept>
+
+namespace pixsrp::detail {
+
+EmbreeDevice::EmbreeDevice(int threads) {
+  const std::string config = threads > 0 ? fmt::format("threads={}", threads) : std::string();
+  device_ = rtcNewDevice(config.c_str());
+  if (!device_) throw std::runtime_error(fmt::format("Embree: cannot create a device ({})", static_cast<int>(rtcGetDeviceError(nullptr))));
+  rtcSetDeviceErrorFunction(device_, &EmbreeDevice::onError, this);
+}
+
+EmbreeDevice::~EmbreeDevice() { rtcReleaseDevice(device_); }
+
+void EmbreeDevice::onError(void* self, RTCError code, const char* message) {
+  static_cast<EmbreeDevice*>(self)->lastError_ = fmt::format("code {}: {}", static_cast<int>(code), message ? message : "");
+}
+
+void EmbreeDevice::check(const char* during) {
+  if (lastError_.empty()) return;
+  const std::string error = std::move(lastError_);
+  lastError_.clear();
+  throw std::runtime_error(fmt::format("Embree error while {}: {}", during, error));
+}
+
+namespace {
+
+// ---- Analytic surfaces as Embree user geometry: intersected in double from the float ray. ----
+
+void boundsOf(const RTCBoundsFunctionArguments* args) {
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  Bounds3 b = user.parts[args->primID].bounds;
+  b.lo -= user.sceneOrigin_B, b.hi -= user.sceneOrigin_B;
+  const double pad = 1e-6 * (b.diagonal().norm() + b.hi.cwiseAbs().maxCoeff() + b.lo.cwiseAbs().maxCoeff());
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = static_cast<float>(b.lo.x() - pad), out->lower_y = static_cast<float>(b.lo.y() - pad);
+  out->lower_z = static_cast<float>(b.lo.z() - pad), out->upper_x = static_cast<float>(b.hi.x() + pad);
+  out->upper_y = static_cast<float>(b.hi.y() + pad), out->upper_z = static_cast<float>(b.hi.z() + pad);
+}
+
+std::optional<double> intersectPart(const PreparedPart& part, const Vec3& o, const Vec3& d, double tMin, double tMax) {
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) return intersect(*q, o, d, tMin, tMax);
+  return intersect(std::get<Disc>(part.surface), 0, o, d, tMin, tMax);
+}
+
+void intersectN(const RTCIntersectFunctionNArguments* args) {
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  const PreparedPart& part = user.parts[args->primID];
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] == 0) continue;
+    // The ray is in the recentred frame Embree sees; the part is where the file put it.
+    const Vec3 o = Vec3(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)) + user.sceneOrigin_B;
+    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+    const auto t = intersectPart(part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
+    if (!t) continue;
+    RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
+    // The tracer takes the normal from its own double-precision refinement, never from Embree, so
+    // Ng is only a placeholder facing the ray: no normal is computed for the many hits that a
+    // nearer one later replaces.
+    RTCHitN_Ng_x(hit, n, i) = -static_cast<float>(d.x());
+    RTCHitN_Ng_y(hit, n, i) = -static_cast<float>(d.y());
+    RTCHitN_Ng_z(hit, n, i) = -static_cast<float>(d.z());
+    RTCHitN_u(hit, n, i) = 0.0f;
+    RTCHitN_v(hit, n, i) = 0.0f;
+    RTCHitN_primID(hit, n, i) = args->primID;
+    RTCHitN_geomID(hit, n, i) = args->geomID;
+    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  }
+}
+
+void occludedN(const RTCOccludedFunctionNArguments* args) {
+  const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
+  const PreparedPart& part = user.parts[args->primID];
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] == 0) continue;
+    const Vec3 o = Vec3(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i)) + user.sceneOrigin_B;
+    const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+    if (intersectPart(part, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
+      RTCRayN_tfar(args->ray, n, i) = -INFINITY;
+  }
+}
+
+/// Every part of an analytic shape made ready for the callbacks: sides as axial quadrics with
+/// their axis and coefficients worked out, caps and discs as discs.
+std::vector<PreparedPart> preparedParts(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> std::vector<PreparedPart> {
+        using S = std::decay_t<decltype(s)>;
+        std::vector<PreparedPart> parts;
+        if constexpr (std::is_same_v<S, Disc>) {
+          parts.push_back({s, bounds(s)});
+        } else if constexpr (!std::is_same_v<S, TriangleMesh>) {
+          parts.push_back({sideQuadric(s), partBounds(s, 0), sign(s.facing)});
+          for (int p = 1; p < partCount(s); ++p) {
+            if constexpr (std::is_same_v<S, Cylinder>) parts.push_back({capDisc(s, p), partBounds(s, p)});
+            if constexpr (std::is_same_v<S, Cone>) parts.push_back({capDisc(s), partBounds(s, p)});
+          }
+        }
+        return parts;
+      },
+      shape);
+}
+
+RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh, const Vec3& sceneOrigin_B) {
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices_m.size()));
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(mesh.vertices_m[i][k] - sceneOrigin_B[k]);
+  auto* idx = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.size()));
+  for (std::size_t t = 0; t < mesh.size(); ++t)
+    for (int k = 0; k < 3; ++k) idx[3 * t + k] = mesh.triangles[t][k];
+  return geom;
+}
+
+RTCGeometry makeUser(RTCDevice device, const UserGeometry& user, std::size_t count) {
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(count));
+  rtcSetGeometryUserData(geom, const_cast<UserGeometry*>(&user));
+  rtcSetGeometryBoundsFunction(geom, &boundsOf, nullptr);
+  rtcSetGeometryIntersectFunction(geom, &intersectN);
+  rtcSetGeometryOccludedFunction(geom, &occludedN);
+  return geom;
+}
+
+/// Unit front normal and offset (n . x = offset) of every triangle, so that refining a hit costs
+/// one dot product and a division.
+std::vector<TrianglePlane> planesOf(const Shape& shape) {
+  std::vector<TrianglePlane> planes;
+  if (const auto* mesh = std::get_if<TriangleMesh>(&shape))
+    for (std::size_t t = 0; t < mesh->size(); ++t) {
+      const Vec3 n = frontNormal(*mesh, t);
+      planes.push_back({n, n.dot(mesh->vertex(t, 0))});
+    }
+  return planes;
+}
+
+void commit(RTCScene scene) {
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  rtcCommitScene(scene);
+}
+
+}  // namespace
+
+void RayScene::addGeometry(RTCScene scene, int c) {
+  const Shape& shape = craft_.components[c].shape;
+  RTCGeometry geom = std::holds_alternative<TriangleMesh>(shape)
+                         ? makeTriangles(device_.get(), std::get<TriangleMesh>(shape), sceneOrigin_B_)
+                         : makeUser(device_.get(), userGeometry_[static_cast<std::size_t>(c)], parts_[static_cast<std::size_t>(c)].size());
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(scene, geom, static_cast<unsigned>(c));
+  rtcReleaseGeometry(geom);
+}
+
+RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
+  const int nComponents = static_cast<int>(craft.components.size());
+  // Embree traverses in float in a frame centred on the model (B shifted by sceneOrigin_B_), so
+  // that a model written far from its frame's origin keeps float precision at its own scale.
+  const Bounds3 all = craft.bounds();
+  sceneOrigin_B_ = 0.5 * (all.lo + all.hi);
+  for (const auto& c : craft.components) {
+    planes_.push_back(planesOf(c.shape));
+    parts_.push_back(preparedParts(c.shape));  // complete before Embree is handed pointers into it
+  }
+  for (const auto& parts : parts_) userGeometry_.push_back({parts.data(), sceneOrigin_B_});
+  for (int c = 0; c < nComponents; ++c)
+    if (craft.components[c].articulation < 0) {
+      addGeometry(top_.get(), c);
+      staticBounds_.extend(bounds(craft.components[c].shape));
+    }
+  for (std::size_t k = 0; k < craft.articulations.size(); ++k) {
+    EmbreeScene group(device_.get());
+    Bounds3 b;
+    for (int c : craft.articulations[k].components) {
+      addGeometry(group.get(), c);
+      b.extend(bounds(craft.components[c].shape));
+    }
+    commit(group.get());
+    RTCGeometry inst = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, group.get());
+    rtcAttachGeometryByID(top_.get(), inst, static_cast<unsigned>(nComponents + k));
+    instances_.push_back(inst);
+    groups_.push_back(std::move(group));
+    groupBounds_.push_back(b);
+  }
+  device_.check("building the scene");
+  // Eight float ulps of the model's largest coordinate in the recentred frame: Embree's float test
+  // of a ray leaving the surface then sees it start clearly off the plane, and the light path
+  // shifts by ~1e-6 x size. Articulated groups may swing out to twice the model's extent.
+  const double scale = 2.0 * all.diagonal().norm();
+  launchOffset_m_ = 8.0 * FLT_EPSILON * scale;
+  setPose(std::vector<Rigid3>(craft.articulations.size(), Rigid3::Identity()));
+}
+
+RayScene::~RayScene() {
+  for (RTCGeometry inst : instances_) rtcReleaseGeometry(inst);
+}
+
+void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
+  if (bodyFromGroup.size() != instances_.size()) throw std::invalid_argument("setPose: one transform per articulation");
+  bodyFromGroup_ = bodyFromGroup;
+  groupFromBody_.clear();
+  for (const auto& xf : bodyFromGroup) groupFromBody_.push_back(xf.inverse());
+  posedBounds_ = staticBounds_;
+  for (std::size_t k = 0; k < instances_.size(); ++k) {
+    // In the recentred frame: shift out of it, place the group, shift back.
+    const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k] * Eigen::Translation3d(sceneOrigin_B_);
+    const Eigen::Matrix<float, 3, 4> m = sceneFromGroup.matrix().topRows<3>().cast<float>();
+    float columnMajor[12];
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 3; ++row) columnMajor[3 * col + row] = m(row, col);
+    rtcSetGeometryTransform(instances_[k], 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, columnMajor);
+    rtcCommitGeometry(instances_[k]);
+    posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
+  }
+  commit(top_.get());
+  device_.check("committing the scene");
+  bodyFromComponent_.clear();
+  for (const auto& c : craft_.components)
+    bodyFromComponent_.push_back(c.articulation < 0 ? Rigid3::Identity() : bodyFromGroup[static_cast<std::size_t>(c.articulation)]);
+}
+
+SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {
+  const Shape& shape = craft_.components[geomID].shape;
+  if (std::holds_alternative<TriangleMesh>(shape)) {  // the common case: one dot product and a division
+    const TrianglePlane& p = planes_[geomID][primID];
+    SurfaceHit h;
+    h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
+    h.frontNormal_B = p.normal;
+    return h;
+  }
+  const PreparedPart& part = parts_[geomID][primID];
+  SurfaceHit h;
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) {
+    h.t = refineHit(*q, origin, dir, tHint);
+    h.frontNormal_B = part.frontSign * outwardNormal(*q, origin + h.t * dir);
+  } else {
+    const Disc& disc = std::get<Disc>(part.surface);
+    h.t = refineHit(disc, 0, origin, dir, tHint);
+    h.frontNormal_B = disc.normal;
+  }
+  return h;
+}
+
+SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
+                            const Vec3& dir_B) const {
+  if (instID == RTC_INVALID_GEOMETRY_ID) {
+    SurfaceHit h = refineLocal(geomID, primID, tHint, origin_B, dir_B);
+    h.point_B = origin_B + h.t * dir_B;
+    return h;
+  }
+  const std::size_t k = instID - craft_.components.size();
+  const Rigid3& xf = bodyFromGroup_[k];
+  const Vec3 origin = groupFromBody_[k] * origin_B;
+  const Vec3 dir = xf.linear().transpose() * dir_B;
+  SurfaceHit h = refineLocal(geomID, primID, tHint, origin, dir);
+  h.point_B = origin_B + h.t * dir_B;
+  h.frontNormal_B = xf.linear() * h.frontNormal_B;
+  return h;
+}
+
+}  // namespace pixsrp::detail

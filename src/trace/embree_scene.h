@@ -1,0 +1,132 @@
+#pragma once
+// Embree side of the tracer (internal): RAII device and scenes, the spacecraft's surfaces as
+// Embree geometry, articulated groups as instances, and the double-precision refinement of a hit.
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pixsrp/geometry/spacecraft.h"
+#include "geometry/shapes/axial_quadric.h"
+
+namespace pixsrp::detail {
+
+/// Owns an RTCDevice; Embree errors are recorded by the callback and thrown by check().
+class EmbreeDevice {
+ public:
+  explicit EmbreeDevice(int threads);
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+
+  RTCDevice get() const { return device_; }
+  /// Throws std::runtime_error if Embree reported an error since the last call.
+  void check(const char* during);
+
+ private:
+  static void onError(void* self, RTCError code, const char* message);
+  RTCDevice device_ = nullptr;
+  std::string lastError_;
+};
+
+/// Owns an RTCScene.
+class EmbreeScene {
+ public:
+  EmbreeScene() = default;
+  explicit EmbreeScene(RTCDevice device) : scene_(rtcNewScene(device)) {}
+  ~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+  }
+  EmbreeScene(EmbreeScene&& o) noexcept : scene_(o.scene_) { o.scene_ = nullptr; }
+  EmbreeScene& operator=(EmbreeScene&& o) noexcept {
+    std::swap(scene_, o.scene_);
+    return *this;
+  }
+  RTCScene get() const { return scene_; }
+
+ private:
+  RTCScene scene_ = nullptr;
+};
+
+/// A hit rebuilt in double in the body frame.
+struct SurfaceHit {
+  double t = 0.0;
+  Vec3 point_B;
+  Vec3 frontNormal_B;  // unit
+};
+
+struct TrianglePlane {
+  Vec3 normal;    // unit front normal
+  double offset;  // normal . x on the plane
+};
+
+/// One part of an analytic surface as Embree's traversal callbacks test it, with its bounds.
+struct PreparedPart {
+  std::variant<AxialQuadric, Disc> surface;
+  Bounds3 bounds;
+  double frontSign = 1.0;  // front normal = frontSign x outwardNormal on a side; a disc's own normal
+};
+
+/// What Embree's callbacks of one user geometry need: its parts, and the shift of the frame Embree
+/// traverses in.
+struct UserGeometry {
+  const PreparedPart* parts;
+  Vec3 sceneOrigin_B;
+};
+
+/// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
+/// components fixed to the body and in the group's child scene for articulated ones; articulation
+/// k is instance `components.size() + k` of the top scene.
+class RayScene {
+ public:
+  RayScene(const Spacecraft& craft, int threads);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  /// Sets every articulation's body-from-group transform and commits the top scene.
+  void setPose(const std::vector<Rigid3>& bodyFromGroup);
+
+  RTCScene top() const { return top_.get(); }
+  const Spacecraft& craft() const { return craft_; }
+  /// Where each component's own frame is in B for the present pose.
+  const std::vector<Rigid3>& bodyFromComponent() const { return bodyFromComponent_; }
+  /// Bounds of the posed spacecraft in B.
+  const Bounds3& posedBounds() const { return posedBounds_; }
+  /// Where the frame Embree traverses in has its origin, in B (the centre of the model's bounds):
+  /// rays are given to Embree from `origin_B - sceneOrigin_B()`.
+  const Vec3& sceneOrigin_B() const { return sceneOrigin_B_; }
+  /// Distance a secondary ray's origin is pushed off the surface: above the float error of
+  /// Embree's traversal for a model of this size, far below any feature of it.
+  double launchOffset_m() const { return launchOffset_m_; }
+
+  /// The hit Embree reported (found in float at ray parameter tHint), recomputed in double along the
+  /// double ray.
+  SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
+                    const Vec3& dir_B) const;
+
+ private:
+  void addGeometry(RTCScene scene, int componentIndex);
+  /// refine() in the frame the component is written in.
+  SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
+
+  const Spacecraft& craft_;
+  EmbreeDevice device_;
+  EmbreeScene top_;
+  std::vector<EmbreeScene> groups_;
+  std::vector<RTCGeometry> instances_;
+  std::vector<Rigid3> bodyFromGroup_;
+  std::vector<Rigid3> groupFromBody_;
+  std::vector<Rigid3> bodyFromComponent_;
+  std::vector<Bounds3> groupBounds_;
+  std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
+  std::vector<std::vector<PreparedPart>> parts_;    // per component, per part of an analytic shape
+  std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
+  Vec3 sceneOrigin_B_ = Vec3::Zero();
+  Bounds3 staticBounds_;
+  Bounds3 posedBounds_;
+  double launchOffset_m_ = 0.0;
+};
+
+}  // namespace pixsrp::detail

@@ -1,0 +1,21 @@
+#pragma once
+// Which flat mirrors send the sunlight they reflect straight out to space (internal): for one Sun
+// direction, a mirror's first reflections all leave the spacecraft when no component in
+// front of the mirror overlaps the mirror's shadow along the reflected direction (the two point
+// sets' rectangles across that direction), its own closed convex mesh aside. The tracer then books
+// those reflections as escaped without casting them: the same result, fewer rays.
+#include <vector>
+
+#include "trace/outline.h"
+
+namespace pixsrp::detail {
+
+/// Most (mirrors x outline vertices) tested for one direction; beyond it every reflection is cast.
+inline constexpr double kMirrorEscapeWork = 4e6;
+
+/// [component][mirror]: the first reflections of sunlight arriving along -sun_B escape. `posed`:
+/// the outlines' vertices in B (posedVertices).
+std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
+
+}  // namespace pixsrp::detail

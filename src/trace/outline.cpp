@@ -1,0 +1,272 @@
+#include "trace/outline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "geometry/shapes/axial_quadric.h"
+
+namespace pixsrp::detail {
+
+namespace {
+
+/// Vertices at the same place (to 1e-9 of the model's size) become one, so that triangles built
+/// with vertices of their own (caps, seams) share their edges.
+void weld(const TriangleMesh& mesh, OutlineMesh& out) {
+  const Bounds3 b = bounds(mesh);
+  const double quantum = 1e-9 * std::max({b.diagonal().norm(), b.hi.cwiseAbs().maxCoeff(), b.lo.cwiseAbs().maxCoeff(), 1e-9});
+  struct KeyHash {
+    std::size_t operator()(const std::array<long long, 3>& k) const {
+      return std::hash<long long>()(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+    }
+  };
+  std::unordered_map<std::array<long long, 3>, std::uint32_t, KeyHash> index;
+  std::vector<std::uint32_t> remap(mesh.vertices_m.size());
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
+    const Vec3& p = mesh.vertices_m[i];
+    const std::array<long long, 3> key{std::llround(p.x() / quantum), std::llround(p.y() / quantum), std::llround(p.z() / quantum)};
+    const auto [it, added] = index.emplace(key, static_cast<std::uint32_t>(out.vertices_m.size()));
+    if (added) out.vertices_m.push_back(p);
+    remap[i] = it->second;
+  }
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    out.triangles.push_back({remap[mesh.triangles[t][0]], remap[mesh.triangles[t][1]], remap[mesh.triangles[t][2]]});
+    const Vec3 n = mesh.areaNormal(t);
+    out.normals.push_back(n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero());
+  }
+}
+
+/// Every edge once, with the triangles on either side. An edge of more than two triangles, or of
+/// a degenerate one, is kept as a boundary: it always counts.
+void buildEdges(OutlineMesh& out) {
+  struct Side {
+    std::uint64_t key;
+    std::uint32_t a, b;
+    std::int32_t tri;
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * out.triangles.size());
+  for (std::size_t t = 0; t < out.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = out.triangles[t][k], b = out.triangles[t][(k + 1) % 3];
+      if (a == b) continue;
+      if (a > b) std::swap(a, b);
+      sides.push_back({(static_cast<std::uint64_t>(a) << 32) | b, a, b, static_cast<std::int32_t>(t)});
+    }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; });
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while (j < sides.size() && sides[j].key == sides[i].key) ++j;
+    const bool manifold = j - i == 2 && out.normals[sides[i].tri].squaredNorm() > 0.0 && out.normals[sides[i + 1].tri].squaredNorm() > 0.0;
+    out.edges.push_back({sides[i].a, sides[i].b, sides[i].tri, manifold ? sides[i + 1].tri : -1, !manifold});
+    i = j;
+  }
+}
+
+/// Flat one-material facets of a mesh: triangles joined across edges where nothing changes.
+void findFacets(const TriangleMesh& mesh, const Component& component, OutlineMesh& out) {
+  std::vector<std::uint32_t> parent(out.triangles.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto root = [&](std::uint32_t t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  const double scale = std::max(bounds(mesh).diagonal().norm(), 1e-9);
+  for (auto& e : out.edges) {
+    if (e.always) continue;
+    const auto t0 = static_cast<std::size_t>(e.t0), t1 = static_cast<std::size_t>(e.t1);
+    const Vec3& n0 = out.normals[t0];
+    const Vec3& n1 = out.normals[t1];
+    const Vec3& p0 = out.vertices_m[out.triangles[t0][0]];
+    const Vec3& p1 = out.vertices_m[out.triangles[t1][0]];
+    const bool flat = n0.dot(n1) > 1.0 - 1e-12 && std::abs(n0.dot(p1 - p0)) <= 1e-12 * scale;
+    const bool oneMaterial = component.materialOf(t0, true) == component.materialOf(t1, true) &&
+                             component.materialOf(t0, false) == component.materialOf(t1, false);
+    e.always = !(flat && oneMaterial);
+    if (!e.always) {
+      const std::uint32_t r0 = root(static_cast<std::uint32_t>(t0)), r1 = root(static_cast<std::uint32_t>(t1));
+      if (r0 != r1) parent[std::max(r0, r1)] = std::min(r0, r1);
+    }
+  }
+  out.facetOf.resize(out.triangles.size());
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) out.facetOf[t] = root(static_cast<std::uint32_t>(t));
+}
+
+// ---- How far a curved shape's tessellation lies from the shape ----
+
+struct TrueSurface {
+  std::vector<AxialQuadric> sides;
+  std::vector<Disc> discs;
+};
+
+TrueSurface trueSurfaceOf(const Shape& shape) {
+  TrueSurface s;
+  std::visit(
+      [&](const auto& x) {
+        using S = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<S, Disc>) s.discs.push_back(x);
+        else if constexpr (!std::is_same_v<S, TriangleMesh>) {
+          s.sides.push_back(sideQuadric(x));
+          if constexpr (std::is_same_v<S, Cylinder>)
+            for (int p = 1; p < partCount(x); ++p) s.discs.push_back(capDisc(x, p));
+          if constexpr (std::is_same_v<S, Cone>)
+            if (partCount(x) > 1) s.discs.push_back(capDisc(x));
+        }
+      },
+      shape);
+  return s;
+}
+
+/// First-order distance |F| / |grad F| from a point to the quadric F = rho^2 - c0 - c1 z - c2 z^2 = 0.
+double distanceToSide(const AxialQuadric& q, const Vec3& p) {
+  const Vec3 r = p - q.origin;
+  const double z = r.dot(q.axis);
+  const Vec3 perp = r - z * q.axis;
+  const double f = perp.squaredNorm() - q.c0 - q.c1 * z - q.c2 * z * z;
+  const double g = std::hypot(2.0 * perp.norm(), q.c1 + 2.0 * q.c2 * z);
+  return g > 0.0 ? std::abs(f) / g : INFINITY;
+}
+
+/// Distance from a point to the rim circles of a side (where its axial range ends).
+double distanceToRims(const AxialQuadric& q, const Vec3& p) {
+  const Vec3 r = p - q.origin;
+  const double z = r.dot(q.axis);
+  const double rho = (r - z * q.axis).norm();
+  double best = INFINITY;
+  for (double zr : {q.zMin, q.zMax}) {
+    if (!std::isfinite(zr)) continue;
+    const double rho2 = q.c0 + q.c1 * zr + q.c2 * zr * zr;
+    if (rho2 <= 0.0) continue;
+    best = std::min(best, std::hypot(rho - std::sqrt(rho2), z - zr));
+  }
+  return best;
+}
+
+/// Distance from a point to a disc's plane, and to its edge circles.
+double distanceToDiscPlane(const Disc& d, const Vec3& p) { return std::abs(d.normal.dot(p - d.center_m)); }
+double distanceToDiscEdges(const Disc& d, const Vec3& p) {
+  const Vec3 r = p - d.center_m;
+  const double h = d.normal.dot(r);
+  const double rho = (r - h * d.normal).norm();
+  double best = std::hypot(rho - d.radius_m, h);
+  if (d.innerRadius_m > 0.0) best = std::min(best, std::hypot(rho - d.innerRadius_m, h));
+  return best;
+}
+
+/// Twice the largest distance from an edge's midpoint to the true surface (from an interior edge)
+/// or to the true rims (from a boundary edge): the chords of a tessellation deviate most at their
+/// middles, and the factor covers the deviation inside the triangles.
+double tessellationMargin(const OutlineMesh& out, const TrueSurface& s) {
+  double worst = 0.0;
+  for (const auto& e : out.edges) {
+    const Vec3 mid = 0.5 * (out.vertices_m[e.a] + out.vertices_m[e.b]);
+    double d = INFINITY;
+    if (e.t1 < 0) {
+      for (const auto& q : s.sides) d = std::min(d, distanceToRims(q, mid));
+      for (const auto& disc : s.discs) d = std::min(d, distanceToDiscEdges(disc, mid));
+    } else {
+      for (const auto& q : s.sides) d = std::min(d, distanceToSide(q, mid));
+      for (const auto& disc : s.discs) d = std::min(d, distanceToDiscPlane(disc, mid));
+    }
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    const Vec3 c = (out.vertices_m[out.triangles[t][0]] + out.vertices_m[out.triangles[t][1]] + out.vertices_m[out.triangles[t][2]]) / 3.0;
+    double d = INFINITY;
+    for (const auto& q : s.sides) d = std::min(d, distanceToSide(q, c));
+    for (const auto& disc : s.discs) d = std::min(d, distanceToDiscPlane(disc, c));
+    if (std::isfinite(d)) worst = std::max(worst, d);
+  }
+  return 2.0 * worst;
+}
+
+/// Whether the surface is closed, and which way its triangles' normals point: by the sign of the
+/// enclosed volume, sum over triangles of a . (b x c) / 6.
+void findClosure(OutlineMesh& out) {
+  out.closed = !out.edges.empty() && std::all_of(out.edges.begin(), out.edges.end(), [](const OutlineMesh::Edge& e) { return e.t1 >= 0; });
+  if (!out.closed) return;
+  double volume6 = 0.0;
+  for (const auto& t : out.triangles)
+    volume6 += out.vertices_m[t[0]].dot(out.vertices_m[t[1]].cross(out.vertices_m[t[2]]));
+  if (volume6 == 0.0) out.closed = false;
+  out.outwardSign = volume6 < 0.0 ? -1.0 : 1.0;
+}
+
+/// The mesh's flat facets with a specular side.
+void findMirrors(const Component& component, const std::vector<Optics>& optics, OutlineMesh& out) {
+  std::unordered_map<std::uint32_t, std::size_t> byFacet;
+  out.mirrorOf.assign(out.triangles.size(), -1);
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    if (out.normals[t].squaredNorm() == 0.0) continue;
+    const bool front = optics[static_cast<std::size_t>(component.materialOf(t, true))].specular() > 0.0;
+    const bool back = optics[static_cast<std::size_t>(component.materialOf(t, false))].specular() > 0.0;
+    if (!front && !back) continue;
+    const auto [it, added] = byFacet.emplace(out.facetOf[t], out.mirrors.size());
+    if (added) {
+      const Vec3& n = out.normals[t];
+      out.mirrors.push_back({n, n.dot(out.vertices_m[out.triangles[t][0]]), front, back, Bounds3{}, {}});
+    }
+    for (int k = 0; k < 3; ++k) {
+      out.mirrors[it->second].bounds.extend(out.vertices_m[out.triangles[t][k]]);
+      out.mirrors[it->second].vertices.push_back(out.triangles[t][k]);
+    }
+    out.mirrorOf[t] = static_cast<std::int32_t>(it->second);
+  }
+  for (auto& m : out.mirrors) {
+    std::sort(m.vertices.begin(), m.vertices.end());
+    m.vertices.erase(std::unique(m.vertices.begin(), m.vertices.end()), m.vertices.end());
+  }
+}
+
+/// Every vertex on or behind every triangle's outward plane.
+void findConvexity(OutlineMesh& out) {
+  if (!out.closed || out.triangles.size() > kConvexCheckTriangles) return;
+  double scale = 0.0;
+  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  const double tolerance = 1e-9 * (scale + 1e-9);
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    const Vec3 n = out.outwardSign * out.normals[t];
+    const Vec3& p = out.vertices_m[out.triangles[t][0]];
+    for (const auto& v : out.vertices_m)
+      if (n.dot(v - p) > tolerance) return;
+  }
+  out.convex = true;
+}
+
+}  // namespace
+
+std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent) {
+  std::vector<std::vector<Vec3>> posed(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    posed[c].reserve(outlines[c].vertices_m.size());
+    for (const auto& v : outlines[c].vertices_m) posed[c].push_back(bodyFromComponent[c] * v);
+  }
+  return posed;
+}
+
+OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& optics) {
+  OutlineMesh out;
+  if (const auto* mesh = std::get_if<TriangleMesh>(&component.shape)) {
+    weld(*mesh, out);
+    buildEdges(out);
+    findFacets(*mesh, component, out);
+    findClosure(out);
+    findConvexity(out);
+    findMirrors(component, optics, out);
+    return out;
+  }
+  out.curved = true;
+  weld(tessellate(component.shape, kOutlineSegments), out);
+  buildEdges(out);
+  // A crease between parts (a cap's rim on its side) always counts; the tessellation's own facets
+  // meet at about 360 / kOutlineSegments degrees.
+  const double creaseCos = std::cos(4.0 * 2.0 * 3.14159265358979323846 / kOutlineSegments);
+  for (auto& e : out.edges)
+    if (!e.always && out.normals[static_cast<std::size_t>(e.t0)].dot(out.normals[static_cast<std::size_t>(e.t1)]) < creaseCos) e.always = true;
+  out.margin_m = tessellationMargin(out, trueSurfaceOf(component.shape));
+  findClosure(out);
+  return out;
+}
+
+}  // namespace pixsrp::detail

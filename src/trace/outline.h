@@ -1,0 +1,65 @@
+#pragma once
+// Where a component's projected image can change abruptly (internal): the edges the adaptive pixel
+// array must refine along. A triangle mesh's feature edges are its boundary edges and the edges
+// between triangles that are not one flat, one-material facet; a curved shape is handled through
+// a fine tessellation of it, whose boundary edges (rims) always count and whose other edges count
+// when they lie on the contour for the Sun direction at hand (adjacent triangles facing opposite
+// ways along it). `margin_m` bounds how far the tessellated outline lies from the true one.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "pixsrp/trace/optics.h"
+#include "pixsrp/geometry/spacecraft.h"
+
+namespace pixsrp::detail {
+
+struct OutlineMesh {
+  struct Edge {
+    std::uint32_t a, b;   // vertices
+    std::int32_t t0, t1;  // adjacent triangles; t1 = -1 on a boundary
+    bool always;          // a boundary, a crease or a material change: refined from every direction
+  };
+  std::vector<Vec3> vertices_m;  // in the component's own frame, welded
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<Vec3> normals;     // unit, per triangle
+  std::vector<Edge> edges;
+  /// Per triangle of a mesh component: the flat one-material facet it belongs to (the smallest
+  /// triangle index in it). Empty for curved shapes, whose primitives are their parts.
+  std::vector<std::uint32_t> facetOf;
+  double margin_m = 0.0;
+  bool curved = false;
+  /// Every edge between exactly two triangles: the surface encloses a volume, and outwardSign
+  /// (+1 or -1) turns the triangles' front normals outward.
+  bool closed = false;
+  double outwardSign = 1.0;
+
+  /// A flat facet of a mesh that reflects specularly on at least one side: what is seen in it
+  /// changes along the mirror images of every outline edge (Footprint marks those too).
+  struct Mirror {
+    Vec3 normal;    // unit front normal
+    double offset;  // normal . x on the plane
+    bool frontSpecular, backSpecular;
+    Bounds3 bounds;
+    std::vector<std::uint32_t> vertices;  // of its triangles, each once
+  };
+  std::vector<Mirror> mirrors;
+  std::vector<std::int32_t> mirrorOf;  // per triangle: its mirror, or -1
+  /// A closed convex mesh cannot be struck by light it reflects itself (checked up to
+  /// kConvexCheckTriangles triangles; larger meshes count as not convex).
+  bool convex = false;
+};
+
+inline constexpr std::size_t kConvexCheckTriangles = 2000;
+
+/// Segments around each circle of the tessellation a curved shape's outline is taken from.
+inline constexpr int kOutlineSegments = 128;
+
+/// Every outline's vertices placed in B (`bodyFromComponent[c]` for component c): computed once per
+/// direction for the footprint and the mirror test.
+std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent);
+
+/// `optics`: of the spacecraft's materials, by index, to find the mirrors.
+OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& optics);
+
+}  // namespace pixsrp::detail

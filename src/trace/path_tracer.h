@@ -1,0 +1,286 @@
+#pragma once
+// The light paths of the pixel array (internal): a primary ray from the array, the force kernel
+// at each hit, and the chain of reflections it starts. Everything a path contributes goes to a
+// sink: the sums themselves (Accumulator) or a recorded sample (PathRecorder).
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "trace/accumulator.h"
+#include "trace/embree_scene.h"
+#include "trace/outline.h"
+#include "trace/primary_packet.h"
+#include "trace/random.h"
+#include "trace/sample_path.h"
+#include "pixsrp/trace/optics.h"
+#include "pixsrp/trace/pixel_array.h"
+#include "pixsrp/trace/srp_model.h"
+
+namespace pixsrp::detail {
+
+class PathTracer {
+ public:
+  /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
+  /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
+  /// (mirror_escape.h).
+  PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<OutlineMesh>& outlines,
+             const std::vector<std::vector<char>>& escapes, const PixelArray& pa, const TraceSettings& settings,
+             bool recordHits)
+      : scene_(scene), craft_(scene.craft()), optics_(optics), outlines_(outlines), escapes_(escapes), pa_(pa),
+        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
+
+  const PixelArray& pixelArray() const { return pa_; }
+
+  /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
+  /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too.
+  template <class Sink>
+  void tracePacket(int pu, int pv, int u1, int v1, Sink& sink) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
+    rtcIntersect16(valid, scene_.top(), &context, &rh);
+    Packet packet;
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      sink.ray(true);
+      if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
+      Flight& f = packet.lanes[lane];
+      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, 0,
+           PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
+      packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
+    }
+    follow(packet, [&](int) -> Sink& { return sink; });
+  }
+
+  /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
+  /// k is recorded into paths[k], its steps appended to `pool` in lane order. Samples scatter no
+  /// diffuse rays: refinement is used with diffuse rays off.
+  void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    Vec3 origin[16];
+    for (int lane = 0; lane < 16; ++lane) {
+      const int k = std::min(lane, n - 1);
+      origin[lane] = pa_.at_m(x[k], y[k]);
+      valid[lane] = lane < n ? -1 : 0;
+    }
+    fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
+    for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
+    rtcIntersect16(valid, scene_.top(), &context, &rh);
+    // Lane k records into its own run of bounces + 1 steps of the pool (a sample path has no
+    // more), and the runs are closed up in lane order afterwards.
+    const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1, base = pool.size();
+    pool.resize(base + run * static_cast<std::size_t>(n));
+    std::array<PathRecorder, 16> recorders;
+    for (int lane = 0; lane < n; ++lane) recorders[static_cast<std::size_t>(lane)] = PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane]);
+    Packet packet;
+    for (int lane = 0; lane < n; ++lane) {
+      recorders[static_cast<std::size_t>(lane)].ray(true);
+      if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      Flight& f = packet.lanes[lane];
+      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
+      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources);
+    }
+    follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
+    std::size_t end = base;
+    for (int lane = 0; lane < n; ++lane) {
+      SamplePath& p = paths[lane];
+      std::copy_n(pool.begin() + static_cast<std::ptrdiff_t>(base + run * static_cast<std::size_t>(lane)), p.count,
+                  pool.begin() + static_cast<std::ptrdiff_t>(end));
+      p.first = static_cast<std::uint32_t>(end);
+      end += p.count;
+    }
+    pool.resize(end);
+  }
+
+ private:
+  /// What Embree reports of a hit: which surface, and the float ray parameter.
+  struct EmbreeHit {
+    unsigned instID, geomID, primID;
+    float t;
+  };
+
+  /// What the force kernel did at one hit, for the caller to follow the reflected light.
+  struct Struck {
+    Vec3 launch_B;     // just off the surface on the lit side
+    Vec3 normalLit_B;
+    const Optics* optics;
+    Interaction out;
+  };
+
+  /// Refines the hit in double, applies the force kernel of docs/conventions.md and books force, torque, power.
+  template <class Sink>
+  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, Sink& sink) const {
+    const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
+    const Component& component = craft_.components[hit.geomID];
+    const bool front = dir.dot(h.frontNormal_B) < 0.0;
+    const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
+    const Optics& optics = optics_[component.materialOf(hit.primID, front)];
+    const Interaction out = interact(optics, normalLit, dir, power_W);
+    const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
+    const auto& facets = outlines_[hit.geomID].facetOf;
+    const bool curved = facets.empty();
+    sink.hit(hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque, power_W,
+             power_W * optics.absorbed());
+    if constexpr (Sink::kRecordsHits)
+      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
+    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};
+  }
+
+  /// A light path in flight: one lane of the packets the tracer casts. A pixel's own path is its
+  /// primary hit and the chain of specular reflections, up to the bounce limit; a scattered ray
+  /// is one of the diffuse rays a hit of a pixel path sends out (scatter rules below).
+  struct Flight {
+    Vec3 origin, dir;
+    double power_W;
+    int bounce;  // of the hit the next cast finds
+    bool scattered;
+    std::uint16_t sink;  // which sink books the path
+    PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
+  };
+
+  /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it.
+  struct ScatterSource {
+    Vec3 launch_B, normalLit_B;
+    double share_W;
+    int fromBounce;
+    std::uint16_t sink;
+    std::uint64_t seed;
+    int issued = 0;
+  };
+
+  /// Sixteen lanes of paths in flight and the diffuse rays waiting for a free lane.
+  struct Packet {
+    std::array<Flight, 16> lanes;
+    std::array<bool, 16> live{};  // the lane's next ray is to be cast
+    std::vector<ScatterSource> sources;
+    std::size_t nextSource = 0;
+  };
+
+  static EmbreeHit hitOf(const RTCRayHit16& rh, int lane) {
+    return {rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
+  }
+
+  /// Books the hit of flight f and sets up its next ray; false when the path ends here.
+  ///
+  /// A scattered ray does not branch again: at each hit it goes on as one ray with all the
+  /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
+  /// linear in the ray count, the expected force and power are exact, and each ray's own power
+  /// ledger closes exactly.
+  template <class Sink>
+  bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources) const {
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, sink);
+    const bool last = f.bounce >= settings_.bounces;
+    if (f.scattered) {
+      f.power_W *= s.optics->reflectivity;
+      if (f.power_W <= 0.0) return false;
+      if (last) {
+        sink.untraced(f.power_W);
+        return false;
+      }
+      f.origin = s.launch_B;
+      if (f.rng.uniform() < s.optics->specularity) f.dir = s.out.reflectedDir.normalized();
+      else {
+        const double v1 = f.rng.uniform(), v2 = f.rng.uniform();
+        f.dir = detail::cosineDirection(s.normalLit_B, v1, v2);
+      }
+      ++f.bounce;
+      return true;
+    }
+    const double diffuse_W = f.power_W * s.optics->diffuse();
+    if (diffuse_W > 0.0) {
+      if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
+      else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next()});
+    }
+    f.power_W = s.out.reflectedPower_W;
+    if (f.power_W <= 0.0) return false;
+    if (last) {
+      sink.untraced(f.power_W);  // its momentum is already counted as leaving
+      return false;
+    }
+    if (f.bounce == 0 && firstReflectionEscapes(hit)) {
+      sink.escaped(f.power_W);
+      return false;
+    }
+    f.origin = s.launch_B;
+    f.dir = s.out.reflectedDir.normalized();
+    ++f.bounce;
+    return true;
+  }
+
+  /// Casts the packet's live rays 16 at a time until every path has ended, filling lanes freed
+  /// by ended paths with waiting diffuse rays. Each scattered ray owns a random stream seeded by
+  /// its source, so results depend on neither the thread count nor the order lanes free up.
+  template <class SinkOf>
+  void follow(Packet& packet, SinkOf&& sinkOf) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    for (;;) {
+      int liveCount = 0;
+      for (int lane = 0; lane < 16; ++lane) {
+        if (!packet.live[lane] && packet.nextSource < packet.sources.size()) {
+          ScatterSource& src = packet.sources[packet.nextSource];
+          PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
+          const double u1 = rng.uniform(), u2 = rng.uniform();
+          packet.lanes[lane] = {src.launch_B, detail::cosineDirection(src.normalLit_B, u1, u2), src.share_W, src.fromBounce + 1, true,
+                                src.sink, rng};
+          packet.live[lane] = true;
+          if (++src.issued == settings_.diffuseRays) ++packet.nextSource;
+        }
+        valid[lane] = packet.live[lane] ? -1 : 0;
+        if (!packet.live[lane]) {
+          disableLane(rh, lane);
+          continue;
+        }
+        ++liveCount;
+        setLane(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
+      }
+      if (liveCount == 0) return;
+      rtcIntersect16(valid, scene_.top(), &context, &rh);
+      for (int lane = 0; lane < 16; ++lane) {
+        if (!packet.live[lane]) continue;
+        Flight& f = packet.lanes[lane];
+        auto& sink = sinkOf(f.sink);
+        sink.ray(false);
+        if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
+          sink.escaped(f.power_W);
+          packet.live[lane] = false;
+          continue;
+        }
+        packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
+      }
+    }
+  }
+
+  bool firstReflectionEscapes(const EmbreeHit& hit) const {
+    const auto& mirrors = outlines_[hit.geomID].mirrorOf;
+    if (mirrors.empty()) return false;
+    const std::int32_t m = mirrors[hit.primID];
+    return m >= 0 && escapes_[hit.geomID][static_cast<std::size_t>(m)] != 0;
+  }
+
+  const RayScene& scene_;
+  const Spacecraft& craft_;
+  const std::vector<Optics>& optics_;
+  const std::vector<OutlineMesh>& outlines_;
+  const std::vector<std::vector<char>>& escapes_;
+  const PixelArray& pa_;
+  const TraceSettings& settings_;
+  bool recordHits_;
+  double pixelPower_W_;
+};
+
+}  // namespace pixsrp::detail

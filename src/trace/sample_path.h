@@ -1,0 +1,76 @@
+#pragma once
+// A light path recorded instead of summed (internal): what the adaptive pixel array traces at a
+// sample point, to compare with its neighbours' paths and to add in with a weight.
+#include <cstdint>
+#include <vector>
+
+#include "trace/accumulator.h"
+
+namespace pixsrp::detail {
+
+/// One hit of a recorded path, with the surface it struck.
+struct PathStep {
+  unsigned instID, geomID, surfaceID;  // surfaceID: flat facet of a mesh, or part of a curved shape
+  bool front;
+  int bounce;
+  Vec3 force_N, torque_Nm;
+  double incident_W, absorbed_W;
+};
+
+/// Where one sample's path lies in the pool of steps, and what left it.
+struct SamplePath {
+  std::uint32_t first = 0, count = 0;
+  double escaped_W = 0.0, untraced_W = 0.0;
+  std::uint32_t rays = 0;
+  Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
+  bool curved = false;  // some step struck a curved surface
+};
+
+/// The sink the path tracer writes a sample into: steps go to a run of slots the tracer sets
+/// aside for the path (as many as it can have hits).
+class PathRecorder {
+ public:
+  PathRecorder() = default;
+  PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
+  void hit(unsigned instID, unsigned geomID, unsigned surfaceID, bool front, bool curved, int bounce, const Vec3& force,
+           const Vec3& torque, double incident_W, double absorbed_W) {
+    slots_[path_->count++] = {instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W};
+    path_->force_N += force;
+    path_->torque_Nm += torque;
+    path_->curved = path_->curved || curved;
+  }
+  void escaped(double w) { path_->escaped_W += w; }
+  void untraced(double w) { path_->untraced_W += w; }
+  void ray(bool) { ++path_->rays; }
+  static constexpr bool kRecordsHits = false;
+
+ private:
+  PathStep* slots_ = nullptr;
+  SamplePath* path_ = nullptr;
+};
+
+/// Whether two paths strike the same surfaces, on the same sides, in the same order, and end
+/// the same way.
+inline bool sameSurfaces(const std::vector<PathStep>& pool, const SamplePath& a, const SamplePath& b) {
+  if (a.count != b.count || (a.escaped_W > 0.0) != (b.escaped_W > 0.0) || (a.untraced_W > 0.0) != (b.untraced_W > 0.0)) return false;
+  for (std::uint32_t k = 0; k < a.count; ++k) {
+    const PathStep& x = pool[a.first + k];
+    const PathStep& y = pool[b.first + k];
+    if (x.instID != y.instID || x.geomID != y.geomID || x.surfaceID != y.surfaceID || x.front != y.front) return false;
+  }
+  return true;
+}
+
+/// Adds a recorded path into the sums, its force, torque and power scaled by `weight` (in pixels)
+/// and its hits counted `count` times.
+inline void addPath(const std::vector<PathStep>& pool, const SamplePath& p, double weight, std::uint64_t count, Accumulator& acc) {
+  for (std::uint32_t k = 0; k < p.count; ++k) {
+    const PathStep& s = pool[p.first + k];
+    acc.addHit(static_cast<int>(s.geomID), s.bounce, weight * s.force_N, weight * s.torque_Nm, weight * s.incident_W,
+               weight * s.absorbed_W, count);
+  }
+  acc.escaped_W += weight * p.escaped_W;
+  acc.untraced_W += weight * p.untraced_W;
+}
+
+}  // namespace pixsrp::detail

@@ -1,0 +1,230 @@
+#include "pixsrp/trace/srp_model.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "trace/accumulator.h"
+#include "trace/block_tracer.h"
+#include "trace/embree_scene.h"
+#include "trace/footprint.h"
+#include "trace/mirror_escape.h"
+#include "trace/outline.h"
+#include "trace/path_tracer.h"
+#include "pixsrp/geometry/articulation.h"
+#include "pixsrp/trace/pixel_array.h"
+#include "cluster/compute_each.h"
+
+namespace pixsrp {
+
+using detail::Accumulator;
+using detail::BlockTracer;
+using detail::Footprint;
+using detail::PathTracer;
+using detail::RayScene;
+
+struct SrpModel::Impl {
+  Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads) {
+    all.push_back(std::make_unique<RayScene>(craft, threads));
+    idle.push_back(all.back().get());
+    for (const auto& m : craft.materials) optics.push_back(m.optics);
+    for (const auto& c : craft.components) {
+      outlines.push_back(detail::outlineOf(c, optics));
+      // Edges the footprint may mark: a mesh's creases and boundaries; a curved shape's rims and
+      // creases, and a contour of some two loops of its tessellation.
+      const auto& o = outlines.back();
+      outlineEdges += static_cast<std::size_t>(std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.always; }));
+      if (o.curved) outlineEdges += 4 * detail::kOutlineSegments;
+    }
+  }
+
+  /// A scene no other call is posing, for the length of one compute(): an idle one of the pool,
+  /// or a new one (built outside the lock, then kept).
+  class Lease {
+   public:
+    explicit Lease(Impl& impl) : impl_(impl) {
+      {
+        std::lock_guard<std::mutex> lock(impl_.mutex);
+        if (!impl_.idle.empty()) {
+          scene_ = impl_.idle.back();
+          impl_.idle.pop_back();
+          return;
+        }
+      }
+      auto built = std::make_unique<RayScene>(impl_.craft, impl_.threads);
+      scene_ = built.get();
+      std::lock_guard<std::mutex> lock(impl_.mutex);
+      impl_.all.push_back(std::move(built));
+    }
+    ~Lease() {
+      std::lock_guard<std::mutex> lock(impl_.mutex);
+      impl_.idle.push_back(scene_);
+    }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    RayScene& scene() const { return *scene_; }
+
+   private:
+    Impl& impl_;
+    RayScene* scene_ = nullptr;
+  };
+
+  const Spacecraft& craft;
+  int threads;
+  mutable std::mutex mutex;
+  std::vector<std::unique_ptr<RayScene>> all;  // every scene built
+  std::vector<RayScene*> idle;                 // those no call is using
+  std::vector<Optics> optics;
+  std::vector<detail::OutlineMesh> outlines;
+  std::size_t outlineEdges = 0;
+};
+
+namespace {
+
+constexpr std::size_t kBlocksPerBatch = 4096;  // blocks of 64 x 64 pixels between progress reports
+
+}  // namespace
+
+void detail::validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& s) {
+  if (!sun_B.allFinite() || std::abs(sun_B.norm() - 1.0) > 1e-9) throw std::invalid_argument("the Sun direction must be a unit vector");
+  if (!articulationSun_B.allFinite() || std::abs(articulationSun_B.norm() - 1.0) > 1e-9)
+    throw std::invalid_argument("the articulation Sun direction must be a unit vector");
+  if (!(s.pitch_m > 0.0) || !std::isfinite(s.pitch_m)) throw std::invalid_argument("the pitch must be positive");
+  if (s.bounces < 0) throw std::invalid_argument("the bounce count must not be negative");
+  if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
+  if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
+}
+
+SrpModel::SrpModel(Spacecraft craft, int threads) : craft_(std::move(craft)), impl_(std::make_unique<Impl>(craft_, threads)) {}
+
+SrpModel::~SrpModel() = default;
+
+std::size_t SrpModel::sceneCount() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->all.size();
+}
+
+SrpResult SrpModel::compute(const Vec3& sun_B, const TraceSettings& settings, const TraceExecution& execution) const {
+  return compute(sun_B, sun_B, settings, execution);
+}
+
+std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Vec3>>& directions, const TraceSettings& settings,
+                                            int threadCount, const std::function<void(std::size_t, std::size_t)>& progress) const {
+  const int threads = threadCount > 0 ? threadCount : omp_get_max_threads();
+  std::vector<SrpResult> results(directions.size());
+  std::size_t handedOut = 0, done = 0;
+  bool cancelled = false;
+  // Few directions: each is traced by every thread in turn. Many: each thread traces whole
+  // directions on a scene of its own, and nothing runs serially between them. A direction's
+  // result is the same either way (its blocks are summed in a fixed order).
+  const bool whole = directions.size() >= 4 * static_cast<std::size_t>(threads) && threads > 1;
+  TraceExecution execution;
+  execution.threads = threads;
+  detail::computeEach(
+      *this, directions, settings, execution,
+      [&]() -> std::optional<std::size_t> {
+        if (handedOut == directions.size()) return std::nullopt;
+        return handedOut++;
+      },
+      [&](std::size_t i, const SrpResult* r) {
+        if (!r) {
+          cancelled = true;
+          return;
+        }
+        results[i] = *r;
+        if (progress) progress(++done, directions.size());
+      },
+      whole);
+  if (cancelled) throw TraceCancelled();
+  return results;
+}
+
+SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
+                            const TraceExecution& execution) const {
+  detail::validateTrace(sun_B, articulationSun_B, settings);
+  const auto start = std::chrono::steady_clock::now();
+  const Impl::Lease lease(*impl_);
+  RayScene& scene = lease.scene();
+  scene.setPose(poseFor(craft_, articulationSun_B));
+  const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
+  // Refinement traces sample paths, which neither scatter diffuse rays nor make a uniform cloud.
+  // A mesh with more outline edges than one per 32 pixels (a dense mesh, whose every edge is a
+  // crease) is refined nearly everywhere, and the edge mask costs more than sampling saves.
+  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !execution.recordHits &&
+                        32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
+  const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
+  const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
+  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  const PathTracer tracer(scene, impl_->optics, impl_->outlines, escapes, pa, settings, execution.recordHits);
+  const double torqueScale_m = scene.posedBounds().diagonal().norm();
+
+  const std::size_t blockCount = footprint.blockCount();
+  const std::size_t nComponents = craft_.components.size();
+  Accumulator total;
+  total.reset(nComponents, settings.bounces);
+  std::vector<Accumulator> partial(std::min(blockCount, kBlocksPerBatch));
+  std::vector<char> used(partial.size());
+  const int threads = execution.threads > 0 ? execution.threads : omp_get_max_threads();
+
+  for (std::size_t first = 0; first < blockCount; first += kBlocksPerBatch) {
+    const std::size_t count = std::min(kBlocksPerBatch, blockCount - first);
+#pragma omp parallel num_threads(threads)
+    {
+      // Each thread sums a block into its own accumulator and hands the result over once: the
+      // per-hit updates never touch memory another thread is writing (no false sharing).
+      Accumulator local;
+      BlockTracer blocks(tracer, footprint, torqueScale_m);
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t k = 0; k < count; ++k) {
+        if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;
+        const std::size_t block = first + k;
+        const int bu = static_cast<int>(block % static_cast<std::size_t>(footprint.blocksU()));
+        const int bv = static_cast<int>(block / static_cast<std::size_t>(footprint.blocksU()));
+        used[k] = footprint.occupied(bu, bv);  // a block nothing projects onto is never cast
+        if (!used[k]) continue;
+        local.reset(nComponents, settings.bounces);
+        if (adaptive) blocks.traceAdaptive(bu, bv, local);
+        else blocks.traceUniform(bu, bv, local);
+        partial[k].takeFrom(local);
+      }
+    }
+    if (execution.cancel && execution.cancel->load()) throw TraceCancelled();
+    for (std::size_t k = 0; k < count; ++k)
+      if (used[k]) total.add(partial[k]);  // fixed order: thread-count independent
+    if (execution.progress) execution.progress(pa.size() * (first + count) / blockCount, pa.size());
+  }
+
+  SrpResult r;
+  r.sun_B = sun_B;
+  r.force_N = total.force_N;
+  r.torque_Nm = total.torque_Nm;
+  r.accel_mps2 = total.force_N / craft_.mass_kg;
+  r.hitsPerBounce = total.hitsPerBounce;
+  r.interceptedArea_m2 = static_cast<double>(total.hitsPerBounce[0]) * pa.pixelArea_m2();
+  r.pixels = pa.size();
+  r.primaryRays = total.primaryRays;
+  r.samples = total.samples;
+  r.adaptive = adaptive;
+  r.rays = total.rays;
+  for (std::size_t c = 0; c < nComponents; ++c)
+    r.components.push_back({craft_.components[c].name, total.components[c].force_N, total.components[c].torque_Nm,
+                            total.components[c].hits, total.components[c].incident_W, total.components[c].absorbed_W});
+  r.hits = std::move(total.hits);
+  r.incidentPower_W = static_cast<double>(total.hitsPerBounce[0]) * settings.flux_Wpm2 * pa.pixelArea_m2();
+  r.absorbedPower_W = total.absorbed_W;
+  r.escapedPower_W = total.escaped_W;
+  r.untracedPower_W = total.untraced_W;
+  r.pitch_m = settings.pitch_m;
+  r.bounces = settings.bounces;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace pixsrp

@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(pixsrp_cli pixsrp.cpp cluster.cpp spin_commands.cpp)
 set_target_properties(pixsrp_cli PROPERTIES OUTPUT_NAME pixsrp)
-target_link_libraries(pixsrp_cli PRIVATE pixsrp::pixsrp pixsrp::eval CLI11::CLI11 fmt::fmt pixsrp_warnings)
+target_link_libraries(pixsrp_cli PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal CLI11::CLI11 fmt::fmt pixsrp_warnings)
 if(PIXSRP_WITH_MPI)
   target_link_libraries(pixsrp_cli PRIVATE pixsrp_mpi)
   target_compile_definitions(pixsrp_cli PRIVATE PIXSRP_WITH_MPI)

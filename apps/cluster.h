@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pixsrp/cluster/direction_run.h"
+#include "cluster/rank_link.h"
 
 namespace pixsrp::app {
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <sstream>
 
-#include "pixsrp/atomic_file.h"
+#include "support/atomic_file.h"
 #include "pixsrp/error.h"
 #include "pixsrp/tables/hit_cloud.h"
 #include "pixsrp/geometry/model_check.h"
@@ -31,6 +31,7 @@
 #include "cluster.h"
 #include "progress_bar.h"
 #include "spin_commands.h"
+#include "support/number_list.h"
 
 namespace {
 

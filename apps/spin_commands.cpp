@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "pixsrp/atomic_file.h"
+#include "support/atomic_file.h"
 #include "pixsrp/error.h"
 #include "pixsrp/eval/spin_drift.h"
 #include "pixsrp/eval/spin_rate.h"
@@ -20,6 +20,7 @@
 #include "pixsrp/sweep/spin.h"
 #include "pixsrp/units.h"
 #include "progress_bar.h"
+#include "support/number_list.h"
 
 namespace pixsrp::app {
 namespace {

@@ -2,7 +2,7 @@
 add_executable(pixsrp_bench pixsrp_bench.cpp)
 target_link_libraries(pixsrp_bench PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
-target_include_directories(pixsrp_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(pixsrp_bench PRIVATE pixsrp_internal)
 
 # Native curved primitives against their tessellations.
 add_executable(pixsrp_bench_curved native_vs_tessellated.cpp)

@@ -13,5 +13,5 @@ nanobind_add_module(pixsrp_core NB_STATIC
   src/bind_eval.cpp
 )
 set_target_properties(pixsrp_core PROPERTIES OUTPUT_NAME _core)
-target_link_libraries(pixsrp_core PRIVATE pixsrp::pixsrp pixsrp::eval fmt::fmt)
+target_link_libraries(pixsrp_core PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal fmt::fmt)
 install(TARGETS pixsrp_core LIBRARY DESTINATION pixsrp COMPONENT python)

@@ -38,7 +38,7 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   tables/table_csv.cpp
   tables/table_formats.cpp
   # helpers
-  atomic_file.cpp
+  support/atomic_file.cpp
   units.cpp
 )
 add_library(pixsrp::pixsrp ALIAS pixsrp)
@@ -82,6 +82,12 @@ install(TARGETS pixsrp_eval EXPORT pixsrpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# pixsrp_internal: the internal headers by stage (src/), for pixsrp's own programs, tests and bench:
+# the command-line helpers (support/: atomic files, number lists, SHA-256) and the rank link are
+# not installed.
+add_library(pixsrp_internal INTERFACE)
+target_include_directories(pixsrp_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # pixsrp_mpi: the ranks of a distributed run over MPI, for the command line only (not installed):
 # pixsrp::pixsrp itself needs no MPI.

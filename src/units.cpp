@@ -1,4 +1,5 @@
 #include "pixsrp/units.h"
+#include "support/number_list.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -36,8 +36,8 @@ add_executable(pixsrp_tests
   eval/test_spin_rate.cpp
   eval/test_fuzz_regressions.cpp
 )
-target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)  # test_util.h; internal headers
-target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
+target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_util.h
+target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"

@@ -9,8 +9,4 @@ namespace pixsrp {
 /// Throws std::invalid_argument for anything else, or for a value that is not positive and finite.
 double parseLength_m(const std::string& text);
 
-/// Exactly `count` comma-separated finite numbers (`--sun 1,0,0`); otherwise an InputError
-/// naming `what` (the option).
-std::vector<double> parseNumberList(const std::string& text, std::size_t count, const std::string& what);
-
 }  // namespace pixsrp

@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "bindings.h"
-#include "pixsrp/atomic_file.h"
+#include "support/atomic_file.h"
 #include "pixsrp/tables/hit_cloud.h"
 #include "pixsrp/geometry/model_check.h"
 #include "pixsrp/tables/report.h"

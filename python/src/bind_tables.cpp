@@ -14,7 +14,7 @@
 #include <filesystem>
 
 #include "bindings.h"
-#include "pixsrp/atomic_file.h"
+#include "support/atomic_file.h"
 #include "pixsrp/error.h"
 #include "pixsrp/eval/table_file.h"
 #include "pixsrp/sweep/fourier.h"

@@ -14,8 +14,12 @@
 #include "cluster/run_messages.h"
 #include "cluster/compute_each.h"
 #include "cluster/work_queue.h"
+#include "support/sha256.h"
+#include "cluster/rank_link.h"
 
 namespace pixsrp {
+
+bool RunControl::isRoot() const { return ranks == nullptr || ranks->rank() == 0; }
 
 using detail::MessageKind;
 using detail::MessageReader;

@@ -18,6 +18,7 @@
 #include "pixsrp/tables/table_csv.h"
 #include "pixsrp/version.h"
 #include "text_fields.h"
+#include "support/sha256.h"
 
 namespace pixsrp {
 namespace {

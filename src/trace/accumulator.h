@@ -8,6 +8,17 @@
 
 namespace pixsrp::detail {
 
+/// One hit as the path tracer books it into a sink (Accumulator, PathRecorder): the surface it
+/// struck and what it did there.
+struct PathStep {
+  unsigned instID, geomID, surfaceID;  // surfaceID: flat facet of a mesh, or part of a curved shape
+  bool front;                          // the front side was lit
+  bool curved;                         // a curved shape's part
+  int bounce;                          // 0 = primary
+  Vec3 force_N, torque_Nm;             // torque about the centre of mass
+  double incident_W, absorbed_W;       // power arriving, and absorbed here
+};
+
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
 struct alignas(64) Accumulator {
   struct PerComponent {
@@ -59,10 +70,7 @@ struct alignas(64) Accumulator {
 
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
   static constexpr bool kRecordsHits = true;
-  void hit(unsigned, unsigned geomID, unsigned, bool, bool, int bounce, const Vec3& force, const Vec3& torque, double incident_W,
-           double absorbedHere_W) {
-    addHit(static_cast<int>(geomID), bounce, force, torque, incident_W, absorbedHere_W);
-  }
+  void hit(const PathStep& s) { addHit(static_cast<int>(s.geomID), s.bounce, s.force_N, s.torque_Nm, s.incident_W, s.absorbed_W); }
   void escaped(double w) { escaped_W += w; }
   void untraced(double w) { untraced_W += w; }
   void ray(bool primary) {

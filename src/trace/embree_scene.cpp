@@ -44,14 +44,14 @@ void boundsOf(const RTCBoundsFunctionArguments* args) {
   out->upper_y = static_cast<float>(b.hi.y() + pad), out->upper_z = static_cast<float>(b.hi.z() + pad);
 }
 
-std::optional<double> intersectPart(const PreparedPart& part, const Vec3& o, const Vec3& d, double tMin, double tMax) {
+std::optional<double> intersectPart(const SurfacePart& part, const Vec3& o, const Vec3& d, double tMin, double tMax) {
   if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) return intersect(*q, o, d, tMin, tMax);
   return intersect(std::get<Disc>(part.surface), 0, o, d, tMin, tMax);
 }
 
 void intersectN(const RTCIntersectFunctionNArguments* args) {
   const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
-  const PreparedPart& part = user.parts[args->primID];
+  const SurfacePart& part = user.parts[args->primID];
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const unsigned n = args->N;
@@ -79,7 +79,7 @@ void intersectN(const RTCIntersectFunctionNArguments* args) {
 
 void occludedN(const RTCOccludedFunctionNArguments* args) {
   const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
-  const PreparedPart& part = user.parts[args->primID];
+  const SurfacePart& part = user.parts[args->primID];
   const unsigned n = args->N;
   for (unsigned i = 0; i < n; ++i) {
     if (args->valid[i] == 0) continue;
@@ -88,27 +88,6 @@ void occludedN(const RTCOccludedFunctionNArguments* args) {
     if (intersectPart(part, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
       RTCRayN_tfar(args->ray, n, i) = -INFINITY;
   }
-}
-
-/// Every part of an analytic shape made ready for the callbacks: sides as axial quadrics with
-/// their axis and coefficients worked out, caps and discs as discs.
-std::vector<PreparedPart> preparedParts(const Shape& shape) {
-  return std::visit(
-      [](const auto& s) -> std::vector<PreparedPart> {
-        using S = std::decay_t<decltype(s)>;
-        std::vector<PreparedPart> parts;
-        if constexpr (std::is_same_v<S, Disc>) {
-          parts.push_back({s, bounds(s)});
-        } else if constexpr (!std::is_same_v<S, TriangleMesh>) {
-          parts.push_back({sideQuadric(s), partBounds(s, 0), sign(s.facing)});
-          for (int p = 1; p < partCount(s); ++p) {
-            if constexpr (std::is_same_v<S, Cylinder>) parts.push_back({capDisc(s, p), partBounds(s, p)});
-            if constexpr (std::is_same_v<S, Cone>) parts.push_back({capDisc(s), partBounds(s, p)});
-          }
-        }
-        return parts;
-      },
-      shape);
 }
 
 RTCGeometry makeTriangles(RTCDevice device, const TriangleMesh& mesh, const Vec3& sceneOrigin_B) {
@@ -172,7 +151,7 @@ RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device
   sceneOrigin_B_ = 0.5 * (all.lo + all.hi);
   for (const auto& c : craft.components) {
     planes_.push_back(planesOf(c.shape));
-    parts_.push_back(preparedParts(c.shape));  // complete before Embree is handed pointers into it
+    parts_.push_back(surfacePartsOf(c.shape));  // complete before Embree is handed pointers into it
   }
   for (const auto& parts : parts_) userGeometry_.push_back({parts.data(), sceneOrigin_B_});
   for (int c = 0; c < nComponents; ++c)
@@ -241,7 +220,7 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
     h.frontNormal_B = p.normal;
     return h;
   }
-  const PreparedPart& part = parts_[geomID][primID];
+  const SurfacePart& part = parts_[geomID][primID];
   SurfaceHit h;
   if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) {
     h.t = refineHit(*q, origin, dir, tHint);

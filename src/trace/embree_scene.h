@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "pixsrp/geometry/spacecraft.h"
-#include "geometry/shapes/axial_quadric.h"
+#include "geometry/shapes/surface_part.h"
 
 namespace pixsrp::detail {
 
@@ -61,17 +61,10 @@ struct TrianglePlane {
   double offset;  // normal . x on the plane
 };
 
-/// One part of an analytic surface as Embree's traversal callbacks test it, with its bounds.
-struct PreparedPart {
-  std::variant<AxialQuadric, Disc> surface;
-  Bounds3 bounds;
-  double frontSign = 1.0;  // front normal = frontSign x outwardNormal on a side; a disc's own normal
-};
-
 /// What Embree's callbacks of one user geometry need: its parts, and the shift of the frame Embree
 /// traverses in.
 struct UserGeometry {
-  const PreparedPart* parts;
+  const SurfacePart* parts;
   Vec3 sceneOrigin_B;
 };
 
@@ -121,7 +114,7 @@ class RayScene {
   std::vector<Rigid3> bodyFromComponent_;
   std::vector<Bounds3> groupBounds_;
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
-  std::vector<std::vector<PreparedPart>> parts_;    // per component, per part of an analytic shape
+  std::vector<std::vector<SurfacePart>> parts_;    // per component, per part of an analytic shape
   std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
   Vec3 sceneOrigin_B_ = Vec3::Zero();
   Bounds3 staticBounds_;

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <unordered_map>
 
-#include "geometry/shapes/axial_quadric.h"
+#include "geometry/shapes/surface_part.h"
 
 namespace pixsrp::detail {
 
@@ -102,19 +102,10 @@ struct TrueSurface {
 
 TrueSurface trueSurfaceOf(const Shape& shape) {
   TrueSurface s;
-  std::visit(
-      [&](const auto& x) {
-        using S = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<S, Disc>) s.discs.push_back(x);
-        else if constexpr (!std::is_same_v<S, TriangleMesh>) {
-          s.sides.push_back(sideQuadric(x));
-          if constexpr (std::is_same_v<S, Cylinder>)
-            for (int p = 1; p < partCount(x); ++p) s.discs.push_back(capDisc(x, p));
-          if constexpr (std::is_same_v<S, Cone>)
-            if (partCount(x) > 1) s.discs.push_back(capDisc(x));
-        }
-      },
-      shape);
+  for (const SurfacePart& part : surfacePartsOf(shape)) {
+    if (const auto* side = std::get_if<AxialQuadric>(&part.surface)) s.sides.push_back(*side);
+    else s.discs.push_back(std::get<Disc>(part.surface));
+  }
   return s;
 }
 

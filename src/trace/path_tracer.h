@@ -130,8 +130,8 @@ class PathTracer {
     const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
     const auto& facets = outlines_[hit.geomID].facetOf;
     const bool curved = facets.empty();
-    sink.hit(hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque, power_W,
-             power_W * optics.absorbed());
+    sink.hit(PathStep{hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque,
+                      power_W, power_W * optics.absorbed()});
     if constexpr (Sink::kRecordsHits)
       if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};

@@ -8,15 +8,6 @@
 
 namespace pixsrp::detail {
 
-/// One hit of a recorded path, with the surface it struck.
-struct PathStep {
-  unsigned instID, geomID, surfaceID;  // surfaceID: flat facet of a mesh, or part of a curved shape
-  bool front;
-  int bounce;
-  Vec3 force_N, torque_Nm;
-  double incident_W, absorbed_W;
-};
-
 /// Where one sample's path lies in the pool of steps, and what left it.
 struct SamplePath {
   std::uint32_t first = 0, count = 0;
@@ -32,12 +23,11 @@ class PathRecorder {
  public:
   PathRecorder() = default;
   PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
-  void hit(unsigned instID, unsigned geomID, unsigned surfaceID, bool front, bool curved, int bounce, const Vec3& force,
-           const Vec3& torque, double incident_W, double absorbed_W) {
-    slots_[path_->count++] = {instID, geomID, surfaceID, front, bounce, force, torque, incident_W, absorbed_W};
-    path_->force_N += force;
-    path_->torque_Nm += torque;
-    path_->curved = path_->curved || curved;
+  void hit(const PathStep& step) {
+    slots_[path_->count++] = step;
+    path_->force_N += step.force_N;
+    path_->torque_Nm += step.torque_Nm;
+    path_->curved = path_->curved || step.curved;
   }
   void escaped(double w) { path_->escaped_W += w; }
   void untraced(double w) { path_->untraced_W += w; }

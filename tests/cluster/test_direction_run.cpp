@@ -21,6 +21,7 @@
 #include "pixsrp/error.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sweep/sweep.h"
+#include "cluster/rank_link.h"
 
 namespace pixsrp::test {
 namespace {

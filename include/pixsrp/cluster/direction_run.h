@@ -23,25 +23,9 @@
 
 namespace pixsrp {
 
-/// One rank's link to the others in a distributed run; pixsrp_mpi has the MPI one. The
-/// coordination calls it from one thread only.
-class RankLink {
- public:
-  virtual ~RankLink() = default;
-  virtual int rank() const = 0;
-  virtual int size() const = 0;
-  /// Sends `message` to rank `to`; returns at once, the bytes are kept until delivered. Messages
-  /// from one rank to another arrive in the order they were sent.
-  virtual void send(int to, std::vector<std::byte> message) = 0;
-  /// A message that has arrived, with the rank it came from; never waits.
-  virtual std::optional<std::pair<int, std::vector<std::byte>>> poll() = 0;
-  /// Collective: rank 0's `value`, on every rank.
-  virtual std::uint64_t broadcast(std::uint64_t value) = 0;
-  /// Collective: the smallest of every rank's `value`.
-  virtual std::int64_t minimum(std::int64_t value) = 0;
-  /// Waits until every message sent has been delivered.
-  virtual void flush() = 0;
-};
+/// One rank's link to the others in a distributed run (src/cluster/rank_link.h; pixsrp_mpi has the
+/// MPI one). Internal: a user of the library runs on one process, with `ranks` null.
+class RankLink;
 
 struct RunControl {
   int threads = 0;             // tracing threads on this rank (0 = every core)
@@ -56,7 +40,7 @@ struct RunControl {
   /// Called on rank 0 at the end (finished or stopped) with the directions each rank traced.
   std::function<void(const std::vector<std::size_t>& tracedByRank)> balance;
 
-  bool isRoot() const { return ranks == nullptr || ranks->rank() == 0; }
+  bool isRoot() const;  // this process alone, or rank 0
 };
 
 /// Thrown on every rank when a run stopped on a signal before all its directions were traced.

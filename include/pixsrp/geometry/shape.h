@@ -16,8 +16,9 @@ namespace pixsrp {
 /// triangle geometry; every other kind is an Embree user geometry intersected in double in
 /// its native form (see docs/spacecraft-file.md), one user primitive per part. A new kind is a new struct here plus
 /// its file in shapes/ with: partCount, bounds, partBounds, area_m2, partArea_m2, frontNormal and
-/// tessellate, plus its side as a quadric of revolution (detail::sideQuadric, src/shapes/
-/// axial_quadric.h), which is what the tracer intersects and refines.
+/// tessellate, and its surface parts (detail::surfaceParts, src/geometry/shapes/surface_part.h:
+/// sides as quadrics of revolution, caps and discs, their bounds and front sign), which are what
+/// the tracer intersects and refines and the outline measures tessellations against.
 using Shape = std::variant<TriangleMesh, Disc, Cylinder, Cone, Paraboloid, Sphere>;
 
 inline Bounds3 bounds(const Shape& shape) {

@@ -81,9 +81,5 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
 /// there to read, mass, centre of mass, settings, UTC now); the caller fills in the command line.
 TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
 
-/// SHA-256 of a file's bytes, in hex. Throws std::runtime_error if it cannot be read.
-std::string sha256OfFile(const std::string& path);
-/// SHA-256 of `bytes`, in hex.
-std::string sha256OfBytes(const std::string& bytes);
 
 }  // namespace pixsrp

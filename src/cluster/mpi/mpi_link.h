@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "pixsrp/cluster/direction_run.h"
+#include "cluster/rank_link.h"
 
 namespace pixsrp::mpi {
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "geometry/shapes/mesh_builder.h"
+#include "geometry/shapes/surface_part.h"
 #include "geometry/shapes/axial_quadric.h"
 
 namespace pixsrp {
@@ -58,4 +59,14 @@ TriangleMesh tessellate(const Cone& c, int segments) {
   return b.take();
 }
 
+namespace detail {
+
+/// The side, then the base disc when capped.
+std::vector<SurfacePart> surfaceParts(const Cone& c) {
+  std::vector<SurfacePart> parts{{sideQuadric(c), partBounds(c, 0), sign(c.facing)}};
+  if (partCount(c) > 1) parts.push_back({capDisc(c), partBounds(c, 1)});
+  return parts;
+}
+
+}  // namespace detail
 }  // namespace pixsrp

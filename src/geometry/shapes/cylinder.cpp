@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "geometry/shapes/mesh_builder.h"
+#include "geometry/shapes/surface_part.h"
 #include "geometry/shapes/axial_quadric.h"
 
 namespace pixsrp {
@@ -57,4 +58,14 @@ TriangleMesh tessellate(const Cylinder& c, int segments) {
   return b.take();
 }
 
+namespace detail {
+
+/// The side, then the two caps when closed (parts 1 and 2).
+std::vector<SurfacePart> surfaceParts(const Cylinder& c) {
+  std::vector<SurfacePart> parts{{sideQuadric(c), partBounds(c, 0), sign(c.facing)}};
+  for (int p = 1; p < partCount(c); ++p) parts.push_back({capDisc(c, p), partBounds(c, p)});
+  return parts;
+}
+
+}  // namespace detail
 }  // namespace pixsrp

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "geometry/shapes/mesh_builder.h"
+#include "geometry/shapes/surface_part.h"
 #include "geometry/shapes/quadratic.h"
 
 namespace pixsrp {
@@ -50,4 +51,9 @@ TriangleMesh tessellate(const Disc& disc, int segments) {
   return b.take();
 }
 
+namespace detail {
+
+std::vector<SurfacePart> surfaceParts(const Disc& d) { return {{d, bounds(d)}}; }
+
+}  // namespace detail
 }  // namespace pixsrp

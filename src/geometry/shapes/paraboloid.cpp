@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "geometry/shapes/mesh_builder.h"
+#include "geometry/shapes/surface_part.h"
 #include "geometry/shapes/axial_quadric.h"
 
 namespace pixsrp {
@@ -79,4 +80,9 @@ TriangleMesh tessellate(const Paraboloid& p, int segments) {
   return b.take();
 }
 
+namespace detail {
+
+std::vector<SurfacePart> surfaceParts(const Paraboloid& p) { return {{sideQuadric(p), partBounds(p, 0), sign(p.facing)}}; }
+
+}  // namespace detail
 }  // namespace pixsrp

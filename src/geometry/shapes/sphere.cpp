@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "geometry/shapes/mesh_builder.h"
+#include "geometry/shapes/surface_part.h"
 #include "geometry/shapes/axial_quadric.h"
 
 namespace pixsrp {
@@ -37,4 +38,9 @@ TriangleMesh tessellate(const Sphere& s, int segments) {
   return b.take();
 }
 
+namespace detail {
+
+std::vector<SurfacePart> surfaceParts(const Sphere& s) { return {{sideQuadric(s), partBounds(s, 0), sign(s.facing)}}; }
+
+}  // namespace detail
 }  // namespace pixsrp

@@ -1,4 +1,5 @@
 #pragma once
+// Internal to pixsrp's own programs (the command line, the Python module): not installed.
 #include <functional>
 #include <ostream>
 #include <string>

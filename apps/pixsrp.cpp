@@ -18,7 +18,7 @@
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/trace/srp_model.h"
 #include "pixsrp/geometry/silhouette.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/eval/srp_lookup.h"
 #include "pixsrp/eval/table_file.h"
 #include "pixsrp/sweep/fourier.h"
@@ -158,20 +158,15 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
 
 /// `pixsrp fit`: the Fourier fit of an EPS table read back from its CSV.
 int runFit(const std::string& tablePath, int order, const std::string& output, bool quiet) {
-  const eval::TableFile t = eval::parseCsvTable(eval::readFile(tablePath), tablePath);
-  if (t.kind != "eps") throw InputError(tablePath, 0, fmt::format("a Fourier fit needs an eps table, not a '{}' table", t.kind));
-  std::vector<double> eps;
-  std::vector<Vec3> accel;
-  for (const auto& r : t.rows) eps.push_back(r.label0 * M_PI / 180.0), accel.push_back(r.accel_mps2);
+  const SrpTable t = readTableCsv(eval::readFile(tablePath), tablePath);
+  if (t.kind != SweepKind::Eps)
+    throw InputError(tablePath, 0, fmt::format("a Fourier fit needs an eps table, not a '{}' table", tableKindName(t.kind)));
   FourierModel fit;
   try {
-    fit = fitFourier(eps, accel, order);
+    fit = fitFourier(t, order);
   } catch (const std::invalid_argument& e) {
     throw InputError(tablePath, 0, e.what());
   }
-  fit.perturb_deg = t.rows.front().label1;
-  fit.metadata = tableMetadataFrom(t.metadata);
-  fit.metadata.mass_kg = t.mass_kg;
   writeFit(fit, output, quiet);
   return 0;
 }

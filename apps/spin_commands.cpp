@@ -18,6 +18,7 @@
 #include "pixsrp/eval/table_file.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sweep/spin.h"
+#include "pixsrp/tables/table_csv.h"
 #include "pixsrp/units.h"
 #include "progress_bar.h"
 #include "support/number_list.h"
@@ -126,12 +127,12 @@ int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) cons
     return q;
   });
   ProgressBar bar(common_->quiet || !cluster.isRoot(), "dirs/s", 1.0);
-  SpinTable table =
+  SrpTable table =
       runSpinSweep(*p.model, p.spin, p.settings, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); }, p.control);
   bar.finish();
   if (!cluster.isRoot()) return 0;  // rank 0 writes the table
   table.metadata.commandLine = commandLine;
-  writeFileAtomically(output_, [&](std::ostream& out) { writeSpinCsv(out, table); });
+  writeFileAtomically(output_, [&](std::ostream& out) { writeTableCsv(out, table); });
   if (!common_->quiet)
     std::cerr << fmt::format("pixsrp: wrote {} solar aspect angles ({} phases each) to {}\n", table.rows.size(), table.phases, output_);
   removeFinishedCheckpoint(run_->checkpoint);
@@ -160,7 +161,7 @@ int SpinCommands::runDrift(const std::string& commandLine) const {
   if (!(inertia_kgm2_ > 0.0)) throw InputError("--inertia", 0, "the moment of inertia must be positive");
   if (!(spin_rpm_ > 0.0)) throw InputError("--spin-rpm", 0, "the spin rate must be positive");
   if (!(days_ >= 0.0)) throw InputError("--days", 0, "the number of days must not be negative");
-  const eval::SpinTableFile table = eval::loadSpinTable(table_);
+  const eval::SpinLookup table = eval::SpinLookup::load(table_);
   const eval::DriftResult r = asInputError("drift", [&] { return eval::integrateDrift(table, s); });
   if (!output_.empty()) {
     const Metadata meta{{"table", "drift"},
@@ -192,7 +193,7 @@ int SpinCommands::runSpinRate(const std::string& commandLine) const {
   if (!(inertia_kgm2_ > 0.0)) throw InputError("--inertia", 0, "the moment of inertia must be positive");
   if (!(days_ >= 0.0)) throw InputError("--days", 0, "the number of days must not be negative");
   if (!(eccentricity_ >= 0.0 && eccentricity_ < 1.0)) throw InputError("--eccentricity", 0, "the eccentricity must lie in [0, 1)");
-  const eval::SpinTableFile table = eval::loadSpinTable(table_);
+  const eval::SpinLookup table = eval::SpinLookup::load(table_);
   std::optional<eval::SunAngleHistory> history;
   if (sunAngleFile_) history = eval::parseSunAngles(eval::readFile(*sunAngleFile_), *sunAngleFile_);
   const double fixed_rad = sunAngle_deg_.value_or(0.0) * std::numbers::pi / 180.0;

@@ -9,7 +9,7 @@
 
 #include "pixsrp/geometry/spacecraft.h"
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/units.h"
 
 namespace {

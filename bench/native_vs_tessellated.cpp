@@ -11,7 +11,7 @@
 
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/units.h"
 
 namespace {

@@ -18,7 +18,7 @@
 #include "pixsrp/trace/pixel_array.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/units.h"
 
 namespace {

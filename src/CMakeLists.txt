@@ -27,16 +27,13 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   sweep/checkpoint.cpp
   sweep/fourier.cpp
   sweep/spin.cpp
-  sweep/sun.cpp
   sweep/sweep.cpp
   # cluster: how directions are handed out to threads and ranks
   cluster/compute_each.cpp
   cluster/direction_run.cpp
-  # tables: the writers, hit clouds, reports
+  # tables: hit clouds and reports (the table model and its formats are in pixsrp_eval)
   tables/hit_cloud.cpp
   tables/report.cpp
-  tables/table_csv.cpp
-  tables/table_formats.cpp
   # helpers
   support/atomic_file.cpp
   units.cpp
@@ -49,7 +46,7 @@ target_include_directories(pixsrp PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # internal headers by stage: "trace/embree_scene.h"
 target_compile_features(pixsrp PUBLIC cxx_std_20)
 target_link_libraries(pixsrp
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen pixsrp_eval
   PRIVATE embree assimp::assimp yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX OpenSSL::Crypto ZLIB::ZLIB CGAL::CGAL
           $<BUILD_INTERFACE:pixsrp_warnings>)
 set_target_properties(pixsrp PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -59,9 +56,15 @@ install(TARGETS pixsrp EXPORT pixsrpTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-# pixsrp::eval: reading and evaluating tables, for orbit-determination codes. Eigen only in its
-# interface; no Embree, assimp, yaml-cpp or OpenSSL anywhere in it.
+# pixsrp::eval: the one table model with its readers and writers of every format, the Sun
+# conventions, and reading and evaluating tables, for orbit-determination codes; the tracing library
+# uses its tables too. Eigen only in its interface; no Embree, assimp, yaml-cpp or OpenSSL anywhere
+# in it.
 add_library(pixsrp_eval ${PIXSRP_LIBRARY_TYPE}
+  sun.cpp
+  tables/fourier_json.cpp
+  tables/table_csv.cpp
+  tables/table_formats.cpp
   eval/spad_file.cpp
   eval/srp_lookup.cpp
   eval/spin_drift.cpp
@@ -108,6 +111,7 @@ endif()
 # uninstrumented (the comparison hooks would slow the sanitized test suite many times over).
 if(PIXSRP_FUZZ)
   set_property(SOURCE geometry/spacecraft_loader.cpp geometry/polygon.cpp geometry/mesh_import.cpp units.cpp
-               geometry/model_check.cpp geometry/mesh_checks.cpp sweep/checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp eval/spin_table.cpp eval/spin_rate.cpp
+               geometry/model_check.cpp geometry/mesh_checks.cpp sweep/checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp
+               tables/table_csv.cpp tables/fourier_json.cpp eval/spin_table.cpp eval/spin_rate.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

@@ -39,7 +39,7 @@ expect_bad "spin: step not dividing 180" 'divide 180' "$work/bad.csv" spin "$mod
 expect_bad "drift: no starting axis" 'starting spin axis' "$work/bad.csv" drift "$work/spin.csv" --inertia 1 --spin-rpm 1 -o "$work/bad.csv"
 expect_bad "drift: pole not north or south" 'north or south' "$work/bad.csv" drift "$work/spin.csv" --inertia 1 --spin-rpm 1 --ecliptic-pole up -o "$work/bad.csv"
 expect_bad "drift: negative inertia" 'inertia' "$work/bad.csv" drift "$work/spin.csv" --inertia -1 --spin-rpm 1 --ecliptic-pole north -o "$work/bad.csv"
-expect_bad "drift: not a spin table" 'not a spin table' "$work/bad.csv" drift "$work/angles.csv" --inertia 1 --spin-rpm 1 --ecliptic-pole north -o "$work/bad.csv"
+expect_bad "drift: not a spin table" 'not a pixsrp table.*spin table' "$work/bad.csv" drift "$work/angles.csv" --inertia 1 --spin-rpm 1 --ecliptic-pole north -o "$work/bad.csv"
 printf 'day,phi_deg\n0,100\n0,120\n' >"$work/angles_bad.csv"
 expect_bad "spinrate: days not ascending" 'angles_bad.csv:3: .*ascend' "$work/bad.csv" spinrate "$work/spin.csv" --inertia 1 --spin-rpm 1 --sun-angle-file "$work/angles_bad.csv" --days 1 -o "$work/bad.csv"
 expect_bad "spinrate: no sun angle" 'sun angle' "$work/bad.csv" spinrate "$work/spin.csv" --inertia 1 --spin-rpm 1 --days 1 -o "$work/bad.csv"

@@ -13,7 +13,7 @@
 // Trace: one Sun direction.
 #include "pixsrp/trace/srp_model.h"
 #include "pixsrp/trace/srp_result.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 
 // Sweep: many directions into tables, spin averages, the Fourier fit.
 #include "pixsrp/sweep/fourier.h"

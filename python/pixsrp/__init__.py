@@ -30,8 +30,6 @@ from ._core import (  # noqa: F401  (re-exported)
     FourierModel,
     ForceResult,
     InputError,
-    SpinTable,
-    SpinTableFile,
     Table,
     TraceSettings,
     ecliptic_pole,
@@ -178,6 +176,12 @@ class Model:
         return self._m.spin(_vectors(axis, "axis"), int(phases), float(gamma_step_deg), settings(**options), _path(checkpoint), resume)
 
 
+# A spin table is a Table of kind "spin" (gamma_deg, force_N, torque_Nm ... columns), traced or
+# read back; the old names stay for code that uses them.
+SpinTable = Table
+SpinTableFile = Table
+
+
 def _path(p):
     return None if p is None else os.fspath(p)
 
@@ -271,7 +275,7 @@ def drift(spin_table, inertia_kgm2: float, spin_rpm: float, axis_radec=None, ecl
           start_day: float = 0.0, days: float = 365.25, distance_au: float = 1.0, step_day: float = 0.05,
           output_step_day: float = 1.0) -> dict:
     """Spin-axis drift under a spin table's torque, as ``pixsrp drift``: the track as arrays and the summary figures."""
-    table = spin_table if isinstance(spin_table, SpinTableFile) else read_spin_table(spin_table)
+    table = spin_table if isinstance(spin_table, Table) else read_spin_table(spin_table)
     if (axis_radec is None) == (ecliptic_pole_north is None):
         raise ValueError("give one of axis_radec and ecliptic_pole_north")
     axis = ecliptic_pole(ecliptic_pole_north) if axis_radec is None else from_ra_dec(*axis_radec)
@@ -282,7 +286,7 @@ def drift(spin_table, inertia_kgm2: float, spin_rpm: float, axis_radec=None, ecl
 def spin_rate(spin_table, inertia_kgm2: float, spin_rpm: float, days: float, sun_angle_deg: float, eccentricity: float = 0.01674,
               aphelion_day: float = 0.0, output_step_day: float = 1.0) -> dict:
     """Spin-rate change under a spin table's torque about the axis at a fixed sun angle, as ``pixsrp spinrate``."""
-    table = spin_table if isinstance(spin_table, SpinTableFile) else read_spin_table(spin_table)
+    table = spin_table if isinstance(spin_table, Table) else read_spin_table(spin_table)
     return _core.integrate_spin_rate(table, inertia_kgm2, spin_rpm, days, sun_angle_deg, eccentricity, aphelion_day, output_step_day)
 
 

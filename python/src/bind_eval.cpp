@@ -18,6 +18,7 @@
 #include "pixsrp/eval/spin_table.h"
 #include "pixsrp/eval/srp_lookup.h"
 #include "pixsrp/eval/table_file.h"
+#include "pixsrp/tables/table_csv.h"
 
 namespace pixsrp::py {
 namespace {
@@ -80,17 +81,18 @@ void bindEval(nb::module_& m) {
           },
           nb::arg("eps_deg"), nb::arg("distance_m"), nb::arg("mass_kg"));
 
-  nb::class_<eval::SpinTableFile>(m, "SpinTableFile", "A spin table read back from its CSV (pixsrp spin)")
-      .def_prop_ro("gamma_deg", [](const eval::SpinTableFile& t) { return toNumpy(std::vector<double>(t.gamma_deg), {t.gamma_deg.size()}); })
-      .def_prop_ro("force_N", [](const eval::SpinTableFile& t) { return toNumpy(t.force_N); })
-      .def_prop_ro("torque_Nm", [](const eval::SpinTableFile& t) { return toNumpy(t.torque_Nm); })
-      .def_ro("mass_kg", &eval::SpinTableFile::mass_kg)
-      .def_ro("metadata", &eval::SpinTableFile::metadata);
-  m.def("read_spin_table", &eval::loadSpinTable, nb::arg("path"));
+  m.def(
+      "read_spin_table",
+      [](const std::filesystem::path& path) {
+        SrpTable t = readTableCsv(eval::readFile(path), path);
+        eval::SpinLookup::fromTable(t, path);  // refuses a table that is not a spin table
+        return t;
+      },
+      nb::arg("path"));
 
   m.def(
       "integrate_drift",
-      [](const eval::SpinTableFile& table, double inertia_kgm2, double spin_rpm, const Vectors& axis0, double startDay, double days,
+      [](const SrpTable& spinTable, double inertia_kgm2, double spin_rpm, const Vectors& axis0, double startDay, double days,
          double distance_au, double step_day, double outputStep_day) {
         eval::DriftSettings s;
         s.inertia_kgm2 = inertia_kgm2;
@@ -101,7 +103,7 @@ void bindEval(nb::module_& m) {
         s.distance_au = distance_au;
         s.step_day = step_day;
         s.outputStep_day = outputStep_day;
-        const eval::DriftResult r = eval::integrateDrift(table, s);
+        const eval::DriftResult r = eval::integrateDrift(eval::SpinLookup::fromTable(spinTable, "spin table"), s);
         std::vector<double> day, ra, dec, gamma, excursion, analytic;
         std::vector<Vec3> ecliptic, axis;
         for (const auto& p : r.track) {
@@ -137,7 +139,7 @@ void bindEval(nb::module_& m) {
 
   m.def(
       "integrate_spin_rate",
-      [](const eval::SpinTableFile& table, double inertia_kgm2, double spin_rpm, double days, double sunAngle_deg,
+      [](const SrpTable& spinTable, double inertia_kgm2, double spin_rpm, double days, double sunAngle_deg,
          double eccentricity, double aphelionDay, double outputStep_day) {
         eval::SpinRateSettings s;
         s.inertia_kgm2 = inertia_kgm2;
@@ -147,7 +149,7 @@ void bindEval(nb::module_& m) {
         s.aphelionDay = aphelionDay;
         s.outputStep_day = outputStep_day;
         const double phi_rad = sunAngle_deg * std::numbers::pi / 180.0;
-        const eval::SpinRateResult r = eval::integrateSpinRate(table, s, [&](double) { return phi_rad; });
+        const eval::SpinRateResult r = eval::integrateSpinRate(eval::SpinLookup::fromTable(spinTable, "spin table"), s, [&](double) { return phi_rad; });
         std::vector<double> day, rpm, torque;
         for (const auto& p : r.track) day.push_back(p.day), rpm.push_back(p.spin_rpm), torque.push_back(p.torque_z_Nm);
         const std::size_t n = day.size();

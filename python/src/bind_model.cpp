@@ -19,7 +19,7 @@
 #include "pixsrp/tables/report.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sweep/spin.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/sweep/sweep.h"
 #include "pixsrp/units.h"
 

@@ -19,7 +19,7 @@
 #include "pixsrp/eval/table_file.h"
 #include "pixsrp/sweep/fourier.h"
 #include "pixsrp/sweep/spin.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/sweep/sweep.h"
 #include "pixsrp/tables/table_csv.h"
 #include "pixsrp/tables/table_formats.h"
@@ -27,47 +27,14 @@
 namespace pixsrp::py {
 namespace {
 
-std::map<std::string, std::string> metadataMap(const TableMetadata& m) {
-  return {{"pixsrp_version", m.version},
-          {"model_file", m.modelFile},
-          {"model_sha256", m.modelSha256},
-          {"mass_kg", fmt::format("{}", m.mass_kg)},
-          {"center_of_mass_m", fmt::format("[{}, {}, {}]", m.centerOfMass_m.x(), m.centerOfMass_m.y(), m.centerOfMass_m.z())},
-          {"flux_Wpm2", fmt::format("{}", m.flux_Wpm2)},
-          {"pitch_m", fmt::format("{}", m.pitch_m)},
-          {"bounces", fmt::format("{}", m.bounces)},
-          {"diffuse_rays", fmt::format("{}", m.diffuseRays)},
-          {"command_line", m.commandLine},
-          {"utc_time", m.utcTime}};
+/// Every `# key: value` line the table's CSV starts with.
+std::map<std::string, std::string> metadataMap(const SrpTable& t) {
+  const auto lines = tableMetadataLines(t);
+  return {lines.begin(), lines.end()};
 }
 
-/// A table read back from the CSV `pixsrp grid`, `eps` or `dirs` (or SrpTable's write_csv) wrote.
-SrpTable readTable(const std::filesystem::path& path) {
-  const eval::TableFile t = eval::parseCsvTable(eval::readFile(path), path);
-  SrpTable table;
-  table.kind = t.kind == "eps" ? SweepKind::Eps : t.kind == "latlon_grid" ? SweepKind::LatLonGrid : SweepKind::List;
-  table.step_deg = t.step_deg;
-  table.metadata = tableMetadataFrom(t.metadata);
-  table.metadata.mass_kg = t.mass_kg;
-  for (const auto& r : t.rows) {
-    SweepRow row;
-    row.direction.sun_B = row.direction.articulationSun_B = r.sun_B;
-    if (table.kind == SweepKind::Eps) {
-      row.direction.eps_deg = r.label0;
-      row.direction.perturb_deg = r.label1;
-      row.direction.articulationSun_B = sunFromEps(r.label0);
-      latLonFromSun(r.sun_B, row.direction.lat_deg, row.direction.lon_deg);
-    } else {
-      row.direction.lat_deg = r.label0;
-      row.direction.lon_deg = r.label1;
-    }
-    row.force_N = r.force_N;
-    row.accel_mps2 = r.accel_mps2;
-    row.torque_Nm = r.torque_Nm;
-    table.rows.push_back(row);
-  }
-  return table;
-}
+/// A table read back from the CSV `pixsrp grid`, `eps`, `dirs` or `spin` (or a table's write_csv) wrote.
+SrpTable readTable(const std::filesystem::path& path) { return readTableCsv(eval::readFile(path), path); }
 
 void requireGrid(const SrpTable& t, const char* format) {
   if (t.kind != SweepKind::LatLonGrid) throw std::invalid_argument(fmt::format("{} files hold lat/lon grids", format));
@@ -76,17 +43,20 @@ void requireGrid(const SrpTable& t, const char* format) {
 }  // namespace
 
 void bindTables(nb::module_& m) {
-  nb::class_<SrpTable>(m, "Table", "A sweep's table: one row per Sun direction (see docs/tables.md)")
+  nb::class_<SrpTable>(m, "Table", "A sweep's table: one row per Sun direction, or per solar aspect angle of a spin table (see docs/tables.md)")
       .def_prop_ro("kind", [](const SrpTable& t) { return std::string(tableKindName(t.kind)); })
       .def_ro("step_deg", &SrpTable::step_deg)
       .def_prop_ro("mass_kg", [](const SrpTable& t) { return t.metadata.mass_kg; })
-      .def_prop_ro("metadata", [](const SrpTable& t) { return metadataMap(t.metadata); })
+      .def_prop_ro("metadata", [](const SrpTable& t) { return metadataMap(t); })
       .def("__len__", [](const SrpTable& t) { return t.rows.size(); })
       .def_prop_ro("lat_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.lat_deg; }); })
       .def_prop_ro("lon_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.lon_deg; }); })
       .def_prop_ro("eps_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.eps_deg; }); })
       .def_prop_ro("perturb_deg",
                    [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.direction.perturb_deg; }); })
+      .def_prop_ro("gamma_deg", [](const SrpTable& t) { return scalarColumn(t.rows, [](const SweepRow& r) { return r.gamma_deg; }); })
+      .def_prop_ro("axis_B", [](const SrpTable& t) { return toNumpy(t.spinAxes.axis_B); })
+      .def_ro("phases", &SrpTable::phases)
       .def_prop_ro("sun_B", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.direction.sun_B; }); })
       .def_prop_ro("force_N", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.force_N; }); })
       .def_prop_ro("accel_mps2", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.accel_mps2; }); })
@@ -124,7 +94,7 @@ void bindTables(nb::module_& m) {
             return written;
           },
           nb::arg("path"), "The three DSAA grids TABLE_x.grd, _y, _z; returns their paths");
-  m.def("read_table", &readTable, nb::arg("path"), "A table (CSV) written by pixsrp grid, eps or dirs");
+  m.def("read_table", &readTable, nb::arg("path"), "A table (CSV) written by pixsrp grid, eps, dirs or spin");
 
   nb::class_<FourierModel>(m, "FourierModel", "Least-squares Fourier series of an EPS table's acceleration (see docs/tables.md)")
       .def_ro("order", &FourierModel::order)
@@ -157,20 +127,6 @@ void bindTables(nb::module_& m) {
       },
       nb::arg("table"), nb::arg("order").none() = nb::none(), "The fit `pixsrp eps` writes beside its table");
 
-  nb::class_<SpinTable>(m, "SpinTable", "Spin-averaged force and torque vs solar aspect angle, sun-spin-axis frame")
-      .def_prop_ro("gamma_deg", [](const SpinTable& t) { return scalarColumn(t.rows, [](const SpinRow& r) { return r.gamma_deg; }); })
-      .def_prop_ro("force_N", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.force_N; }); })
-      .def_prop_ro("accel_mps2", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.accel_mps2; }); })
-      .def_prop_ro("torque_Nm", [](const SpinTable& t) { return vectorColumn(t.rows, [](const SpinRow& r) { return r.torque_Nm; }); })
-      .def_prop_ro("axis_B", [](const SpinTable& t) { return toNumpy(t.axes.axis_B); })
-      .def_ro("phases", &SpinTable::phases)
-      .def_prop_ro("metadata", [](const SpinTable& t) { return metadataMap(t.metadata); })
-      .def(
-          "write_csv",
-          [](const SpinTable& t, const std::filesystem::path& path) {
-            writeFileAtomically(path, [&](std::ostream& out) { writeSpinCsv(out, t); });
-          },
-          nb::arg("path"));
 }
 
 }  // namespace pixsrp::py

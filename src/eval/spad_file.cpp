@@ -5,10 +5,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "text_fields.h"
 #include "pixsrp/error.h"
+#include "pixsrp/sun.h"
 
 namespace pixsrp::eval {
 namespace {
@@ -153,6 +156,45 @@ SpadFile parseSpad(const std::string& text, const std::string& file) {
                                    f.records[k].azimuth_deg, f.records[k].elevation_deg, wantAz, wantEl));
   }
   return f;
+}
+
+SrpTable spadTable(const SpadFile& f, double flux_Wpm2) {
+  SrpTable t;
+  t.kind = SweepKind::LatLonGrid;
+  t.step_deg = f.elevationStep_deg;
+  t.lonStep_deg = f.azimuthStep_deg;
+  t.hasTorque = f.hasTorque;
+  TableMetadata& m = t.metadata;
+  m.flux_Wpm2 = flux_Wpm2;
+  const auto header = [&](const char* key) {
+    const auto it = f.header.find(key);
+    return it == f.header.end() ? std::string() : it->second;
+  };
+  const auto number = [](const std::string& s, double fallback) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    return !s.empty() && end && *end == '\0' && std::isfinite(v) ? v : fallback;
+  };
+  m.version = header("Version");
+  m.pitch_m = number(header("Pixel Size"), 0.0);
+  const double reflections = number(header("Reflections"), 0.0);
+  m.bounces = reflections >= 0.0 && reflections < 1e6 ? static_cast<int>(reflections) : 0;
+  double com[3] = {0.0, 0.0, 0.0};
+  if (std::sscanf(header("Center of Mass").c_str(), " ( %lf , %lf , %lf )", &com[0], &com[1], &com[2]) == 3 && std::isfinite(com[0]) &&
+      std::isfinite(com[1]) && std::isfinite(com[2]))
+    m.centerOfMass_m = Vec3(com[0], com[1], com[2]);
+  m.utcTime = header("Current time");
+  const double pressure = flux_Wpm2 / kSpeedOfLight_mps;  // N/m^2 at 1 AU: force = P x area
+  for (const SpadFile::Record& r : f.records) {
+    SweepRow row;
+    row.direction.lat_deg = r.elevation_deg;
+    row.direction.lon_deg = r.azimuth_deg;
+    row.direction.sun_B = row.direction.articulationSun_B = sunFromLatLon(r.elevation_deg, r.azimuth_deg);
+    row.force_N = pressure * r.area_m2;
+    row.torque_Nm = pressure * r.arm_m3;
+    t.rows.push_back(row);
+  }
+  return t;
 }
 
 }  // namespace pixsrp::eval

@@ -16,7 +16,7 @@ constexpr double kSecondsPerDay = 86400.0;
 double angleBetween_deg(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)) / kDeg; }
 
 /// dz/dday for the spin axis z on `day`: the torque across the axis over I w, per day.
-Vec3 axisRate(const SpinTableFile& table, const Vec3& z, double day, double perDay) {
+Vec3 axisRate(const SpinLookup& table, const Vec3& z, double day, double perDay) {
   const Vec3 s = sunAtDay(day);
   const double c = std::clamp(z.dot(s), -1.0, 1.0), sinGamma = std::sqrt(1.0 - c * c);
   if (sinGamma < 1e-12) return Vec3::Zero();  // Sun along the axis: no sun-spin-axis plane, no torque across it
@@ -47,7 +47,7 @@ Vec3 fromRaDec(double ra_deg, double dec_deg) {
   return {std::cos(ra_deg * kDeg) * std::cos(dec_deg * kDeg), std::sin(ra_deg * kDeg) * std::cos(dec_deg * kDeg), std::sin(dec_deg * kDeg)};
 }
 
-DriftResult integrateDrift(const SpinTableFile& table, const DriftSettings& st) {
+DriftResult integrateDrift(const SpinLookup& table, const DriftSettings& st) {
   if (!(st.inertia_kgm2 > 0.0)) throw std::invalid_argument(fmt::format("the moment of inertia must be positive, not {}", st.inertia_kgm2));
   if (!(st.spin_radps > 0.0)) throw std::invalid_argument(fmt::format("the spin rate must be positive, not {} rad/s", st.spin_radps));
   if (!(st.distance_au > 0.0)) throw std::invalid_argument(fmt::format("the Sun distance must be positive, not {} AU", st.distance_au));

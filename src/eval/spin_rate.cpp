@@ -13,7 +13,7 @@
 
 namespace pixsrp::eval {
 
-SpinRateResult integrateSpinRate(const SpinTableFile& table, const SpinRateSettings& st,
+SpinRateResult integrateSpinRate(const SpinLookup& table, const SpinRateSettings& st,
                                  const std::function<double(double day)>& sunAngle_rad) {
   if (!(st.inertia_kgm2 > 0.0)) throw std::invalid_argument(fmt::format("the moment of inertia must be positive, not {}", st.inertia_kgm2));
   if (!std::isfinite(st.spin0_radps)) throw std::invalid_argument("the starting spin rate must be a number");

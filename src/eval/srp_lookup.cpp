@@ -9,6 +9,8 @@
 #include "pixsrp/error.h"
 #include "pixsrp/eval/spad_file.h"
 #include "pixsrp/eval/table_file.h"
+#include "pixsrp/tables/fourier_json.h"
+#include "pixsrp/tables/table_csv.h"
 
 namespace pixsrp::eval {
 namespace {
@@ -23,13 +25,6 @@ double fluxScale(double flux_Wpm2, double tableFlux_Wpm2, const std::string& fil
   return flux_Wpm2 / tableFlux_Wpm2;
 }
 
-double tableFlux(const std::map<std::string, std::string>& metadata) {
-  const auto it = metadata.find("flux_Wpm2");
-  if (it == metadata.end()) return 0.0;
-  char* end = nullptr;
-  const double v = std::strtod(it->second.c_str(), &end);
-  return end && *end == '\0' ? v : 0.0;
-}
 
 }  // namespace
 
@@ -42,75 +37,66 @@ SrpLookup SrpLookup::load(const std::string& path, double flux_Wpm2) {
 }
 
 SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileName, double flux_Wpm2) {
-  const TableFile t = parseCsvTable(text, fileName);
+  return fromTable(readTableCsv(text, fileName), fileName, flux_Wpm2);
+}
+
+SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2) {
+  fluxScale(flux_Wpm2, kDefaultFlux_Wpm2, fileName);  // checks the flux
+  // The area vectors become forces at the flux asked for, so that the table needs no scaling.
+  return fromTable(spadTable(parseSpad(text, fileName), flux_Wpm2 > 0.0 ? flux_Wpm2 : kDefaultFlux_Wpm2), fileName, 0.0);
+}
+
+SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, double flux_Wpm2) {
   SrpLookup l;
   l.source_ = fileName;
-  l.mass_kg_ = t.mass_kg;
-  const double scale = fluxScale(flux_Wpm2, tableFlux(t.metadata), fileName);
-  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : tableFlux(t.metadata);
-  if (t.kind == "latlon_grid") {
+  l.mass_kg_ = t.metadata.mass_kg;
+  l.hasTorque_ = t.hasTorque;
+  const double scale = fluxScale(flux_Wpm2, t.metadata.flux_Wpm2, fileName);
+  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : t.metadata.flux_Wpm2;
+  if (t.kind == SweepKind::LatLonGrid) {
     l.kind_ = Kind::LatLonGrid;
-    l.lonStep_deg_ = l.latStep_deg_ = t.step_deg;
-    const double cells = t.step_deg > 0.0 ? 180.0 / t.step_deg : 0.0;
-    l.nLat_ = static_cast<int>(std::lround(cells));
-    l.nLon_ = 2 * l.nLat_;
+    l.latStep_deg_ = t.step_deg;
+    l.lonStep_deg_ = t.lonStep();
+    const double latCells = t.step_deg > 0.0 ? 180.0 / l.latStep_deg_ : 0.0, lonCells = l.lonStep_deg_ > 0.0 ? 360.0 / l.lonStep_deg_ : 0.0;
+    l.nLat_ = static_cast<int>(std::lround(std::min(latCells, 1e6)));
+    l.nLon_ = static_cast<int>(std::lround(std::min(lonCells, 2e6)));
     const std::size_t nodes = static_cast<std::size_t>(l.nLon_ + 1) * static_cast<std::size_t>(l.nLat_ + 1);
-    if (l.nLat_ < 1 || std::abs(cells - l.nLat_) > 1e-9 || t.rows.size() != nodes)
+    if (l.nLat_ < 1 || l.nLon_ < 1 || std::abs(latCells - l.nLat_) > 1e-9 || std::abs(lonCells - l.nLon_) > 1e-9 || t.rows.size() != nodes)
       throw InputError(fileName, 0, fmt::format("a grid of step {} deg must have {} rows, not {}", t.step_deg, nodes, t.rows.size()));
     for (std::size_t k = 0; k < nodes; ++k) {
-      const auto& r = t.rows[k];
+      const SweepDirection& d = t.rows[k].direction;
       const int i = static_cast<int>(k) / (l.nLat_ + 1), j = static_cast<int>(k) % (l.nLat_ + 1);
-      if (std::abs(r.label1 - (-180.0 + i * l.lonStep_deg_)) > 1e-9 || std::abs(r.label0 - (-90.0 + j * l.latStep_deg_)) > 1e-9)
+      if (std::abs(d.lon_deg - (-180.0 + i * l.lonStep_deg_)) > 1e-9 || std::abs(d.lat_deg - (-90.0 + j * l.latStep_deg_)) > 1e-9)
         throw InputError(fileName, 0,
                          fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
-                                     r.label0, r.label1));
-      l.force_N_.push_back(scale * r.force_N);
-      l.torque_Nm_.push_back(scale * r.torque_Nm);
+                                     d.lat_deg, d.lon_deg));
+      l.force_N_.push_back(scale * t.rows[k].force_N);
+      l.torque_Nm_.push_back(scale * t.rows[k].torque_Nm);
     }
-  } else if (t.kind == "eps") {
+  } else if (t.kind == SweepKind::Eps) {
     l.kind_ = Kind::Eps;
-    for (const auto& r : t.rows) {
-      if (!l.eps_deg_.empty() && !(r.label0 > l.eps_deg_.back()))
+    for (const SweepRow& r : t.rows) {
+      if (!l.eps_deg_.empty() && !(r.direction.eps_deg > l.eps_deg_.back()))
         throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");
-      l.eps_deg_.push_back(r.label0);
+      l.eps_deg_.push_back(r.direction.eps_deg);
       l.force_N_.push_back(scale * r.force_N);
       l.torque_Nm_.push_back(scale * r.torque_Nm);
     }
   } else {
-    throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", t.kind));
-  }
-  return l;
-}
-
-SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2) {
-  const SpadFile f = parseSpad(text, fileName);
-  fluxScale(flux_Wpm2, kDefaultFlux_Wpm2, fileName);  // checks the flux
-  SrpLookup l;
-  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : kDefaultFlux_Wpm2;
-  l.source_ = fileName;
-  l.kind_ = Kind::LatLonGrid;
-  l.lonStep_deg_ = f.azimuthStep_deg;
-  l.latStep_deg_ = f.elevationStep_deg;
-  l.nLat_ = 180 / f.elevationStep_deg;
-  l.nLon_ = 360 / f.azimuthStep_deg;
-  l.hasTorque_ = f.hasTorque;
-  const double pressure = l.flux_Wpm2_ / kSpeedOfLight_mps;  // N/m^2 at 1 AU: force = P x area
-  for (const auto& r : f.records) {
-    l.force_N_.push_back(pressure * r.area_m2);
-    l.torque_Nm_.push_back(pressure * r.arm_m3);
+    throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", tableKindName(t.kind)));
   }
   return l;
 }
 
 SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string& fileName, double flux_Wpm2) {
-  const FourierFile f = parseFourierJson(text, fileName);
+  const FourierModel f = readFourierJson(text, fileName);
   SrpLookup l;
   l.source_ = fileName;
   l.kind_ = Kind::Fourier;
-  l.mass_kg_ = f.mass_kg;
+  l.mass_kg_ = f.metadata.mass_kg;
   l.order_ = f.order;
-  const double scale = fluxScale(flux_Wpm2, f.flux_Wpm2, fileName);
-  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : f.flux_Wpm2;
+  const double scale = fluxScale(flux_Wpm2, f.metadata.flux_Wpm2, fileName);
+  l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : f.metadata.flux_Wpm2;
   l.fourier_.push_back(scale * f.a0);
   for (int k = 0; k < f.order; ++k) l.fourier_.push_back(scale * f.a[k]), l.fourier_.push_back(scale * f.b[k]);
   return l;

@@ -10,12 +10,6 @@
 
 namespace pixsrp {
 
-Vec3 FourierModel::operator()(double eps_rad) const {
-  Vec3 v = a0;
-  for (int k = 1; k <= order; ++k) v += std::cos(k * eps_rad) * a[k - 1] + std::sin(k * eps_rad) * b[k - 1];
-  return v;
-}
-
 int defaultFourierOrder(std::size_t points) { return static_cast<int>(std::min<std::size_t>(8, points > 0 ? (points - 1) / 2 : 0)); }
 
 FourierModel fitFourier(const std::vector<double>& eps_rad, const std::vector<Vec3>& accel_mps2, int order) {
@@ -69,30 +63,5 @@ FourierModel fitFourier(const SrpTable& epsTable, int order) {
   return m;
 }
 
-void writeFourierJson(std::ostream& out, const FourierModel& m) {
-  using nlohmann::json;
-  auto vec = [](const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); };
-  json j;
-  j["format"] = "pixsrp-fourier";
-  j["order"] = m.order;
-  j["eps_unit"] = "rad";
-  j["accel_unit"] = "m/s^2";
-  const char* axes[] = {"x", "y", "z"};
-  for (int c = 0; c < 3; ++c) {
-    json a = json::array(), b = json::array();
-    for (int k = 0; k < m.order; ++k) a.push_back(m.a[k][c]), b.push_back(m.b[k][c]);
-    j[axes[c]] = {{"a0", m.a0[c]}, {"a", a}, {"b", b}};
-  }
-  j["rms_mps2"] = vec(m.rms_mps2);
-  j["max_residual_mps2"] = vec(m.maxResidual_mps2);
-  j["points"] = m.points;
-  j["perturb_deg"] = m.perturb_deg;
-  const TableMetadata& md = m.metadata;
-  j["metadata"] = {{"pixsrp_version", md.version},   {"model_file", md.modelFile}, {"model_sha256", md.modelSha256},
-                   {"mass_kg", md.mass_kg},          {"center_of_mass_m", vec(md.centerOfMass_m)},
-                   {"flux_Wpm2", md.flux_Wpm2},      {"pitch_m", md.pitch_m},      {"bounces", md.bounces},
-                   {"diffuse_rays", md.diffuseRays}, {"command_line", md.commandLine}, {"utc_time", md.utcTime}};
-  out << j.dump(2) << "\n";
-}
 
 }  // namespace pixsrp

@@ -34,16 +34,17 @@ SpinPhase spinPhase(const SpinAxes& axes, double gamma_rad, double psi_rad) {
   return p;
 }
 
-SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
+SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
                        const std::function<void(std::size_t done, std::size_t total)>& progress, const RunControl& control) {
   const double steps = 180.0 / spin.gammaStep_deg;
   if (!(spin.gammaStep_deg > 0.0) || std::abs(steps - std::round(steps)) > 1e-9)
     throw std::invalid_argument(fmt::format("the gamma step must divide 180 deg, not {}", spin.gammaStep_deg));
   if (spin.phases < 1) throw std::invalid_argument(fmt::format("at least one spin phase is needed, not {}", spin.phases));
-  SpinTable table;
-  table.axes = spinAxesFor(spin.axis_B);
+  SrpTable table;
+  table.kind = SweepKind::Spin;
+  table.spinAxes = spinAxesFor(spin.axis_B);
   table.phases = spin.phases;
-  table.gammaStep_deg = spin.gammaStep_deg;
+  table.step_deg = spin.gammaStep_deg;
   table.metadata = metadataFor(model, settings);
   const int gammas = static_cast<int>(std::round(steps)) + 1;
 
@@ -55,9 +56,9 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
   for (int g = 0; g < gammas; ++g) {
     const double gamma_rad = g == gammas - 1 ? std::numbers::pi : g * spin.gammaStep_deg * std::numbers::pi / 180.0;
     const bool alongAxis = g == 0 || g == gammas - 1;
-    const Vec3 articulationSun_B = spinPhase(table.axes, gamma_rad, 0.0).sun_B;
+    const Vec3 articulationSun_B = spinPhase(table.spinAxes, gamma_rad, 0.0).sun_B;
     for (int k = 0; k < spin.phases; ++k) {
-      const SpinPhase p = spinPhase(table.axes, gamma_rad, 2.0 * std::numbers::pi * k / spin.phases);
+      const SpinPhase p = spinPhase(table.spinAxes, gamma_rad, 2.0 * std::numbers::pi * k / spin.phases);
       phasesOf[static_cast<std::size_t>(g)].push_back(p);
       if (alongAxis && k > 0) {
         traceOf[static_cast<std::size_t>(g)].push_back(traceOf[static_cast<std::size_t>(g)].front());
@@ -74,12 +75,12 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
 
   const double mass_kg = model.spacecraft().mass_kg;
   for (int g = 0; g < gammas; ++g) {
-    SpinRow row;
+    SweepRow row;
     row.gamma_deg = g == gammas - 1 ? 180.0 : g * spin.gammaStep_deg;
     for (int k = 0; k < spin.phases; ++k) {
       const SpinPhase& p = phasesOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
       const DirectionValues& r = results[traceOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)]];
-      const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.axes.axis_B)); };
+      const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.spinAxes.axis_B)); };
       row.force_N += inSpinFrame(r.force_N);
       row.torque_Nm += inSpinFrame(r.torque_Nm);
     }
@@ -89,23 +90,6 @@ SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tr
     table.rows.push_back(row);
   }
   return table;
-}
-
-void writeSpinCsv(std::ostream& out, const SpinTable& table) {
-  writeTableMetadata(out, table.metadata);
-  const SpinAxes& a = table.axes;
-  fmt::print(out, "# table: spin\n");
-  fmt::print(out, "# spin_axis_B: [{}, {}, {}]\n", a.axis_B.x(), a.axis_B.y(), a.axis_B.z());
-  fmt::print(out, "# phase_reference_B: [{}, {}, {}]\n", a.reference_B.x(), a.reference_B.y(), a.reference_B.z());
-  fmt::print(out, "# phases: {}\n", table.phases);
-  fmt::print(out, "# step_deg: {}\n", table.gammaStep_deg);
-  fmt::print(out, "# frame: sun-spin-axis x_s, y_s, z_s (van der Ha & Lappas 2007, Eq. 4); spin averages\n");
-  fmt::print(out, "gamma_deg,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm\n");
-  auto z = [](double v) { return v + 0.0; };  // -0 is written as 0
-  for (const SpinRow& r : table.rows)
-    fmt::print(out, "{},{},{},{},{},{},{},{},{},{}\n", z(r.gamma_deg), z(r.force_N.x()), z(r.force_N.y()), z(r.force_N.z()),
-               z(r.accel_mps2.x()), z(r.accel_mps2.y()), z(r.accel_mps2.z()), z(r.torque_Nm.x()), z(r.torque_Nm.y()),
-               z(r.torque_Nm.z()));
 }
 
 }  // namespace pixsrp

@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "pixsrp/error.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/tables/table_csv.h"
 #include "pixsrp/version.h"
 #include "text_fields.h"

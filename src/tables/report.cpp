@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 
 namespace pixsrp {
 namespace {

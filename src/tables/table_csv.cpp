@@ -1,79 +1,271 @@
 #include "pixsrp/tables/table_csv.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include "pixsrp/error.h"
+#include "pixsrp/sun.h"
+#include "text_fields.h"
+
 namespace pixsrp {
+namespace {
+
+/// The value columns, in file order: header `STEMx_UNIT`, `STEMy_UNIT`, `STEMz_UNIT`. A new column
+/// of every table is one line here and a member of SweepRow.
+struct VectorColumn {
+  const char* stem;
+  const char* unit;
+  Vec3 SweepRow::*member;
+};
+constexpr VectorColumn kValueColumns[] = {
+    {"f", "N", &SweepRow::force_N},
+    {"a", "mps2", &SweepRow::accel_mps2},
+    {"t", "Nm", &SweepRow::torque_Nm},
+};
+
+/// The label columns of each kind, and whether its rows carry the Sun vector.
+struct Labels {
+  std::vector<const char*> names;
+  bool sun;
+};
+Labels labelsOf(SweepKind kind) {
+  switch (kind) {
+    case SweepKind::Eps: return {{"eps_deg", "perturb_deg"}, true};
+    case SweepKind::Spin: return {{"gamma_deg"}, false};
+    case SweepKind::LatLonGrid:
+    case SweepKind::List: break;
+  }
+  return {{"lat_deg", "lon_deg"}, true};
+}
+
+std::vector<std::string> headerOf(SweepKind kind) {
+  const Labels labels = labelsOf(kind);
+  std::vector<std::string> h(labels.names.begin(), labels.names.end());
+  if (labels.sun) h.insert(h.end(), {"sun_x", "sun_y", "sun_z"});
+  for (const VectorColumn& c : kValueColumns)
+    for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}", c.stem, axis, c.unit));
+  return h;
+}
+
+constexpr const char* kSpinFrame = "sun-spin-axis x_s, y_s, z_s (van der Ha & Lappas 2007, Eq. 4); spin averages";
+
+double plusZero(double v) { return v + 0.0; }  // -0 is written as 0
+
+std::string vectorText(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
+
+/// The metadata lines of a file, each with its line for messages.
+struct MetadataLines {
+  std::map<std::string, std::pair<std::string, int>> byKey;
+  const std::string& file;
+
+  const std::string* text(const char* key) const {
+    const auto it = byKey.find(key);
+    return it == byKey.end() ? nullptr : &it->second.first;
+  }
+  int line(const char* key) const { return byKey.at(key).second; }
+  double number(const char* key, double fallback) const {
+    const std::string* t = text(key);
+    return t ? detail::parseNumber(*t, file, line(key), key) : fallback;
+  }
+  int whole(const char* key) const {
+    const double v = number(key, 0.0);
+    if (v != std::floor(v) || std::abs(v) > 1e9) throw InputError(file, line(key), fmt::format("{} must be a whole number, not {}", key, v));
+    return static_cast<int>(v);
+  }
+  Vec3 vector(const char* key, const Vec3& fallback) const {
+    const std::string* t = text(key);
+    if (!t) return fallback;
+    const std::string s = detail::trim(*t);
+    if (s.size() < 2 || s.front() != '[' || s.back() != ']')
+      throw InputError(file, line(key), fmt::format("{} must be [x, y, z], not '{}'", key, s));
+    const std::vector<std::string> cells = detail::csvCells(s.substr(1, s.size() - 2));
+    if (cells.size() != 3) throw InputError(file, line(key), fmt::format("{} must be [x, y, z], not '{}'", key, s));
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) v[k] = detail::parseNumber(cells[static_cast<std::size_t>(k)], file, line(key), key);
+    return v;
+  }
+  std::string string(const char* key) const { return text(key) ? *text(key) : std::string(); }
+};
+
+/// The metadata every table starts with, in file order: its key, how it is written and how it is
+/// read back. The one list of them: the writer, the reader and tableMetadataLines use it.
+struct MetadataField {
+  const char* key;
+  std::string (*text)(const TableMetadata&);
+  void (*read)(TableMetadata&, const MetadataLines&, const char* key);
+};
+const MetadataField kMetadataFields[] = {
+    {"pixsrp_version", [](const TableMetadata& m) { return m.version; }, [](TableMetadata& m, const MetadataLines& l, const char* k) { m.version = l.string(k); }},
+    {"model_file", [](const TableMetadata& m) { return m.modelFile; }, [](TableMetadata& m, const MetadataLines& l, const char* k) { m.modelFile = l.string(k); }},
+    {"model_sha256", [](const TableMetadata& m) { return m.modelSha256; },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.modelSha256 = l.string(k); }},
+    {"mass_kg", [](const TableMetadata& m) { return fmt::format("{}", m.mass_kg); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.mass_kg = l.number(k, 0.0); }},
+    {"center_of_mass_m", [](const TableMetadata& m) { return vectorText(m.centerOfMass_m); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.centerOfMass_m = l.vector(k, Vec3::Zero()); }},
+    {"flux_Wpm2", [](const TableMetadata& m) { return fmt::format("{}", m.flux_Wpm2); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.flux_Wpm2 = l.number(k, 0.0); }},
+    {"pitch_m", [](const TableMetadata& m) { return fmt::format("{}", m.pitch_m); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.pitch_m = l.number(k, 0.0); }},
+    {"bounces", [](const TableMetadata& m) { return fmt::format("{}", m.bounces); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.bounces = l.whole(k); }},
+    {"diffuse_rays", [](const TableMetadata& m) { return fmt::format("{}", m.diffuseRays); },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.diffuseRays = l.whole(k); }},
+    {"command_line", [](const TableMetadata& m) { return m.commandLine; },
+     [](TableMetadata& m, const MetadataLines& l, const char* k) { m.commandLine = l.string(k); }},
+    {"utc_time", [](const TableMetadata& m) { return m.utcTime; }, [](TableMetadata& m, const MetadataLines& l, const char* k) { m.utcTime = l.string(k); }},
+};
+
+SweepKind kindNamed(const std::string& name, const std::string& file, int line) {
+  for (const SweepKind k : {SweepKind::Eps, SweepKind::LatLonGrid, SweepKind::List, SweepKind::Spin})
+    if (name == tableKindName(k)) return k;
+  throw InputError(file, line, fmt::format("unknown table kind '{}' (eps, latlon_grid, directions or spin)", name));
+}
+
+}  // namespace
 
 const char* tableKindName(SweepKind kind) {
   switch (kind) {
     case SweepKind::Eps: return "eps";
     case SweepKind::LatLonGrid: return "latlon_grid";
     case SweepKind::List: return "directions";
+    case SweepKind::Spin: return "spin";
   }
   return "directions";
 }
 
-void writeTableMetadata(std::ostream& out, const TableMetadata& m) {
-  fmt::print(out, "# pixsrp_version: {}\n", m.version);
-  fmt::print(out, "# model_file: {}\n", m.modelFile);
-  fmt::print(out, "# model_sha256: {}\n", m.modelSha256);
-  fmt::print(out, "# mass_kg: {}\n", m.mass_kg);
-  fmt::print(out, "# center_of_mass_m: [{}, {}, {}]\n", m.centerOfMass_m.x(), m.centerOfMass_m.y(), m.centerOfMass_m.z());
-  fmt::print(out, "# flux_Wpm2: {}\n", m.flux_Wpm2);
-  fmt::print(out, "# pitch_m: {}\n", m.pitch_m);
-  fmt::print(out, "# bounces: {}\n", m.bounces);
-  fmt::print(out, "# diffuse_rays: {}\n", m.diffuseRays);
-  fmt::print(out, "# command_line: {}\n", m.commandLine);
-  fmt::print(out, "# utc_time: {}\n", m.utcTime);
+std::vector<std::pair<std::string, std::string>> tableMetadataLines(const SrpTable& t) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  for (const MetadataField& f : kMetadataFields) lines.emplace_back(f.key, f.text(t.metadata));
+  lines.emplace_back("table", tableKindName(t.kind));
+  if (t.kind == SweepKind::Spin) {
+    lines.emplace_back("spin_axis_B", vectorText(t.spinAxes.axis_B));
+    lines.emplace_back("phase_reference_B", vectorText(t.spinAxes.reference_B));
+    lines.emplace_back("phases", fmt::format("{}", t.phases));
+  }
+  if (t.kind != SweepKind::List) lines.emplace_back("step_deg", fmt::format("{}", t.step_deg));
+  if (t.kind == SweepKind::Spin) lines.emplace_back("frame", kSpinFrame);
+  return lines;
 }
 
-void writeTableCsv(std::ostream& out, const SrpTable& table) {
-  writeTableMetadata(out, table.metadata);
-  fmt::print(out, "# table: {}\n", tableKindName(table.kind));
-  if (table.kind != SweepKind::List) fmt::print(out, "# step_deg: {}\n", table.step_deg);
-  const bool eps = table.kind == SweepKind::Eps;
-  fmt::print(out, "{},sun_x,sun_y,sun_z,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm\n",
-             eps ? "eps_deg,perturb_deg" : "lat_deg,lon_deg");
-  auto z = [](double v) { return v + 0.0; };  // -0 is written as 0
-  for (const SweepRow& r : table.rows) {
+void writeTableCsv(std::ostream& out, const SrpTable& t) {
+  for (const auto& [key, value] : tableMetadataLines(t)) fmt::print(out, "# {}: {}\n", key, value);
+  const std::vector<std::string> header = headerOf(t.kind);
+  fmt::print(out, "{}\n", fmt::join(header, ","));
+
+  const Labels labels = labelsOf(t.kind);
+  fmt::memory_buffer line;
+  for (const SweepRow& r : t.rows) {
+    line.clear();
     const SweepDirection& d = r.direction;
-    fmt::print(out, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", z(eps ? d.eps_deg : d.lat_deg), z(eps ? d.perturb_deg : d.lon_deg),
-               z(d.sun_B.x()), z(d.sun_B.y()), z(d.sun_B.z()), z(r.force_N.x()), z(r.force_N.y()), z(r.force_N.z()),
-               z(r.accel_mps2.x()), z(r.accel_mps2.y()), z(r.accel_mps2.z()), z(r.torque_Nm.x()), z(r.torque_Nm.y()),
-               z(r.torque_Nm.z()));
+    const auto cell = [&](double v) { fmt::format_to(std::back_inserter(line), "{}{}", line.size() ? "," : "", plusZero(v)); };
+    if (t.kind == SweepKind::Spin) cell(r.gamma_deg);
+    else if (t.kind == SweepKind::Eps) cell(d.eps_deg), cell(d.perturb_deg);
+    else cell(d.lat_deg), cell(d.lon_deg);
+    if (labels.sun)
+      for (int k = 0; k < 3; ++k) cell(d.sun_B[k]);
+    for (const VectorColumn& c : kValueColumns)
+      for (int k = 0; k < 3; ++k) cell((r.*c.member)[k]);
+    line.push_back('\n');
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 
-TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header) {
-  auto text = [&](const char* key) {
-    const auto it = header.find(key);
-    return it == header.end() ? std::string() : it->second;
-  };
-  auto number = [&](const char* key) { return std::strtod(text(key).c_str(), nullptr); };
-  TableMetadata m;
-  m.version = text("pixsrp_version");
-  m.modelFile = text("model_file");
-  m.modelSha256 = text("model_sha256");
-  m.mass_kg = number("mass_kg");
-  double com[3] = {0.0, 0.0, 0.0};
-  if (std::sscanf(text("center_of_mass_m").c_str(), " [ %lf , %lf , %lf ]", &com[0], &com[1], &com[2]) == 3)
-    m.centerOfMass_m = Vec3(com[0], com[1], com[2]);
-  m.flux_Wpm2 = number("flux_Wpm2");
-  m.pitch_m = number("pitch_m");
-  const auto whole = [&](const char* key) {  // a count; anything out of range reads as 0
-    const double v = number(key);
-    return std::isfinite(v) && std::abs(v) < 1e9 ? static_cast<int>(v) : 0;
-  };
-  m.bounces = whole("bounces");
-  m.diffuseRays = whole("diffuse_rays");
-  m.commandLine = text("command_line");
-  m.utcTime = text("utc_time");
-  return m;
+SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
+  SrpTable t;
+  MetadataLines meta{{}, fileName};
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0, headerLine = 0;
+  std::optional<SweepKind> headerKind;
+  std::vector<std::pair<int, std::vector<double>>> cellsByLine;
+  std::size_t width = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (detail::trim(line).empty()) continue;
+    if (line[0] == '#') {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos)
+        meta.byKey[detail::trim(line.substr(1, colon - 1))] = {detail::trim(line.substr(colon + 1)), lineNo};
+      continue;
+    }
+    const std::vector<std::string> cells = detail::csvCells(line);
+    if (!headerKind) {
+      for (const SweepKind k : {SweepKind::List, SweepKind::Eps, SweepKind::Spin}) {
+        const std::vector<std::string> want = headerOf(k);
+        if (cells == want) headerKind = k, width = want.size();
+      }
+      if (!headerKind)
+        throw InputError(fileName, lineNo,
+                         "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm, or "
+                         "gamma_deg,fx_N,...,tz_Nm for a spin table (see docs/tables.md)");
+      headerLine = lineNo;
+      continue;
+    }
+    if (cells.size() != width) throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", width, cells.size()));
+    const std::vector<std::string> names = headerOf(*headerKind);
+    std::vector<double> v(width);
+    for (std::size_t i = 0; i < width; ++i) v[i] = detail::parseNumber(cells[i], fileName, lineNo, names[i]);
+    cellsByLine.emplace_back(lineNo, std::move(v));
+  }
+  if (!headerKind) throw InputError(fileName, lineNo, "not a pixsrp table: no header row");
+  if (cellsByLine.empty()) throw InputError(fileName, lineNo, "the table has no rows");
+
+  // The kind: the `table` key, which must agree with the header (a directions table and a grid
+  // share one), or else what the header says.
+  t.kind = meta.text("table") ? kindNamed(*meta.text("table"), fileName, meta.line("table")) : *headerKind;
+  const SweepKind labelled = t.kind == SweepKind::LatLonGrid ? SweepKind::List : t.kind;
+  if (labelled != *headerKind)
+    throw InputError(fileName, headerLine, fmt::format("a '{}' table has the header {}", tableKindName(t.kind), fmt::join(headerOf(t.kind), ",")));
+
+  for (const MetadataField& f : kMetadataFields) f.read(t.metadata, meta, f.key);
+  t.step_deg = meta.number("step_deg", 0.0);
+  if (t.kind == SweepKind::Spin) {
+    t.spinAxes.axis_B = meta.vector("spin_axis_B", Vec3::UnitZ());
+    t.spinAxes.reference_B = meta.vector("phase_reference_B", Vec3::UnitX());
+    t.spinAxes.third_B = t.spinAxes.axis_B.cross(t.spinAxes.reference_B);
+    t.phases = meta.whole("phases");
+  }
+
+  for (const auto& [rowLine, v] : cellsByLine) {
+    SweepRow r;
+    std::size_t next = 0;
+    SweepDirection& d = r.direction;
+    if (t.kind == SweepKind::Spin) {
+      r.gamma_deg = v[next++];
+      if (!t.rows.empty() && !(r.gamma_deg > t.rows.back().gamma_deg))
+        throw InputError(fileName, rowLine, fmt::format("gamma_deg {} does not follow {}: the rows must ascend", r.gamma_deg, t.rows.back().gamma_deg));
+      if (t.rows.empty() && r.gamma_deg != 0.0)
+        throw InputError(fileName, rowLine, fmt::format("the first row must be gamma_deg 0, not {}", r.gamma_deg));
+    } else {
+      const double a = v[next++], b = v[next++];
+      d.sun_B = Vec3(v[next], v[next + 1], v[next + 2]);
+      next += 3;
+      d.articulationSun_B = d.sun_B;
+      if (t.kind == SweepKind::Eps) {
+        d.eps_deg = a, d.perturb_deg = b;
+        d.articulationSun_B = sunFromEps(a);
+        latLonFromSun(d.sun_B, d.lat_deg, d.lon_deg);
+      } else {
+        d.lat_deg = a, d.lon_deg = b;
+      }
+    }
+    for (const VectorColumn& c : kValueColumns) {
+      r.*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
+      next += 3;
+    }
+    t.rows.push_back(r);
+  }
+  if (t.kind == SweepKind::Spin && (t.rows.size() < 2 || t.rows.back().gamma_deg != 180.0))
+    throw InputError(fileName, lineNo, "a spin table must run from gamma_deg 0 to 180");
+  return t;
 }
 
 }  // namespace pixsrp

@@ -9,7 +9,7 @@
 #include "pixsrp/error.h"
 #include "pixsrp/eval/srp_lookup.h"
 #include "pixsrp/eval/table_file.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/sweep/sweep.h"
 #include "pixsrp/tables/table_csv.h"
 #include "pixsrp/tables/table_formats.h"
@@ -45,17 +45,70 @@ std::string csvOf(const SrpTable& t) {
 
 TEST(Eval, CsvRoundTripReturnsWhatWasWritten) {
   const SrpTable t = syntheticGrid(30.0);
-  const eval::TableFile f = eval::parseCsvTable(csvOf(t), "g.csv");
+  const SrpTable f = readTableCsv(csvOf(t), "g.csv");
   ASSERT_EQ(f.rows.size(), t.rows.size());
-  EXPECT_EQ(f.kind, "latlon_grid");
+  EXPECT_EQ(f.kind, SweepKind::LatLonGrid);
   EXPECT_EQ(f.step_deg, 30.0);
-  EXPECT_EQ(f.mass_kg, 1000.0);
+  EXPECT_EQ(f.metadata.mass_kg, 1000.0);
   for (std::size_t i = 0; i < f.rows.size(); ++i) {
     EXPECT_EQ(f.rows[i].force_N, t.rows[i].force_N);  // shortest round-trip digits: exact
+    EXPECT_EQ(f.rows[i].accel_mps2, t.rows[i].accel_mps2);
     EXPECT_EQ(f.rows[i].torque_Nm, t.rows[i].torque_Nm);
-    EXPECT_EQ(f.rows[i].sun_B, t.rows[i].direction.sun_B);
-    EXPECT_EQ(f.rows[i].label0, t.rows[i].direction.lat_deg);
-    EXPECT_EQ(f.rows[i].label1, t.rows[i].direction.lon_deg);
+    EXPECT_EQ(f.rows[i].direction.sun_B, t.rows[i].direction.sun_B);
+    EXPECT_EQ(f.rows[i].direction.lat_deg, t.rows[i].direction.lat_deg);
+    EXPECT_EQ(f.rows[i].direction.lon_deg, t.rows[i].direction.lon_deg);
+  }
+  EXPECT_EQ(csvOf(f), csvOf(t));  // written again, byte for byte
+}
+
+/// One reader and one writer for every kind: EPS sweeps (with their articulation Sun and lat/lon
+/// restored), lists and spin tables read back and write the same bytes.
+TEST(Eval, EveryKindOfTableRoundTrips) {
+  SrpTable e;
+  e.kind = SweepKind::Eps;
+  e.step_deg = 30.0;
+  e.metadata.mass_kg = 5.0;
+  for (const SweepDirection& d : epsSweep(30.0, 2.0)) e.rows.push_back({d, 0.0, field(d.sun_B), field(d.sun_B) / 5.0, field(d.sun_B) * 0.1});
+  const SrpTable eBack = readTableCsv(csvOf(e), "e.csv");
+  EXPECT_EQ(eBack.kind, SweepKind::Eps);
+  EXPECT_EQ(csvOf(eBack), csvOf(e));
+  for (std::size_t i = 0; i < e.rows.size(); ++i) {
+    EXPECT_EQ(eBack.rows[i].direction.eps_deg, e.rows[i].direction.eps_deg);
+    EXPECT_EQ(eBack.rows[i].direction.perturb_deg, 2.0);
+    EXPECT_LT((eBack.rows[i].direction.articulationSun_B - e.rows[i].direction.articulationSun_B).norm(), 1e-15);
+    EXPECT_NEAR(eBack.rows[i].direction.lat_deg, e.rows[i].direction.lat_deg, 1e-12);
+  }
+  SrpTable spin;
+  spin.kind = SweepKind::Spin;
+  spin.step_deg = 90.0;
+  spin.phases = 12;
+  spin.spinAxes = {Vec3(0, 0.6, 0.8), Vec3(1, 0, 0), Vec3(0, 0.8, -0.6)};
+  for (const double g : {0.0, 90.0, 180.0}) {
+    SweepRow r;
+    r.gamma_deg = g;
+    r.force_N = Vec3(g, -1e-6, 2e-7);
+    r.torque_Nm = Vec3(-0.0, 1e-9, g * 1e-8);
+    spin.rows.push_back(r);
+  }
+  const SrpTable sBack = readTableCsv(csvOf(spin), "s.csv");
+  EXPECT_EQ(sBack.kind, SweepKind::Spin);
+  EXPECT_EQ(sBack.phases, 12);
+  EXPECT_EQ(sBack.spinAxes.axis_B, spin.spinAxes.axis_B);
+  EXPECT_EQ(csvOf(sBack), csvOf(spin));
+  SrpTable list;
+  for (const Vec3& s : {Vec3(1, 0, 0), Vec3(0.6, 0, -0.8)}) list.rows.push_back({listDirection(s), 0.0, field(s), field(s), field(s)});
+  EXPECT_EQ(csvOf(readTableCsv(csvOf(list), "l.csv")), csvOf(list));
+  // A table kind that contradicts the header, and a metadata number that is not one, name the line.
+  std::string wrong = csvOf(e);
+  wrong.replace(wrong.find("# table: eps"), 12, "# table: spin");
+  EXPECT_THROW(readTableCsv(wrong, "w.csv"), InputError);
+  std::string badMass = csvOf(list);
+  badMass.replace(badMass.find("# mass_kg: 0"), 12, "# mass_kg: x");
+  try {
+    readTableCsv(badMass, "m.csv");
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_EQ(err.line(), 4);
   }
 }
 
@@ -65,7 +118,7 @@ TEST(Eval, CsvMetadataRoundTrips) {
   m.version = "9.9.9", m.modelFile = "models/x.yaml", m.modelSha256 = "ab12", m.centerOfMass_m = Vec3(0.1, -0.25, 1.5);
   m.flux_Wpm2 = 1361.0, m.pitch_m = 0.0025, m.bounces = 4, m.diffuseRays = 16, m.commandLine = "pixsrp grid x.yaml -o g.csv";
   m.utcTime = "2026-12-14T04:00:00Z";
-  const TableMetadata back = tableMetadataFrom(eval::parseCsvTable(csvOf(t), "g.csv").metadata);
+  const TableMetadata back = readTableCsv(csvOf(t), "g.csv").metadata;
   EXPECT_EQ(back.version, m.version);
   EXPECT_EQ(back.modelFile, m.modelFile);
   EXPECT_EQ(back.modelSha256, m.modelSha256);
@@ -190,7 +243,7 @@ TEST(Eval, BadArgumentsAreInputErrors) {
   e.kind = SweepKind::Eps;
   e.step_deg = 90.0;
   e.metadata.mass_kg = 10.0;
-  for (const SweepDirection& d : epsSweep(90.0)) e.rows.push_back({d, field(d.sun_B), field(d.sun_B) / 10.0, Vec3::Zero()});
+  for (const SweepDirection& d : epsSweep(90.0)) e.rows.push_back({d, 0.0, field(d.sun_B), field(d.sun_B) / 10.0, Vec3::Zero()});
   const eval::SrpLookup eps = eval::SrpLookup::fromCsv(csvOf(e), "e.csv");
   for (const double bad : {kNaN, kInf, -0.5, 180.5}) EXPECT_THROW(eps.atEps(bad), InputError) << bad;
   EXPECT_NO_THROW(eps.atEps(180.0));

@@ -9,6 +9,8 @@
 #include "pixsrp/eval/spad_file.h"
 #include "pixsrp/eval/spin_table.h"
 #include "pixsrp/eval/table_file.h"
+#include "pixsrp/tables/fourier_json.h"
+#include "pixsrp/tables/table_csv.h"
 #include "pixsrp/geometry/model_check.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 
@@ -34,22 +36,22 @@ TEST(FuzzRegressions, SpadInputs) {
 }
 
 TEST(FuzzRegressions, FourierInputs) {
-  replay("fourier", [](const std::string& t) { eval::parseFourierJson(t, "fuzz.json"); });
+  replay("fourier", [](const std::string& t) { readFourierJson(t, "fuzz.json"); });
 }
 
 TEST(FuzzRegressions, CsvSpinAndSpacecraftInputs) {
-  replay("csv_table", [](const std::string& t) { eval::parseCsvTable(t, "fuzz.csv"); });
-  replay("spin_table", [](const std::string& t) { eval::parseSpinCsv(t, "fuzz.csv"); });
+  replay("csv_table", [](const std::string& t) { readTableCsv(t, "fuzz.csv"); });
+  replay("spin_table", [](const std::string& t) { eval::SpinLookup::fromTable(readTableCsv(t, "fuzz.csv"), "fuzz.csv"); });
   replay("spacecraft", [](const std::string& t) { requireTraceable(parseSpacecraft(t, "fuzz.yaml", "/nonexistent-pixsrp-fuzz")); });
 }
 
 TEST(FuzzRegressions, TheFoundCasesAreInputErrors) {
   // A SPAD step beyond any angle (it was cast to int), and a JSON number beyond a double.
   EXPECT_THROW(eval::parseSpad(eval::readFile(std::string(PIXSRP_FUZZ_REGRESSIONS) + "/spad/step_beyond_int.spo"), "a.spo"), InputError);
-  EXPECT_THROW(eval::parseFourierJson(eval::readFile(std::string(PIXSRP_FUZZ_REGRESSIONS) + "/fourier/number_overflow.json"), "a.json"),
+  EXPECT_THROW(readFourierJson(eval::readFile(std::string(PIXSRP_FUZZ_REGRESSIONS) + "/fourier/number_overflow.json"), "a.json"),
                InputError);
-  EXPECT_THROW(eval::parseFourierJson(R"({"format": "pixsrp-fourier", "order": 1e30})", "a.json"), InputError);
-  EXPECT_THROW(eval::parseFourierJson(R"({"format": "pixsrp-fourier", "order": 2000000000})", "a.json"), InputError);
+  EXPECT_THROW(readFourierJson(R"({"format": "pixsrp-fourier", "order": 1e30})", "a.json"), InputError);
+  EXPECT_THROW(readFourierJson(R"({"format": "pixsrp-fourier", "order": 2000000000})", "a.json"), InputError);
 }
 
 }  // namespace

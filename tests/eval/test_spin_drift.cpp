@@ -21,7 +21,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;
 
-eval::SpinTableFile spinTableOf(const std::string& model, int phases, double step_deg) {
+eval::SpinLookup spinTableOf(const std::string& model, int phases, double step_deg) {
   return spinTableFileOf(loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + model), phases, step_deg, 1e-2);
 }
 
@@ -31,7 +31,7 @@ double eq60_deg(double area_m2, double rz_m, double inertia, double rpm) {
   return 8.0 * kP * area_m2 * rz_m / (3.0 * std::numbers::pi * inertia * rpm * kRpm * sunRate) / kDeg;
 }
 
-eval::DriftResult drift(const eval::SpinTableFile& t, double inertia, double rpm, const Vec3& axis0, double startDay) {
+eval::DriftResult drift(const eval::SpinLookup& t, double inertia, double rpm, const Vec3& axis0, double startDay) {
   eval::DriftSettings s;
   s.inertia_kgm2 = inertia;
   s.spin_radps = rpm * kRpm;
@@ -41,8 +41,8 @@ eval::DriftResult drift(const eval::SpinTableFile& t, double inertia, double rpm
   return eval::integrateDrift(t, s);
 }
 
-const eval::SpinTableFile& contour() {
-  static const eval::SpinTableFile t = spinTableOf("contour_cylinder.yaml", 2, 1.0);
+const eval::SpinLookup& contour() {
+  static const eval::SpinLookup t = spinTableOf("contour_cylinder.yaml", 2, 1.0);
   return t;
 }
 
@@ -67,7 +67,7 @@ TEST(SpinDrift, ContourAtTheEclipticPoleMatchesTable2) {
 TEST(SpinDrift, MinisatelliteAtTheEclipticPoleMatchesTable2) {
   const double analytic = eq60_deg(4.0 * 0.8 * 1.1, 0.03, 70.0, 10.0);
   EXPECT_NEAR(analytic, 1.60, 0.01);
-  const eval::SpinTableFile t = spinTableOf("minisat_box.yaml", 24, 2.0);
+  const eval::SpinLookup t = spinTableOf("minisat_box.yaml", 24, 2.0);
   const eval::DriftResult r = drift(t, 70.0, 10.0, eval::eclipticPole(true), 0.0);
   SCOPED_TRACE(fmt::format("integrated {:.4f} deg, Eq. (55) {:.4f}, Eq. (60) from the table {:.4f}, from Table 2 {:.4f}", r.maxExcursion_deg,
                            r.analyticMaxExcursion_deg, r.eq60MaxExcursion_deg, analytic));
@@ -89,9 +89,7 @@ TEST(SpinDrift, ContourAtTheEquatorialPoleMatchesTheEquinoxAndSolsticeStarts) {
 
 TEST(SpinDrift, AxisAlongTheSunAndZeroTorqueStayPut) {
   // No torque across the axis: a table of zeros leaves the axis where it started.
-  eval::SpinTableFile zero;
-  zero.gamma_deg = {0.0, 180.0};
-  zero.force_N = zero.torque_Nm = {Vec3::Zero(), Vec3::Zero()};
+  const eval::SpinLookup zero = constantSpinTable(Vec3::Zero(), Vec3::Zero());
   const eval::DriftResult r = drift(zero, 10.0, 5.0, eval::fromRaDec(30.0, 10.0), 0.0);
   EXPECT_EQ(r.maxExcursion_deg, 0.0);
   EXPECT_NEAR((r.track.back().axis - eval::fromRaDec(30.0, 10.0)).norm(), 0.0, 1e-15);

@@ -84,11 +84,11 @@ double fedorEq11(double phi, double nz) {
   return -betaI * std::sin(2.0 * phi);
 }
 
-eval::SpinTableFile spinTableOf(const Spacecraft& craft, int phases, double step_deg) { return spinTableFileOf(craft, phases, step_deg, 5e-3); }
+eval::SpinLookup spinTableOf(const Spacecraft& craft, int phases, double step_deg) { return spinTableFileOf(craft, phases, step_deg, 5e-3); }
 
 TEST(SpinRate, UnshadowedPaddlesMatchFedorsTorqueAndHisEq11WhereHeSaysItHolds) {
   for (const double nz : {kNzExplorer, 65.0 * kDeg}) {
-    const eval::SpinTableFile t = spinTableOf(rig(nz), 36, 15.0);
+    const eval::SpinLookup t = spinTableOf(rig(nz), 36, 15.0);
     const double scale = std::abs(exactTorque(45.0 * kDeg, nz));
     double eq11Error = 0.0;  // of Fedor's approximation against the exact torque
     for (double phiDeg = 45.0; phiDeg <= 135.0; phiDeg += 15.0)
@@ -113,8 +113,8 @@ TEST(SpinRate, UnshadowedPaddlesMatchFedorsTorqueAndHisEq11WhereHeSaysItHolds) {
 }
 
 TEST(SpinRate, ExplorerModelFollowsFedorsSignRule) {
-  const eval::SpinTableFile full = spinTableOf(loadSpacecraft(std::string(PIXSRP_MODELS) + "/explorer12.yaml"), 36, 15.0);
-  const eval::SpinTableFile bare = spinTableOf(rig(kNzExplorer), 36, 15.0);
+  const eval::SpinLookup full = spinTableOf(loadSpacecraft(std::string(PIXSRP_MODELS) + "/explorer12.yaml"), 36, 15.0);
+  const eval::SpinLookup bare = spinTableOf(rig(kNzExplorer), 36, 15.0);
   for (double phiDeg = 15.0; phiDeg <= 165.0; phiDeg += 15.0) {
     const double tz = full.at(phiDeg * kDeg).torque_Nm.z();
     SCOPED_TRACE(fmt::format("phi {} deg: T_z {:.4e} N m, shadow factor K = {:.3f}", phiDeg, tz, tz / bare.at(phiDeg * kDeg).torque_Nm.z()));
@@ -146,10 +146,7 @@ TEST(SpinRate, ExplorerModelFollowsFedorsSignRule) {
 }
 
 TEST(SpinRate, IntegratesTheTorqueWithFedorsSunDistance) {
-  eval::SpinTableFile t;  // a constant 1e-6 N m about the axis
-  t.gamma_deg = {0.0, 180.0};
-  t.force_N = {Vec3::Zero(), Vec3::Zero()};
-  t.torque_Nm = {Vec3(0, 0, 1e-6), Vec3(0, 0, 1e-6)};
+  const eval::SpinLookup t = constantSpinTable(Vec3::Zero(), Vec3(0, 0, 1e-6));  // a constant 1e-6 N m about the axis
   eval::SpinRateSettings s;
   s.inertia_kgm2 = 2.0;
   s.spin0_radps = 1.0;
@@ -175,13 +172,19 @@ TEST(SpinRate, ReadsSunAnglesAndRejectsBadFiles) {
   EXPECT_THROW(eval::parseSunAngles("0,100\n1,200\n", "a.csv"), InputError);
   EXPECT_THROW(eval::parseSunAngles("0,abc\n", "a.csv"), InputError);
   try {
-    eval::parseSpinCsv("gamma_deg,fx_N\n0,1\n", "spin.csv");
+    readTableCsv("gamma_deg,fx_N\n0,1\n", "spin.csv");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 1);
   }
-  EXPECT_THROW(eval::parseSpinCsv("gamma_deg,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm\n0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0,0,0\n",
-                                  "spin.csv"),
+  EXPECT_THROW(readTableCsv("gamma_deg,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm\n0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0,0,0\n",
+                            "spin.csv"),
+               InputError);
+  // A table of another kind is no spin table.
+  EXPECT_THROW(eval::SpinLookup::fromTable(readTableCsv("lat_deg,lon_deg,sun_x,sun_y,sun_z,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm\n"
+                                                        "0,0,1,0,0,0,0,0,0,0,0,0,0,0\n",
+                                                        "g.csv"),
+                                           "g.csv"),
                InputError);
 }
 

@@ -5,7 +5,7 @@
 
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "test_util.h"
 
 namespace pixsrp::test {

@@ -60,14 +60,16 @@ TEST(Fourier, JsonRoundTripAndEvaluation) {
   m.metadata.mass_kg = 1500.0;
   std::ostringstream json;
   writeFourierJson(json, m);
-  const eval::FourierFile f = eval::parseFourierJson(json.str(), "m.json");
+  const FourierModel f = readFourierJson(json.str(), "m.json");
   EXPECT_EQ(f.order, 3);
   EXPECT_EQ(f.a0, m.a0);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(f.a[k], m.a[k]);
     EXPECT_EQ(f.b[k], m.b[k]);
   }
-  EXPECT_EQ(f.mass_kg, 1500.0);
+  EXPECT_EQ(f.metadata.mass_kg, 1500.0);
+  EXPECT_EQ(f.rms_mps2, m.rms_mps2);
+  EXPECT_EQ(f.points, m.points);
   const eval::SrpLookup lookup = eval::SrpLookup::fromFourierJson(json.str(), "m.json");
   for (double eps : {0.0, 37.0, 90.0, 180.0}) {
     const eval::SrpValue v = lookup.atEps(eps);
@@ -76,8 +78,8 @@ TEST(Fourier, JsonRoundTripAndEvaluation) {
     EXPECT_FALSE(v.hasTorque);
     EXPECT_LT((lookup.atEps(eps, 2.0 * kAstronomicalUnit_m, 750.0).accel_mps2 - 0.5 * m(eps * kDegToRad)).norm(), 1e-22);
   }
-  EXPECT_THROW(eval::parseFourierJson("{\"format\": \"other\"}", "m.json"), InputError);
-  EXPECT_THROW(eval::parseFourierJson("not json", "m.json"), InputError);
+  EXPECT_THROW(readFourierJson("{\"format\": \"other\"}", "m.json"), InputError);
+  EXPECT_THROW(readFourierJson("not json", "m.json"), InputError);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ struct Optic {
 };
 constexpr Optic kOptics[] = {{0.0, 0.0}, {0.3, 0.2}, {0.8, 0.1}};
 
-SpinTable spinOf(const Spacecraft& craft, int phases, double step_deg, double pitch_m) {
+SrpTable spinOf(const Spacecraft& craft, int phases, double step_deg, double pitch_m) {
   const SrpModel model(craft);
   SpinSettings spin;
   spin.axis_B = Vec3::UnitZ();
@@ -99,9 +99,9 @@ TEST(SpinAverage, ElementNormalToTheSpinAxisMatchesEqs32And35) {
     for (double pitch : {8e-3, 4e-3, 2e-3}) {
       const Spacecraft craft = craftOf({squarePlate(Vec3(0.3, 0.2, rz), Vec3::UnitZ(), 1.0)}, {Optics::fromSpecularDiffuse(o.rhoS, o.rhoD)},
                                        {{0, 0}});
-      const SpinTable t = spinOf(craft, 8, 15.0, pitch);
+      const SrpTable t = spinOf(craft, 8, 15.0, pitch);
       double worst = 0.0;
-      for (const SpinRow& r : t.rows) {
+      for (const SweepRow& r : t.rows) {
         const double g = r.gamma_deg * kDeg;
         if (r.gamma_deg == 90.0) continue;
         // Lit from behind past 90 deg: the same element with its normal -z_s, i.e. Table 1 at
@@ -133,9 +133,9 @@ TEST(SpinAverage, ElementParallelToTheSpinAxisMatchesEqs41And43) {
       const Spacecraft craft = craftOf({squarePlate(Vec3(rp, 0.0, rz), Vec3::UnitX(), 1.0, Vec3::UnitY())},
                                        {Optics::fromSpecularDiffuse(o.rhoS, o.rhoD), Optics::fromSpecularDiffuse(back.rhoS, back.rhoD)},
                                        {{0, 1}});
-      const SpinTable t = spinOf(craft, 360, 30.0, pitch);
+      const SrpTable t = spinOf(craft, 360, 30.0, pitch);
       double worst = 0.0;
-      for (const SpinRow& r : t.rows) {
+      for (const SweepRow& r : t.rows) {
         const double g = r.gamma_deg * kDeg;
         Vec3 f1, t1, f2, t2;
         closedForm(tableOne(false, g, o.rhoS, o.rhoD), 1.0, rz, rp, f1, t1);
@@ -157,8 +157,8 @@ TEST(SpinAverage, PhaseAverageConvergesAsTheSquareOfTheStep) {
                                    {Optics::fromSpecularDiffuse(0.0, 0.0), Optics::fromSpecularDiffuse(0.0, 0.0)}, {{0, 0}});
   std::vector<double> errors;
   for (int phases : {24, 48, 96}) {
-    const SpinTable t = spinOf(craft, phases, 45.0, 4e-3);
-    const SpinRow& r = t.rows[2];  // gamma 90: <F_x> = -2 P A / pi for the two black sides
+    const SrpTable t = spinOf(craft, phases, 45.0, 4e-3);
+    const SweepRow& r = t.rows[2];  // gamma 90: <F_x> = -2 P A / pi for the two black sides
     errors.push_back(std::abs(r.force_N.x() + 2.0 * kP / std::numbers::pi) / (2.0 * kP / std::numbers::pi));
   }
   SCOPED_TRACE(fmt::format("errors {:.2e} {:.2e} {:.2e}", errors[0], errors[1], errors[2]));

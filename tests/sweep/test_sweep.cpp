@@ -6,7 +6,7 @@
 
 #include "curved_closed_forms.h"
 #include "pixsrp/error.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/sweep/sweep.h"
 #include "test_util.h"
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "pixsrp/units.h"
 
 namespace pixsrp {

@@ -9,6 +9,7 @@
 #include "pixsrp/eval/spad_file.h"
 #include "pixsrp/eval/srp_lookup.h"
 #include "pixsrp/eval/table_file.h"
+#include "pixsrp/sweep/sweep.h"
 #include "pixsrp/tables/table_formats.h"
 #include "test_util.h"
 

@@ -4,7 +4,7 @@
 // same facets), so adaptive and uniform agree to rounding; on curved ones to the smoothness
 // tolerance. Closed-form cases run both ways through errorsByPitch (test_util.h).
 #include "pixsrp/geometry/spacecraft_loader.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "test_util.h"
 
 namespace pixsrp::test {

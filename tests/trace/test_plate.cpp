@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "test_util.h"
 
 namespace pixsrp::test {

@@ -7,7 +7,7 @@
 
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/trace/srp_model.h"
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 #include "test_util.h"
 
 namespace pixsrp::test {

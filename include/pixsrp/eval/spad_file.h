@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "pixsrp/constants.h"
+#include "pixsrp/tables/table.h"
 #include "pixsrp/vec.h"
 
 namespace pixsrp::eval {
@@ -27,5 +29,11 @@ struct SpadFile {
 /// records as the count and the grid say, both ends) plus the order of the records. Throws
 /// pixsrp::InputError naming `fileName` and, where it can, the line.
 SpadFile parseSpad(const std::string& text, const std::string& fileName);
+
+/// A SPAD file as pixsrp's table (a lat/lon grid, elevation = latitude, azimuth = longitude): the
+/// forces P x area and torques P x arm at P = flux / c, the irradiance at 1 AU of the caller's
+/// force model (SPAD files hold F / P), recorded as the table's flux; no mass; the reflections,
+/// pixel size and centre of mass of its header where they are numbers.
+SrpTable spadTable(const SpadFile& file, double flux_Wpm2 = kDefaultFlux_Wpm2);
 
 }  // namespace pixsrp::eval

@@ -69,7 +69,7 @@ struct DriftResult {
 
 /// Integrates dz/dt with RK4 (unit length restored each step); throws std::invalid_argument for a
 /// non-positive inertia, spin rate, distance or step, or negative days.
-DriftResult integrateDrift(const SpinTableFile& table, const DriftSettings& settings);
+DriftResult integrateDrift(const SpinLookup& table, const DriftSettings& settings);
 
 /// The track as CSV: `# key: value` lines of `metadata`, then
 ///   day,ra_deg,dec_deg,xi,eta,zeta,gamma_deg,excursion_deg,analytic_excursion_deg

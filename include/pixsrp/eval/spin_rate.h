@@ -42,7 +42,7 @@ struct SpinRateResult {
 /// w(t) = w0 + (1/I) int_0^t T_z(phi(t')) R(t') dt', by Simpson's rule on each step;
 /// `sunAngle_rad(day)` gives phi. Throws std::invalid_argument for a non-positive inertia or
 /// step, negative days, or an eccentricity outside [0, 1).
-SpinRateResult integrateSpinRate(const SpinTableFile& table, const SpinRateSettings& settings,
+SpinRateResult integrateSpinRate(const SpinLookup& table, const SpinRateSettings& settings,
                                  const std::function<double(double day)>& sunAngle_rad);
 
 /// A sun-angle history: CSV rows `day,phi_deg` (a header row and `#` lines allowed), days

@@ -1,11 +1,10 @@
 #pragma once
-// Reading a spin table (`pixsrp spin`, docs/commands.md) and its spin-averaged force and torque at any solar
-// aspect angle, for the spin-axis analyses (spin_drift.h, spin_rate.h). Eigen only.
-#include <map>
+// A spin table (`pixsrp spin`, see docs/spinning.md) evaluated at any solar aspect angle, for the
+// spin-axis analyses (spin_drift.h, spin_rate.h). Eigen only.
 #include <string>
 #include <vector>
 
-#include "pixsrp/vec.h"
+#include "pixsrp/tables/table.h"
 
 namespace pixsrp::eval {
 
@@ -15,21 +14,24 @@ struct SpinValue {
   Vec3 torque_Nm = Vec3::Zero();
 };
 
-struct SpinTableFile {
-  std::map<std::string, std::string> metadata;  // every `# key: value` line
-  double mass_kg = 0.0;
-  std::vector<double> gamma_deg;  // 0 first, 180 last, ascending
-  std::vector<Vec3> force_N, torque_Nm;
+/// The spin averages of a spin table, linear in gamma between its rows. At 1 AU.
+class SpinLookup {
+ public:
+  /// `table` must be a spin table (readTableCsv checks its rows ascend from gamma 0 to 180);
+  /// InputError naming `fileName` otherwise.
+  static SpinLookup fromTable(const SrpTable& table, const std::string& fileName);
+  /// readFile + readTableCsv + fromTable.
+  static SpinLookup load(const std::string& path);
 
-  /// At solar aspect angle gamma (clamped to [0, pi]), linear between the table's rows. At 1 AU.
+  /// At solar aspect angle gamma (clamped to [0, pi]).
   SpinValue at(double gamma_rad) const;
+  /// The table's own mass [kg], 0 if it says none.
+  double mass_kg() const { return mass_kg_; }
+
+ private:
+  std::vector<double> gamma_deg_;  // 0 first, 180 last, ascending
+  std::vector<Vec3> force_N_, torque_Nm_;
+  double mass_kg_ = 0.0;
 };
-
-/// Parses CSV text written by writeSpinCsv; throws pixsrp::InputError naming `fileName` and the
-/// line (wrong header, a cell that is not a number, gamma not ascending from 0 to 180).
-SpinTableFile parseSpinCsv(const std::string& text, const std::string& fileName);
-
-/// readFile + parseSpinCsv.
-SpinTableFile loadSpinTable(const std::string& path);
 
 }  // namespace pixsrp::eval

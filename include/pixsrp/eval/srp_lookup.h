@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pixsrp/constants.h"
+#include "pixsrp/tables/table.h"
 #include "pixsrp/vec.h"
 
 namespace pixsrp::eval {
@@ -34,6 +35,9 @@ class SrpLookup {
   static SrpLookup fromFourierJson(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
   /// SPAD files hold no mass: it must be given at evaluation.
   static SrpLookup fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
+  /// A grid or EPS table already read (readTableCsv, spadTable), its forces at `flux_Wpm2` as
+  /// load() says; `fileName` names it in messages.
+  static SrpLookup fromTable(const SrpTable& table, const std::string& fileName, double flux_Wpm2 = 0.0);
 
   Kind kind() const { return kind_; }
   /// The table's own mass [kg], 0 if it has none.

@@ -15,13 +15,7 @@
 
 namespace pixsrp {
 
-/// The body's spin axis and the reference axes that turn with it: `reference_B` is the body x of
-/// Eq. (8), the B axis least aligned with the spin axis made perpendicular to it, and `third_B` =
-/// axis x reference.
-struct SpinAxes {
-  Vec3 axis_B, reference_B, third_B;
-};
-
+/// The spin axes of a body spinning about `axis_B` (SpinAxes, tables/table.h).
 /// Throws std::invalid_argument for a zero or non-finite axis.
 SpinAxes spinAxesFor(const Vec3& axis_B);
 
@@ -38,36 +32,16 @@ struct SpinSettings {
   double gammaStep_deg = 1.0;  // gamma 0..180, both ends; must divide 180
 };
 
-/// One solar aspect angle: spin averages in the sun-spin-axis frame (x_s, y_s, z_s).
-struct SpinRow {
-  double gamma_deg = 0.0;
-  Vec3 force_N = Vec3::Zero();
-  Vec3 accel_mps2 = Vec3::Zero();
-  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
-};
-
-struct SpinTable {
-  TableMetadata metadata;
-  SpinAxes axes;
-  int phases = 0;
-  double gammaStep_deg = 0.0;
-  std::vector<SpinRow> rows;
-};
-
 /// Traces every (gamma, phase) direction and averages over the phases. Articulations stay fixed in
 /// the spinning body through a revolution: a sun-tracking group is set once per gamma, for the Sun
 /// at phase 0 (as it would be when spun up), a fixed group keeps its angle. Throws
 /// std::invalid_argument for a step that does not divide 180, fewer than 1 phase, or a bad axis.
 /// The directions are traced by traceDirections under `control`; on the ranks other than rank 0
-/// the table has no rows.
-SpinTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
+/// the table has no rows. The table is of kind Spin: rows of gamma_deg with the spin averages in
+/// the sun-spin-axis frame x_s, y_s, z_s, written by writeTableCsv.
+SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const TraceSettings& settings,
                        const std::function<void(std::size_t done, std::size_t total)>& progress = {},
                        const RunControl& control = {});
 
-/// docs/tables.md-style CSV: the metadata lines of writeTableCsv with `table: spin`, `spin_axis_B`,
-/// `phase_reference_B`, `phases`, `step_deg` and `frame`, then
-///   gamma_deg,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm
-/// with x, y, z the sun-spin-axis frame's x_s, y_s, z_s.
-void writeSpinCsv(std::ostream& out, const SpinTable& table);
 
 }  // namespace pixsrp

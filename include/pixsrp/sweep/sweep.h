@@ -7,19 +7,10 @@
 #include <vector>
 
 #include "pixsrp/cluster/direction_run.h"
+#include "pixsrp/tables/table.h"
 #include "pixsrp/trace/srp_model.h"
 
 namespace pixsrp {
-
-/// One Sun direction of a sweep, with the labels its table row carries.
-struct SweepDirection {
-  Vec3 sun_B = Vec3::UnitZ();              // light from here
-  Vec3 articulationSun_B = Vec3::UnitZ();  // arrays set for this Sun (the nominal one in an EPS sweep)
-  double lat_deg = 0.0, lon_deg = 0.0;     // of sun_B
-  double eps_deg = 0.0, perturb_deg = 0.0; // EPS sweeps only
-};
-
-enum class SweepKind { Eps, LatLonGrid, List };
 
 /// lon -180..180 (outer) and lat -90..90 (inner, ascending), both ends included: 145 x 73 rows at
 /// 2.5 deg. The step must divide 180 exactly. This is the order of SPAD files (azimuth-major).
@@ -39,35 +30,6 @@ SweepDirection listDirection(const Vec3& sun_B);
 /// `sun_x,sun_y,sun_z` (normalised), chosen by the header. Throws InputError naming `fileName`
 /// and the line.
 std::vector<SweepDirection> directionsFromCsv(const std::string& text, const std::string& fileName);
-
-struct SweepRow {
-  SweepDirection direction;
-  Vec3 force_N = Vec3::Zero();
-  Vec3 accel_mps2 = Vec3::Zero();
-  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
-};
-
-/// What a table file records about how it was made (see docs/tables.md metadata).
-struct TableMetadata {
-  std::string version;
-  std::string modelFile;
-  std::string modelSha256;
-  double mass_kg = 0.0;
-  Vec3 centerOfMass_m = Vec3::Zero();
-  double flux_Wpm2 = 0.0;
-  double pitch_m = 0.0;
-  int bounces = 0;
-  int diffuseRays = 0;
-  std::string commandLine;
-  std::string utcTime;  // ISO 8601
-};
-
-struct SrpTable {
-  SweepKind kind = SweepKind::List;
-  double step_deg = 0.0;  // grids and EPS sweeps
-  TableMetadata metadata;
-  std::vector<SweepRow> rows;
-};
 
 /// Traces every direction (traceDirections, under `control`: here or across ranks, with a
 /// checkpoint). Directions that repeat an earlier Sun and articulation Sun exactly (a grid's pole

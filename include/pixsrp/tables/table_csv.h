@@ -1,29 +1,33 @@
 #pragma once
-#include <map>
+// pixsrp's CSV tables (see docs/tables.md): one writer and one reader for every kind of table.
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "pixsrp/sweep/sweep.h"
+#include "pixsrp/tables/table.h"
 
 namespace pixsrp {
 
-/// docs/tables.md: `# key: value` metadata lines (pixsrp_version, model_file, model_sha256, mass_kg,
+/// `# key: value` metadata lines (pixsrp_version, model_file, model_sha256, mass_kg,
 /// center_of_mass_m, flux_Wpm2, pitch_m, bounces, diffuse_rays, command_line, utc_time, table,
-/// step_deg), one header row, one row a direction:
+/// then step_deg, or for a spin table spin_axis_B, phase_reference_B, phases, step_deg and frame),
+/// one header row, one row a direction:
 ///   lat_deg,lon_deg,sun_x,sun_y,sun_z,fx_N,fy_N,fz_N,ax_mps2,ay_mps2,az_mps2,tx_Nm,ty_Nm,tz_Nm
-/// with eps_deg,perturb_deg in place of lat_deg,lon_deg for EPS sweeps. Numbers are written in
-/// the shortest form that reads back to the same double.
+/// with eps_deg,perturb_deg in place of lat_deg,lon_deg for EPS sweeps, and gamma_deg in place of
+/// the labels and the Sun for spin tables. Numbers are written in the shortest form that reads
+/// back to the same double.
 void writeTableCsv(std::ostream& out, const SrpTable& table);
 
-/// The `# key: value` lines of the metadata every pixsrp table starts with (pixsrp_version ..
-/// utc_time), without the table kind.
-void writeTableMetadata(std::ostream& out, const TableMetadata& metadata);
+/// The `# key: value` lines a table starts with, in order: its metadata, its kind, and what its
+/// kind records (step, spin axes, phases, frame).
+std::vector<std::pair<std::string, std::string>> tableMetadataLines(const SrpTable& table);
 
-/// The metadata of a table read back from its `# key: value` lines (the inverse of the header
-/// writeTableCsv writes); keys that are missing leave their field at its default.
-TableMetadata tableMetadataFrom(const std::map<std::string, std::string>& header);
-
-/// "eps", "latlon_grid" or "directions".
-const char* tableKindName(SweepKind kind);
+/// Reads what writeTableCsv writes, any kind, by its header row and `table` key: the rows with
+/// their directions (an EPS row's articulation Sun is the nominal one, its lat/lon those of its
+/// Sun), the metadata, the step and the spin axes. Throws InputError naming `fileName` and the
+/// line: a header that is not a pixsrp table's, a cell or a metadata value that is not a number,
+/// a row of the wrong length, no rows, a spin table whose gamma does not ascend from 0 to 180.
+SrpTable readTableCsv(const std::string& text, const std::string& fileName);
 
 }  // namespace pixsrp

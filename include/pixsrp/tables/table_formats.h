@@ -3,7 +3,7 @@
 #include <ostream>
 #include <string>
 
-#include "pixsrp/sweep/sweep.h"
+#include "pixsrp/tables/table.h"
 
 namespace pixsrp {
 

@@ -1,4 +1,4 @@
-#include "pixsrp/sweep/sun.h"
+#include "pixsrp/sun.h"
 
 #include <algorithm>
 #include <cmath>

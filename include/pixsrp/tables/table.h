@@ -1,0 +1,74 @@
+#pragma once
+// The one table model (see docs/tables.md): what every sweep writes, every writer formats and
+// every reader returns, for pixsrp and pixsrp::eval alike. Eigen only.
+#include <string>
+#include <vector>
+
+#include "pixsrp/vec.h"
+
+namespace pixsrp {
+
+/// What a table is a table of: an EPS sweep, a lat/lon grid, a list of directions, or the spin
+/// averages of a spinning spacecraft against the solar aspect angle.
+enum class SweepKind { Eps, LatLonGrid, List, Spin };
+
+/// "eps", "latlon_grid", "directions" or "spin": the `table` metadata key.
+const char* tableKindName(SweepKind kind);
+
+/// One Sun direction of a sweep, with the labels its table row carries.
+struct SweepDirection {
+  Vec3 sun_B = Vec3::UnitZ();              // light from here
+  Vec3 articulationSun_B = Vec3::UnitZ();  // arrays set for this Sun (the nominal one in an EPS sweep)
+  double lat_deg = 0.0, lon_deg = 0.0;     // of sun_B
+  double eps_deg = 0.0, perturb_deg = 0.0; // EPS sweeps only
+};
+
+/// The spin axis and the reference axis that turns with the body (van der Ha & Lappas 2007,
+/// Eq. 8): `reference_B` is the body x, the B axis least aligned with the spin axis made
+/// perpendicular to it, and `third_B` = axis x reference.
+struct SpinAxes {
+  Vec3 axis_B = Vec3::UnitZ(), reference_B = Vec3::UnitX(), third_B = Vec3::UnitY();
+};
+
+/// What a table file records about how it was made: the `# key: value` lines every pixsrp
+/// table starts with.
+struct TableMetadata {
+  std::string version;
+  std::string modelFile;
+  std::string modelSha256;
+  double mass_kg = 0.0;                 // 0 when the file does not say (SPAD)
+  Vec3 centerOfMass_m = Vec3::Zero();
+  double flux_Wpm2 = 0.0;               // irradiance at 1 AU the forces are for
+  double pitch_m = 0.0;
+  int bounces = 0;
+  int diffuseRays = 0;
+  std::string commandLine;
+  std::string utcTime;                  // ISO 8601
+};
+
+/// One row: its direction (or, in a spin table, its solar aspect angle) and the values there.
+/// A new column is a member here and one line of the column list in table_csv.cpp.
+struct SweepRow {
+  SweepDirection direction;
+  double gamma_deg = 0.0;         // spin tables: the solar aspect angle
+  Vec3 force_N = Vec3::Zero();    // at 1 AU; spin tables in the sun-spin-axis frame x_s, y_s, z_s
+  Vec3 accel_mps2 = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+};
+
+struct SrpTable {
+  SweepKind kind = SweepKind::List;
+  /// Grids: the latitude step (and the longitude step, unless lonStep_deg says otherwise, as a
+  /// SPAD file may); EPS sweeps: the EPS step; spin tables: the gamma step. 0 for lists.
+  double step_deg = 0.0;
+  double lonStep_deg = 0.0;
+  TableMetadata metadata;
+  SpinAxes spinAxes;              // spin tables
+  int phases = 0;                 // spin tables: spin phases averaged per gamma
+  bool hasTorque = true;          // false for a SPAD file without torque columns
+  std::vector<SweepRow> rows;
+
+  double lonStep() const { return lonStep_deg > 0.0 ? lonStep_deg : step_deg; }
+};
+
+}  // namespace pixsrp

@@ -36,17 +36,10 @@ inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& d
 /// rtcIntersect16 with 8-wide packets that check every lane's ray (its assertions abort on a lane
 /// with a NaN or a negative tnear), and a ray with tnear > tfar is one it skips.
 inline void disableLane(RTCRayHit16& rh, int lane) {
-  rh.ray.org_x[lane] = rh.ray.org_y[lane] = rh.ray.org_z[lane] = 0.0f;
-  rh.ray.dir_x[lane] = rh.ray.dir_y[lane] = 0.0f;
-  rh.ray.dir_z[lane] = 1.0f;
+  setLane(rh, lane, Vec3::Zero(), Vec3::UnitZ());
   rh.ray.tnear[lane] = 1.0f;
   rh.ray.tfar[lane] = 0.0f;
-  rh.ray.time[lane] = 0.0f;
   rh.ray.mask[lane] = 0u;
-  rh.ray.id[lane] = static_cast<unsigned>(lane);
-  rh.ray.flags[lane] = 0;
-  rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
 }
 
 /// Fills `rh` with rays along the array's direction from origin[0 .. 15] (in B), given to Embree

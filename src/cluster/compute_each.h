@@ -16,9 +16,10 @@ namespace pixsrp::detail {
 void validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings);
 
 /// Every direction is checked first (validateTrace), so that a bad one fails every rank and
-/// thread at once rather than whichever is handed it. Then it traces the directions that `next()` hands out until it returns none: with `wholeDirections`
-/// each of `execution.threads` threads traces whole directions (SrpModel::compute on one thread,
-/// each call on a scene of its own), otherwise every thread traces each one in turn.
+/// thread at once rather than whichever is handed it. Then it traces the directions that `next()`
+/// hands out until it returns none: with `wholeDirections` each of `execution.threads` threads
+/// traces whole directions (SrpModel::compute on one thread, each call on a scene of its own),
+/// otherwise every thread traces each one in turn.
 /// `done(index, result)` follows each, one call at a time, with a null result for a direction
 /// given up on `execution.cancel`. `next()` may wait for work; it is called one call at a time.
 /// The first exception of a trace stops the handing out and is rethrown at the end; `failed()`

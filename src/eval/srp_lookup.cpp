@@ -16,15 +16,19 @@ namespace pixsrp::eval {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+/// The caller's flux: positive, or 0 for the table's own.
+void requireFlux(double flux_Wpm2, const std::string& fileName) {
+  if (!(flux_Wpm2 >= 0.0) || !std::isfinite(flux_Wpm2)) throw InputError(fileName, 0, fmt::format("the flux must be positive, not {}", flux_Wpm2));
+}
+
 /// The factor from a table's forces, traced at `tableFlux_Wpm2`, to those at `flux_Wpm2` (0: as traced).
 double fluxScale(double flux_Wpm2, double tableFlux_Wpm2, const std::string& fileName) {
-  if (!(flux_Wpm2 >= 0.0) || !std::isfinite(flux_Wpm2)) throw InputError(fileName, 0, fmt::format("the flux must be positive, not {}", flux_Wpm2));
+  requireFlux(flux_Wpm2, fileName);
   if (flux_Wpm2 == 0.0) return 1.0;
   if (!(tableFlux_Wpm2 > 0.0) || !std::isfinite(tableFlux_Wpm2))
     throw InputError(fileName, 0, "the table does not say the flux it was traced at (flux_Wpm2), so it cannot be scaled to another");
   return flux_Wpm2 / tableFlux_Wpm2;
 }
-
 
 }  // namespace
 
@@ -41,7 +45,7 @@ SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileNam
 }
 
 SrpLookup SrpLookup::fromSpad(const std::string& text, const std::string& fileName, double flux_Wpm2) {
-  fluxScale(flux_Wpm2, kDefaultFlux_Wpm2, fileName);  // checks the flux
+  requireFlux(flux_Wpm2, fileName);
   // The area vectors become forces at the flux asked for, so that the table needs no scaling.
   return fromTable(spadTable(parseSpad(text, fileName), flux_Wpm2 > 0.0 ? flux_Wpm2 : kDefaultFlux_Wpm2), fileName, 0.0);
 }
@@ -94,11 +98,11 @@ SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string&
   l.source_ = fileName;
   l.kind_ = Kind::Fourier;
   l.mass_kg_ = f.metadata.mass_kg;
-  l.order_ = f.order;
   const double scale = fluxScale(flux_Wpm2, f.metadata.flux_Wpm2, fileName);
   l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : f.metadata.flux_Wpm2;
-  l.fourier_.push_back(scale * f.a0);
-  for (int k = 0; k < f.order; ++k) l.fourier_.push_back(scale * f.a[k]), l.fourier_.push_back(scale * f.b[k]);
+  l.fourier_ = f;
+  l.fourier_.a0 *= scale;
+  for (int k = 0; k < f.order; ++k) l.fourier_.a[k] *= scale, l.fourier_.b[k] *= scale;
   return l;
 }
 
@@ -151,11 +155,8 @@ SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) con
   if (kind_ == Kind::LatLonGrid) throw InputError(source_, 0, "a lat/lon grid is evaluated for a Sun direction (--sun)");
   if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
   if (kind_ == Kind::Fourier) {
-    const double e = eps_deg * kDeg;
-    Vec3 a = fourier_[0];
-    for (int k = 1; k <= order_; ++k) a += std::cos(k * e) * fourier_[2 * k - 1] + std::sin(k * e) * fourier_[2 * k];
     if (!(mass_kg_ > 0.0)) throw InputError(source_, 0, "the Fourier model holds no mass in its metadata");
-    return finish(a * mass_kg_, Vec3::Zero(), false, distance_m, mass_kg);
+    return finish(fourier_(eps_deg * kDeg) * mass_kg_, Vec3::Zero(), false, distance_m, mass_kg);
   }
   if (eps_deg < eps_deg_.front() || eps_deg > eps_deg_.back())
     throw InputError(source_, 0, fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));

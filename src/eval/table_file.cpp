@@ -1,16 +1,12 @@
 #include "pixsrp/eval/table_file.h"
 
-#include <fmt/format.h>
-
-#include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "text_fields.h"
 #include "pixsrp/error.h"
 
 namespace pixsrp::eval {
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the file");

@@ -186,7 +186,7 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
   int lineNo = 0, headerLine = 0;
   std::optional<SweepKind> headerKind;
   std::vector<std::pair<int, std::vector<double>>> cellsByLine;
-  std::size_t width = 0;
+  std::vector<std::string> header;  // the header row, once read
   while (std::getline(in, line)) {
     ++lineNo;
     if (detail::trim(line).empty()) continue;
@@ -198,10 +198,8 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
     }
     const std::vector<std::string> cells = detail::csvCells(line);
     if (!headerKind) {
-      for (const SweepKind k : {SweepKind::List, SweepKind::Eps, SweepKind::Spin}) {
-        const std::vector<std::string> want = headerOf(k);
-        if (cells == want) headerKind = k, width = want.size();
-      }
+      for (const SweepKind k : {SweepKind::List, SweepKind::Eps, SweepKind::Spin})
+        if (cells == headerOf(k)) headerKind = k, header = cells;
       if (!headerKind)
         throw InputError(fileName, lineNo,
                          "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm, or "
@@ -209,10 +207,10 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
       headerLine = lineNo;
       continue;
     }
-    if (cells.size() != width) throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", width, cells.size()));
-    const std::vector<std::string> names = headerOf(*headerKind);
-    std::vector<double> v(width);
-    for (std::size_t i = 0; i < width; ++i) v[i] = detail::parseNumber(cells[i], fileName, lineNo, names[i]);
+    if (cells.size() != header.size())
+      throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", header.size(), cells.size()));
+    std::vector<double> v(header.size());
+    for (std::size_t i = 0; i < header.size(); ++i) v[i] = detail::parseNumber(cells[i], fileName, lineNo, header[i]);
     cellsByLine.emplace_back(lineNo, std::move(v));
   }
   if (!headerKind) throw InputError(fileName, lineNo, "not a pixsrp table: no header row");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pixsrp/constants.h"
+#include "pixsrp/tables/fourier_json.h"
 #include "pixsrp/tables/table.h"
 #include "pixsrp/vec.h"
 
@@ -67,9 +68,7 @@ class SrpLookup {
   bool hasTorque_ = true;
   std::vector<Vec3> force_N_, torque_Nm_;  // grid nodes lon-major, or EPS rows
   std::vector<double> eps_deg_;
-  // Fourier (accelerations at 1 AU; force = accel x table mass)
-  int order_ = 0;
-  std::vector<Vec3> fourier_;  // a0, a1, b1, a2, b2, ...
+  FourierModel fourier_;  // accelerations at 1 AU, scaled to the flux; force = accel x table mass
   std::string source_;
 };
 

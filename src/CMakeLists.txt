@@ -19,10 +19,12 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   trace/embree_scene.cpp
   trace/footprint.cpp
   trace/mirror_escape.cpp
+  trace/emitted_parts.cpp
   trace/optics.cpp
   trace/outline.cpp
   trace/pixel_array.cpp
   trace/srp_model.cpp
+  trace/surface_emission.cpp
   # sweep: directions, sweeps, spin averages, the Fourier fit, checkpoints
   sweep/checkpoint.cpp
   sweep/fourier.cpp

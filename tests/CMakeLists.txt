@@ -10,6 +10,7 @@ add_executable(pixsrp_tests
   geometry/test_silhouette.cpp
   trace/test_optics.cpp
   trace/test_plate.cpp
+  trace/test_thermal.cpp
   trace/test_cube.cpp
   trace/test_bounces.cpp
   trace/test_torque.cpp

@@ -115,6 +115,9 @@ class Reader {
   TriangleMesh readMesh(const YAML::Node& node, const YAML::Node& component, const std::string& what,
                         const Spacecraft& craft, const Component& c) const;
   void readArticulation(const YAML::Node& node, std::size_t position, Spacecraft& craft);
+  ThermalModel readThermal(const YAML::Node& node, const std::string& what) const;
+  void requireEmissivities(const YAML::Node& node, const Component& c, const Spacecraft& craft) const;
+  void readEmitter(const YAML::Node& node, std::size_t position, Spacecraft& craft) const;
 
   std::string file_;
   std::string baseDir_;
@@ -123,7 +126,7 @@ class Reader {
 
 Spacecraft Reader::read(const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) fail(1, "the spacecraft file is empty");
-  allowKeys(root, {"name", "units", "mass", "center_of_mass", "materials", "components", "articulations"},
+  allowKeys(root, {"name", "units", "mass", "center_of_mass", "materials", "components", "articulations", "emitters"},
             "the spacecraft file");
   Spacecraft craft;
   craft.sourceFile = file_;
@@ -147,6 +150,11 @@ Spacecraft Reader::read(const YAML::Node& root) {
     if (!arts.IsSequence()) fail(arts, "articulations must be a list");
     for (std::size_t i = 0; i < arts.size(); ++i) readArticulation(arts[i], i, craft);
   }
+  for (std::size_t i = 0; i < components.size(); ++i) requireEmissivities(components[i], craft.components[i], craft);
+  if (const YAML::Node emitters = root["emitters"]) {
+    if (!emitters.IsSequence()) fail(emitters, "emitters must be a list");
+    for (std::size_t i = 0; i < emitters.size(); ++i) readEmitter(emitters[i], i, craft);
+  }
   return craft;
 }
 
@@ -156,7 +164,7 @@ void Reader::readMaterials(const YAML::Node& node, Spacecraft& craft) {
     const std::string name = kv.first.as<std::string>();
     const YAML::Node m = kv.second;
     const std::string what = fmt::format("material '{}'", name);
-    allowKeys(m, {"specular", "diffuse", "reflectivity", "specularity"}, what);
+    allowKeys(m, {"specular", "diffuse", "reflectivity", "specularity", "emissivity", "ir_specular"}, what);
     const bool rho = m["specular"] || m["diffuse"];
     const bool numu = m["reflectivity"] || m["specularity"];
     if (rho && numu)
@@ -172,7 +180,12 @@ void Reader::readMaterials(const YAML::Node& node, Spacecraft& craft) {
       optics.reflectivity = fraction(required(m, "reflectivity", what), what + " reflectivity");
       optics.specularity = m["specularity"] ? fraction(m["specularity"], what + " specularity") : 0.0;
     }
-    craft.materials.push_back({name, optics});
+    Infrared infrared;
+    if (m["emissivity"]) infrared.emissivity = fraction(m["emissivity"], what + " emissivity");
+    if (m["ir_specular"]) infrared.specular = fraction(m["ir_specular"], what + " ir_specular");
+    if (infrared.emissivity.value_or(0.0) + infrared.specular > 1.0 + 1e-12)
+      fail(m, fmt::format("{}: emissivity + ir_specular = {} exceeds 1", what, infrared.emissivity.value_or(0.0) + infrared.specular));
+    craft.materials.push_back({name, optics, infrared, m.Mark().line + 1});
   }
   if (craft.materials.empty()) fail(node, "materials is empty");
 }
@@ -201,7 +214,7 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
   for (const auto& other : craft.components)
     if (other.name == c.name) fail(node, fmt::format("two components are named '{}'", c.name));
   const std::string what = fmt::format("component '{}'", c.name);
-  allowKeys(node, {"name", "material", "back_material", "materials_by_name", "tessellate", c.kind.c_str()}, what);
+  allowKeys(node, {"name", "material", "back_material", "materials_by_name", "tessellate", "thermal", c.kind.c_str()}, what);
   const YAML::Node shape = node[c.kind];
 
   if (node["materials_by_name"] && c.kind != "mesh") fail(node["materials_by_name"], what + ": materials_by_name is for meshes");
@@ -234,6 +247,7 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
     c.tessellation = static_cast<int>(n);
     c.shape = tessellate(c.shape, c.tessellation);
   }
+  if (node["thermal"]) c.thermal = readThermal(node["thermal"], what);
   craft.components.push_back(std::move(c));
 }
 
@@ -408,6 +422,87 @@ void Reader::readArticulation(const YAML::Node& node, std::size_t position, Spac
     art.fixedAngle_rad = number(required(mode, "fixed_deg", what + " mode"), what + " fixed_deg") * kDeg;
   }
   craft.articulations.push_back(std::move(art));
+}
+
+ThermalModel Reader::readThermal(const YAML::Node& node, const std::string& what) const {
+  ThermalModel t;
+  if (node.IsScalar()) {
+    const std::string k = node.Scalar();
+    if (k == "none") t.kind = ThermalModel::Kind::None;
+    else if (k == "insulated") t.kind = ThermalModel::Kind::Insulated;
+    else if (k == "isothermal") t.kind = ThermalModel::Kind::Isothermal;
+    else if (k == "two_sided") t.kind = ThermalModel::Kind::TwoSided;
+    else fail(node, fmt::format("{}: thermal must be none, insulated, isothermal or {{two_sided: {{electrical_efficiency: ETA}}}}, not '{}'", what, k));
+    return t;
+  }
+  allowKeys(node, {"two_sided"}, what + " thermal");
+  t.kind = ThermalModel::Kind::TwoSided;
+  const YAML::Node ts = node["two_sided"];
+  if (ts.IsNull()) return t;
+  allowKeys(ts, {"electrical_efficiency"}, what + " thermal two_sided");
+  if (ts["electrical_efficiency"]) t.electricalEfficiency = fraction(ts["electrical_efficiency"], what + " electrical_efficiency");
+  return t;
+}
+
+// Emissivity is needed by two_sided (to share the power between the sides) and isothermal (to
+// share it over the surfaces); insulated re-emits all it absorbs whatever the emissivity.
+void Reader::requireEmissivities(const YAML::Node& node, const Component& c, const Spacecraft& craft) const {
+  if (c.thermal.kind != ThermalModel::Kind::TwoSided && c.thermal.kind != ThermalModel::Kind::Isothermal) return;
+  const YAML::Node at = node["thermal"];
+  std::set<std::pair<int, int>> sidePairs;  // (front, back) material of each primitive
+  const std::size_t n = primitiveCount(c.shape);
+  for (std::size_t p = 0; p < n; ++p) sidePairs.insert({c.materialOf(p, true), c.materialOf(p, false)});
+  for (const auto& [front, back] : sidePairs) {
+    for (const int m : {front, back}) {
+      const Material& mat = craft.materials[static_cast<std::size_t>(m)];
+      if (!mat.infrared.emissivity)
+        fail(at, fmt::format("component '{}' (thermal {}): material '{}' (line {}) needs 'emissivity'", c.name, thermalName(c.thermal.kind),
+                             mat.name, mat.sourceLine));
+      if (c.thermal.kind == ThermalModel::Kind::TwoSided && c.thermal.electricalEfficiency > mat.optics.absorbed() + 1e-12)
+        fail(at, fmt::format("component '{}': electrical_efficiency {} exceeds the absorptance {} of material '{}'", c.name,
+                             c.thermal.electricalEfficiency, mat.optics.absorbed(), mat.name));
+    }
+    const double sum = *craft.materials[static_cast<std::size_t>(front)].infrared.emissivity +
+                       *craft.materials[static_cast<std::size_t>(back)].infrared.emissivity;
+    if (c.thermal.kind == ThermalModel::Kind::TwoSided && !(sum > 0.0))
+      fail(at, fmt::format("component '{}' (thermal two_sided): materials '{}' and '{}' both have emissivity 0, so the plate cannot radiate",
+                           c.name, craft.materials[static_cast<std::size_t>(front)].name, craft.materials[static_cast<std::size_t>(back)].name));
+  }
+}
+
+void Reader::readEmitter(const YAML::Node& node, std::size_t position, Spacecraft& craft) const {
+  const std::string what0 = fmt::format("emitter {}", position + 1);
+  allowKeys(node, {"name", "power_W", "direction", "position", "articulation", "component"}, what0);
+  Emitter e;
+  e.sourceLine = node.Mark().line + 1;
+  e.name = node["name"] ? text(node["name"], what0 + " name") : fmt::format("emitter#{}", position + 1);
+  for (const auto& other : craft.emitters)
+    if (other.name == e.name) fail(node, fmt::format("two emitters are named '{}'", e.name));
+  const std::string what = fmt::format("emitter '{}'", e.name);
+  e.power_W = number(required(node, "power_W", what), what + " power_W");
+  if (e.power_W < 0.0) fail(node["power_W"], fmt::format("{}: power_W must not be negative, not {}", what, e.power_W));
+  if (node["direction"].IsDefined() == node["component"].IsDefined())
+    fail(node, what + " needs exactly one of 'direction' (a beam) and 'component' (a Lambertian radiator)");
+  if (node["direction"]) {
+    e.kind = Emitter::Kind::Beam;
+    e.direction = unitVector(node["direction"], what + " direction");
+    if (node["position"]) e.position_m = point(node["position"], what + " position");
+    if (const YAML::Node art = node["articulation"]) {
+      const std::string name = text(art, what + " articulation");
+      for (std::size_t a = 0; a < craft.articulations.size(); ++a)
+        if (craft.articulations[a].name == name) e.articulation = static_cast<int>(a);
+      if (e.articulation < 0) fail(art, fmt::format("{}: no articulation is named '{}'", what, name));
+    }
+  } else {
+    e.kind = Emitter::Kind::Lambertian;
+    for (const char* key : {"position", "articulation"})
+      if (node[key]) fail(node[key], fmt::format("{}: '{}' is for a beam; a radiator leaves from its component's surfaces", what, key));
+    const std::string name = text(node["component"], what + " component");
+    for (std::size_t k = 0; k < craft.components.size(); ++k)
+      if (craft.components[k].name == name) e.component = static_cast<int>(k);
+    if (e.component < 0) fail(node["component"], fmt::format("{}: no component is named '{}'", what, name));
+  }
+  craft.emitters.push_back(std::move(e));
 }
 
 }  // namespace

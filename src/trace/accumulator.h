@@ -15,8 +15,12 @@ struct PathStep {
   bool front;                          // the front side was lit
   bool curved;                         // a curved shape's part
   int bounce;                          // 0 = primary
-  Vec3 force_N, torque_Nm;             // torque about the centre of mass
+  Vec3 force_N, torque_Nm;             // of the light's momentum; torque about the centre of mass
   double incident_W, absorbed_W;       // power arriving, and absorbed here
+  Vec3 thermalForce_N = Vec3::Zero();  // of the heat re-emitted here, or of an infrared ray's momentum
+  Vec3 thermalTorque_Nm = Vec3::Zero();
+  double emitted_W = 0.0;              // re-emitted because of this hit (thermal models)
+  double pooled_W = 0.0;               // of which to the component's one temperature (isothermal)
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
@@ -27,10 +31,16 @@ struct alignas(64) Accumulator {
     std::uint64_t hits = 0;
     double incident_W = 0.0;
     double absorbed_W = 0.0;
+    Vec3 thermalForce_N = Vec3::Zero();
+    Vec3 thermalTorque_Nm = Vec3::Zero();
+    double pooled_W = 0.0;  // absorbed sunlight an isothermal component radiates from all of it
   };
 
-  Vec3 force_N = Vec3::Zero();
+  Vec3 force_N = Vec3::Zero();  // reflection: the momentum of the sunlight
   Vec3 torque_Nm = Vec3::Zero();
+  Vec3 thermalForce_N = Vec3::Zero();  // thermal re-radiation
+  Vec3 thermalTorque_Nm = Vec3::Zero();
+  double emitted_W = 0.0;
   std::uint64_t rays = 0;
   std::uint64_t primaryRays = 0;
   std::uint64_t samples = 0;  // primary rays of adaptive samples (the rest are pixels)
@@ -44,6 +54,9 @@ struct alignas(64) Accumulator {
   void reset(std::size_t componentCount, int bounces) {
     force_N.setZero();
     torque_Nm.setZero();
+    thermalForce_N.setZero();
+    thermalTorque_Nm.setZero();
+    emitted_W = 0.0;
     rays = 0;
     primaryRays = 0;
     samples = 0;
@@ -53,24 +66,32 @@ struct alignas(64) Accumulator {
     hits.clear();
   }
 
-  /// One hit, or `count` pixels' worth of the same hit when an adaptive block adds a sample in.
-  void addHit(int component, int bounce, const Vec3& force, const Vec3& torque, double incident_W, double absorbedHere_W,
-              std::uint64_t count = 1) {
-    force_N += force;
-    torque_Nm += torque;
-    absorbed_W += absorbedHere_W;
-    hitsPerBounce[bounce] += count;
-    auto& c = components[component];
-    c.force_N += force;
-    c.torque_Nm += torque;
-    c.incident_W += incident_W;
-    c.absorbed_W += absorbedHere_W;
+  /// One hit, or `count` pixels' worth of the same hit when an adaptive block adds a sample in
+  /// with `weight` (1 x a value is that value, bit for bit).
+  void addHit(const PathStep& s, double weight = 1.0, std::uint64_t count = 1) {
+    force_N += weight * s.force_N;
+    torque_Nm += weight * s.torque_Nm;
+    absorbed_W += weight * s.absorbed_W;
+    hitsPerBounce[s.bounce] += count;
+    auto& c = components[s.geomID];
+    c.force_N += weight * s.force_N;
+    c.torque_Nm += weight * s.torque_Nm;
+    c.incident_W += weight * s.incident_W;
+    c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
+    if (s.emitted_W > 0.0 || !s.thermalForce_N.isZero(0.0)) {
+      thermalForce_N += weight * s.thermalForce_N;
+      thermalTorque_Nm += weight * s.thermalTorque_Nm;
+      emitted_W += weight * s.emitted_W;
+      c.thermalForce_N += weight * s.thermalForce_N;
+      c.thermalTorque_Nm += weight * s.thermalTorque_Nm;
+      c.pooled_W += weight * s.pooled_W;
+    }
   }
 
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
   static constexpr bool kRecordsHits = true;
-  void hit(const PathStep& s) { addHit(static_cast<int>(s.geomID), s.bounce, s.force_N, s.torque_Nm, s.incident_W, s.absorbed_W); }
+  void hit(const PathStep& s) { addHit(s); }
   void escaped(double w) { escaped_W += w; }
   void untraced(double w) { untraced_W += w; }
   void ray(bool primary) {
@@ -89,6 +110,9 @@ struct alignas(64) Accumulator {
   void add(const Accumulator& o) {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;
+    thermalForce_N += o.thermalForce_N;
+    thermalTorque_Nm += o.thermalTorque_Nm;
+    emitted_W += o.emitted_W;
     rays += o.rays;
     primaryRays += o.primaryRays;
     samples += o.samples;
@@ -102,6 +126,9 @@ struct alignas(64) Accumulator {
       components[i].hits += o.components[i].hits;
       components[i].incident_W += o.components[i].incident_W;
       components[i].absorbed_W += o.components[i].absorbed_W;
+      components[i].thermalForce_N += o.components[i].thermalForce_N;
+      components[i].thermalTorque_Nm += o.components[i].thermalTorque_Nm;
+      components[i].pooled_W += o.components[i].pooled_W;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());
   }

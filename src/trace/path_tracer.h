@@ -14,6 +14,7 @@
 #include "trace/outline.h"
 #include "trace/primary_packet.h"
 #include "trace/random.h"
+#include "trace/reemission.h"
 #include "trace/sample_path.h"
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/trace/pixel_array.h"
@@ -26,10 +27,10 @@ class PathTracer {
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
   /// (mirror_escape.h).
-  PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const std::vector<OutlineMesh>& outlines,
-             const std::vector<std::vector<char>>& escapes, const PixelArray& pa, const TraceSettings& settings,
-             bool recordHits)
-      : scene_(scene), craft_(scene.craft()), optics_(optics), outlines_(outlines), escapes_(escapes), pa_(pa),
+  PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
+             const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes, const PixelArray& pa,
+             const TraceSettings& settings, bool recordHits)
+      : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
         settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
 
   const PixelArray& pixelArray() const { return pa_; }
@@ -52,7 +53,7 @@ class PathTracer {
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
       Flight& f = packet.lanes[lane];
-      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, 0,
+      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, false, 0,
            PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
       packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
     }
@@ -88,7 +89,7 @@ class PathTracer {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
-      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
+      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
       packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources);
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
@@ -116,25 +117,45 @@ class PathTracer {
     Vec3 normalLit_B;
     const Optics* optics;
     Interaction out;
+    Reemission heat;   // what the hit re-emits (sunlight only)
   };
 
-  /// Refines the hit in double, applies the force kernel of docs/conventions.md and books force, torque, power.
+  /// Refines the hit in double, applies the force kernel of docs/conventions.md (with the optics of
+  /// the infrared for an infrared ray) and the component's thermal model, and books force, torque,
+  /// power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
   template <class Sink>
-  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, Sink& sink) const {
+  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, bool infrared, Sink& sink) const {
     const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
     const Component& component = craft_.components[hit.geomID];
     const bool front = dir.dot(h.frontNormal_B) < 0.0;
     const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
-    const Optics& optics = optics_[component.materialOf(hit.primID, front)];
+    const int material = component.materialOf(hit.primID, front);
+    const Optics& optics = infrared ? infrared_.optics[material] : optics_[material];
     const Interaction out = interact(optics, normalLit, dir, power_W);
-    const Vec3 torque = (h.point_B - craft_.centerOfMass_m).cross(out.force_N);
+    const Vec3 arm = h.point_B - craft_.centerOfMass_m;
     const auto& facets = outlines_[hit.geomID].facetOf;
     const bool curved = facets.empty();
-    sink.hit(PathStep{hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N, torque,
-                      power_W, power_W * optics.absorbed()});
+    const double absorbed_W = power_W * optics.absorbed();
+    PathStep step{hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N,
+                  arm.cross(out.force_N), power_W, absorbed_W};
+    Reemission heat;
+    if (infrared) {
+      step.thermalForce_N = step.force_N;
+      step.thermalTorque_Nm = step.torque_Nm;
+      step.force_N.setZero();
+      step.torque_Nm.setZero();
+    } else if (component.thermal.on()) {
+      const int other = component.materialOf(hit.primID, !front);
+      heat = reemission(component.thermal, power_W, absorbed_W, infrared_.emissivity[material], infrared_.emissivity[other]);
+      step.thermalForce_N = heat.recoil_N(normalLit);
+      step.thermalTorque_Nm = arm.cross(step.thermalForce_N);
+      step.emitted_W = heat.total_W();
+      step.pooled_W = heat.pooled_W;
+    }
+    sink.hit(step);
     if constexpr (Sink::kRecordsHits)
-      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
-    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out};
+      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N + step.thermalForce_N, bounce, static_cast<int>(hit.geomID)});
+    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat};
   }
 
   /// A light path in flight: one lane of the packets the tracer casts. A pixel's own path is its
@@ -145,17 +166,21 @@ class PathTracer {
     double power_W;
     int bounce;  // of the hit the next cast finds
     bool scattered;
+    bool infrared;  // a thermal ray (scattered too)
     std::uint16_t sink;  // which sink books the path
     PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
   };
 
-  /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it.
+  /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it; or
+  /// the heat one side of such a hit re-emits, as `thermalRays` infrared rays.
   struct ScatterSource {
     Vec3 launch_B, normalLit_B;
     double share_W;
     int fromBounce;
     std::uint16_t sink;
     std::uint64_t seed;
+    int rays;
+    bool infrared;
     int issued = 0;
   };
 
@@ -179,8 +204,23 @@ class PathTracer {
   /// ledger closes exactly.
   template <class Sink>
   bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources) const {
-    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, sink);
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, sink);
     const bool last = f.bounce >= settings_.bounces;
+    // Re-emitted heat: traced from the hits of a pixel's own path as thermal rays, otherwise
+    // counted in its recoil only; isothermal heat leaves the component afterwards (surface_emission.h).
+    if (s.heat.lit_W > 0.0 || s.heat.other_W > 0.0) {
+      if (f.scattered || last || settings_.thermalRays == 0) sink.untraced(s.heat.lit_W + s.heat.other_W);
+      else {
+        const double k = settings_.thermalRays;
+        if (s.heat.lit_W > 0.0)
+          sources.push_back({s.launch_B, s.normalLit_B, s.heat.lit_W / k, f.bounce, f.sink, f.rng.next(), settings_.thermalRays, true});
+        if (s.heat.other_W > 0.0) {
+          const Vec3 back = s.launch_B - 2.0 * scene_.launchOffset_m() * s.normalLit_B;
+          sources.push_back({back, -s.normalLit_B, s.heat.other_W / k, f.bounce, f.sink, f.rng.next(), settings_.thermalRays, true});
+        }
+      }
+    }
+    if (s.heat.pooled_W > 0.0) sink.untraced(s.heat.pooled_W);
     if (f.scattered) {
       f.power_W *= s.optics->reflectivity;
       if (f.power_W <= 0.0) return false;
@@ -200,7 +240,8 @@ class PathTracer {
     const double diffuse_W = f.power_W * s.optics->diffuse();
     if (diffuse_W > 0.0) {
       if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
-      else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next()});
+      else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(),
+                              settings_.diffuseRays, false});
     }
     f.power_W = s.out.reflectedPower_W;
     if (f.power_W <= 0.0) return false;
@@ -236,9 +277,9 @@ class PathTracer {
           PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
           const double u1 = rng.uniform(), u2 = rng.uniform();
           packet.lanes[lane] = {src.launch_B, detail::cosineDirection(src.normalLit_B, u1, u2), src.share_W, src.fromBounce + 1, true,
-                                src.sink, rng};
+                                src.infrared, src.sink, rng};
           packet.live[lane] = true;
-          if (++src.issued == settings_.diffuseRays) ++packet.nextSource;
+          if (++src.issued == src.rays) ++packet.nextSource;
         }
         valid[lane] = packet.live[lane] ? -1 : 0;
         if (!packet.live[lane]) {
@@ -275,6 +316,7 @@ class PathTracer {
   const RayScene& scene_;
   const Spacecraft& craft_;
   const std::vector<Optics>& optics_;
+  const InfraredTables& infrared_;
   const std::vector<OutlineMesh>& outlines_;
   const std::vector<std::vector<char>>& escapes_;
   const PixelArray& pa_;

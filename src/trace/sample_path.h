@@ -25,8 +25,8 @@ class PathRecorder {
   PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
   void hit(const PathStep& step) {
     slots_[path_->count++] = step;
-    path_->force_N += step.force_N;
-    path_->torque_Nm += step.torque_Nm;
+    path_->force_N += step.force_N + step.thermalForce_N;
+    path_->torque_Nm += step.torque_Nm + step.thermalTorque_Nm;
     path_->curved = path_->curved || step.curved;
   }
   void escaped(double w) { path_->escaped_W += w; }
@@ -55,9 +55,7 @@ inline bool sameSurfaces(const std::vector<PathStep>& pool, const SamplePath& a,
 /// and its hits counted `count` times.
 inline void addPath(const std::vector<PathStep>& pool, const SamplePath& p, double weight, std::uint64_t count, Accumulator& acc) {
   for (std::uint32_t k = 0; k < p.count; ++k) {
-    const PathStep& s = pool[p.first + k];
-    acc.addHit(static_cast<int>(s.geomID), s.bounce, weight * s.force_N, weight * s.torque_Nm, weight * s.incident_W,
-               weight * s.absorbed_W, count);
+    acc.addHit(pool[p.first + k], weight, count);
   }
   acc.escaped_W += weight * p.escaped_W;
   acc.untraced_W += weight * p.untraced_W;

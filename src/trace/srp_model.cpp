@@ -14,10 +14,12 @@
 #include "trace/accumulator.h"
 #include "trace/block_tracer.h"
 #include "trace/embree_scene.h"
+#include "trace/emitted_parts.h"
 #include "trace/footprint.h"
 #include "trace/mirror_escape.h"
 #include "trace/outline.h"
 #include "trace/path_tracer.h"
+#include "trace/reemission.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "cluster/compute_each.h"
@@ -31,7 +33,7 @@ using detail::PathTracer;
 using detail::RayScene;
 
 struct SrpModel::Impl {
-  Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads) {
+  Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads), infrared(model.materials), surfaceEmitters(model) {
     all.push_back(std::make_unique<RayScene>(craft, threads));
     idle.push_back(all.back().get());
     for (const auto& m : craft.materials) optics.push_back(m.optics);
@@ -82,6 +84,8 @@ struct SrpModel::Impl {
   std::vector<std::unique_ptr<RayScene>> all;  // every scene built
   std::vector<RayScene*> idle;                 // those no call is using
   std::vector<Optics> optics;
+  detail::InfraredTables infrared;
+  detail::SurfaceEmitters surfaceEmitters;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
 };
@@ -99,6 +103,7 @@ void detail::validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, con
   if (!(s.pitch_m > 0.0) || !std::isfinite(s.pitch_m)) throw std::invalid_argument("the pitch must be positive");
   if (s.bounces < 0) throw std::invalid_argument("the bounce count must not be negative");
   if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
+  if (s.thermalRays < 0) throw std::invalid_argument("the thermal ray count must not be negative");
   if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
 }
 
@@ -149,20 +154,22 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
 SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
                             const TraceExecution& execution) const {
   detail::validateTrace(sun_B, articulationSun_B, settings);
+  if (settings.thermalRays > 0 && craft_.hasThermal()) requireInfrared(craft_);
   const auto start = std::chrono::steady_clock::now();
   const Impl::Lease lease(*impl_);
   RayScene& scene = lease.scene();
-  scene.setPose(poseFor(craft_, articulationSun_B));
+  const std::vector<Rigid3> bodyFromGroup = poseFor(craft_, articulationSun_B);
+  scene.setPose(bodyFromGroup);
   const PixelArray pa = makePixelArray(scene.posedBounds(), sun_B, settings.pitch_m);
   // Refinement traces sample paths, which neither scatter diffuse rays nor make a uniform cloud.
   // A mesh with more outline edges than one per 32 pixels (a dense mesh, whose every edge is a
   // crease) is refined nearly everywhere, and the edge mask costs more than sampling saves.
-  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && !execution.recordHits &&
+  const bool adaptive = settings.adaptive && settings.diffuseRays == 0 && settings.thermalRays == 0 && !execution.recordHits &&
                         32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const PathTracer tracer(scene, impl_->optics, impl_->outlines, escapes, pa, settings, execution.recordHits);
+  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, pa, settings, execution.recordHits);
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 
   const std::size_t blockCount = footprint.blockCount();
@@ -213,14 +220,32 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   r.samples = total.samples;
   r.adaptive = adaptive;
   r.rays = total.rays;
-  for (std::size_t c = 0; c < nComponents; ++c)
-    r.components.push_back({craft_.components[c].name, total.components[c].force_N, total.components[c].torque_Nm,
-                            total.components[c].hits, total.components[c].incident_W, total.components[c].absorbed_W});
+  for (std::size_t c = 0; c < nComponents; ++c) {
+    const auto& a = total.components[c];
+    r.components.push_back({craft_.components[c].name, a.force_N, a.torque_Nm, a.thermalForce_N, a.thermalTorque_Nm, a.hits, a.incident_W,
+                            a.absorbed_W});
+  }
   r.hits = std::move(total.hits);
   r.incidentPower_W = static_cast<double>(total.hitsPerBounce[0]) * settings.flux_Wpm2 * pa.pixelArea_m2();
   r.absorbedPower_W = total.absorbed_W;
   r.escapedPower_W = total.escaped_W;
   r.untracedPower_W = total.untraced_W;
+  r.parts.reflection = {total.force_N, total.torque_Nm};
+  if (craft_.hasParts()) {
+    // Thermal models and emitters add parts; without them the total is the reflection, bit for bit.
+    r.thermal = craft_.hasThermal();
+    r.emitters = !craft_.emitters.empty();
+    r.parts.thermal = {total.thermalForce_N, total.thermalTorque_Nm};
+    r.emittedPower_W = total.emitted_W;
+    impl_->surfaceEmitters.add(total, scene.bodyFromComponent(), bodyFromGroup, r);
+    for (auto& c : r.components) {
+      c.force_N += c.thermalForce_N;
+      c.torque_Nm += c.thermalTorque_Nm;
+    }
+    r.force_N = r.parts.reflection.force_N + r.parts.thermal.force_N + r.parts.emitters.force_N;
+    r.torque_Nm = r.parts.reflection.torque_Nm + r.parts.thermal.torque_Nm + r.parts.emitters.torque_Nm;
+    r.accel_mps2 = r.force_N / craft_.mass_kg;
+  }
   r.pitch_m = settings.pitch_m;
   r.bounces = settings.bounces;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,12 +5,15 @@
 
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/geometry/shape.h"
+#include "pixsrp/geometry/thermal.h"
 
 namespace pixsrp {
 
 struct Material {
   std::string name;
   Optics optics;
+  Infrared infrared;
+  int sourceLine = 0;  // line of the material in the spacecraft file
 };
 
 /// One named surface of the spacecraft, in the body frame at articulation angle 0.
@@ -23,6 +26,7 @@ struct Component {
   int articulation = -1;   // index into Spacecraft::articulations, -1 = fixed to the body
   int sourceLine = 0;      // line of the component in the spacecraft file
   int tessellation = 0;    // segments of a curved primitive turned into triangles, 0 = native
+  ThermalModel thermal;    // how it re-radiates what it absorbs (docs/thermal.md)
 
   /// Material of the side of primitive `prim` that is lit (front when `front`).
   int materialOf(std::size_t prim, bool front) const {
@@ -54,9 +58,19 @@ struct Spacecraft {
   std::vector<Material> materials;
   std::vector<Component> components;
   std::vector<Articulation> articulations;
+  std::vector<Emitter> emitters;
+
+  /// Whether any component re-radiates (a thermal model other than none).
+  bool hasThermal() const;
+  /// Whether the force has parts besides reflection: thermal re-radiation or emitters.
+  bool hasParts() const { return hasThermal() || !emitters.empty(); }
 
   /// Bounds of every surface at articulation angle 0.
   Bounds3 bounds() const;
 };
+
+/// Throws InputError, naming the spacecraft file, the material and its line, unless every material
+/// has an emissivity: the infrared rays of TraceSettings::thermalRays can strike any side.
+void requireInfrared(const Spacecraft& craft);
 
 }  // namespace pixsrp

@@ -23,11 +23,18 @@ struct TraceSettings {
   /// probability mu, diffusely otherwise. 0 = diffuse light is not traced (it is still counted in
   /// the (2/3) term where it leaves). See docs/how-it-works.md.
   int diffuseRays = 0;
+  /// Infrared rays sent, cosine-distributed, from each side that re-emits heat at a hit of a
+  /// pixel's own path (insulated and two_sided components), sharing its power. Where they strike
+  /// they are absorbed with the side's emissivity and reflected with its ir_specular and the rest
+  /// diffusely, and their momentum is booked there. 0 = the heat is counted in its recoil only.
+  /// Isothermal components and emitters are summed over their surfaces either way. See
+  /// docs/thermal.md.
+  int thermalRays = 0;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   /// Adaptive refinement of the pixel array: the uniform array's result where anything changes
   /// inside a square, five samples where nothing does. Off = Ziebart's uniform array. Used only
-  /// with diffuse rays off, no hit cloud, and fewer outline edges than one per 32 pixels of the
+  /// with diffuse and thermal rays off, no hit cloud, and fewer outline edges than one per 32 pixels of the
   /// array (not a dense mesh); otherwise the array is uniform.
   bool adaptive = true;
 };

@@ -18,11 +18,26 @@ struct HitRecord {
 
 struct ComponentResult {
   std::string name;
-  Vec3 force_N = Vec3::Zero();
+  Vec3 force_N = Vec3::Zero();    // everything on it: reflection, thermal, a radiator's emission
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+  Vec3 thermalForce_N = Vec3::Zero();  // of which thermal re-radiation
+  Vec3 thermalTorque_Nm = Vec3::Zero();
   std::uint64_t hits = 0;         // all bounce levels
   double incidentPower_W = 0.0;   // light arriving on it, every bounce level
   double absorbedPower_W = 0.0;
+};
+
+/// One part of the force: the momentum of one kind of photons.
+struct ForcePart {
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+};
+
+/// The force split by where its photons come from (docs/thermal.md); the parts sum to the total.
+struct ForceParts {
+  ForcePart reflection;  // sunlight reflected and absorbed (Ziebart 2004 Eqs. 5-6)
+  ForcePart thermal;     // heat re-radiated by the components' thermal models
+  ForcePart emitters;    // power the spacecraft radiates itself
 };
 
 /// SRP on the spacecraft for one Sun direction, at the irradiance of the settings (1 AU by default).
@@ -41,12 +56,17 @@ struct SrpResult {
   std::vector<std::uint64_t> hitsPerBounce;  // [0] primary hits, [1] secondary, ...
   std::vector<ComponentResult> components;
   std::vector<HitRecord> hits;            // only when asked for
-  // Power ledger: incident = absorbed + escaped + untraced, to rounding.
+  ForceParts parts;                       // reflection + thermal + emitters = force_N, torque_Nm
+  bool thermal = false;                   // the model re-radiates (some thermal model is on)
+  bool emitters = false;                  // the model has emitters
+  // Power ledger: incident + emitted = absorbed + escaped + untraced, to rounding.
   double incidentPower_W = 0.0;           // primary hits x pixel power
-  double absorbedPower_W = 0.0;           // at every hit
+  double emittedPower_W = 0.0;            // heat re-emitted and the emitters' power
+  double absorbedPower_W = 0.0;           // at every hit, sunlight and infrared
   double escapedPower_W = 0.0;            // reflected rays traced until they left the spacecraft
   double untracedPower_W = 0.0;           // reflected light not traced further: at the bounce limit,
-                                          // and diffuse light when diffuse rays are off
+                                          // and diffuse light when diffuse rays are off; emitted
+                                          // power not traced as rays
   double seconds = 0.0;                   // tracing time
   double pitch_m = 0.0;
   int bounces = 0;

@@ -1,0 +1,36 @@
+#pragma once
+// Lambertian emission summed over a component's surfaces without occlusion (internal): the
+// recoil of isothermal re-radiation and of a Lambertian radiator. Power Q leaving sides that
+// share it as weight w x area has the recoil
+//   F = -(2/3) (Q / c) (sum w integral n dA) / (sum w A),
+//   T = -(2/3) (Q / c) (sum w integral (r - r_cm) x n dA) / (sum w A),
+// so three moments of the sides, taken once in the component's frame, give both for any pose.
+// On a surface of revolution, integral n dA depends only on the rims (it is the vector area
+// (1/2) loop r x dl) and integral r x n dA = p x integral n dA for any point p of the axis:
+// exact for every native primitive, not a tessellation.
+#include <vector>
+
+#include "pixsrp/geometry/spacecraft.h"
+
+namespace pixsrp::detail {
+
+/// Weighted moments of some sides of a component, in its own frame (articulation angle 0).
+struct EmissionMoments {
+  double area_m2 = 0.0;              // sum w A
+  Vec3 vectorArea_m2 = Vec3::Zero(); // sum w integral n dA, n the emitting side's outward normal
+  Vec3 moment_m3 = Vec3::Zero();     // sum w integral r x n dA
+
+  /// Recoil of `power_W` leaving these sides, the component posed by `bodyFromComponent`;
+  /// torque about `centerOfMass_m`. Zero power or area give zero.
+  void recoil(double power_W, const Rigid3& bodyFromComponent, const Vec3& centerOfMass_m, Vec3& force_N, Vec3& torque_Nm) const;
+};
+
+/// The front sides of a component, each of weight 1: where a Lambertian radiator's power leaves.
+EmissionMoments frontSides(const Component& c);
+
+/// The sides an isothermal component radiates from, weighted by their emissivity: both sides of an
+/// open surface, the outer side only of a closed one (a box, a sphere, a capped cylinder or cone, a
+/// closed mesh), whose inner sides see only each other.
+EmissionMoments isothermalSides(const Component& c, const std::vector<Material>& materials);
+
+}  // namespace pixsrp::detail

@@ -1,5 +1,5 @@
 #pragma once
-// The options every tracing sub-command shares (see docs/commands.md): pitch, bounces, diffuse rays, seed, flux,
+// The options every tracing sub-command shares (see docs/commands.md): pitch, bounces, diffuse and thermal rays, seed, flux,
 // threads, quiet, uniform.
 #include <CLI/CLI.hpp>
 
@@ -20,6 +20,7 @@ struct CommonOptions {
   std::string pitch = "5mm";
   int bounces = kDefaultBounces;
   int diffuseRays = 0;
+  int thermalRays = 0;
   std::uint64_t seed = kDefaultSeed;
   double flux = kDefaultFlux_Wpm2;
   int threads = 0;
@@ -34,7 +35,11 @@ struct CommonOptions {
                    "Cosine-distributed rays sent from each diffuse reflection of a pixel's light path (0 = off)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    cmd.add_option("--seed", seed, "Seed of the diffuse rays")->capture_default_str();
+    cmd.add_option("--thermal-rays", thermalRays,
+                   "Infrared rays sent from each side that re-emits heat at a hit of a pixel's light path (0 = its recoil only)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--seed", seed, "Seed of the diffuse and thermal rays")->capture_default_str();
     cmd.add_option("--flux", flux, "Solar irradiance E [W/m^2]")->capture_default_str();
     cmd.add_option("--threads", threads, "Threads (0 = every core)")->capture_default_str()->check(CLI::NonNegativeNumber);
     cmd.add_flag("--quiet", quiet, "No progress bar");
@@ -48,6 +53,7 @@ struct CommonOptions {
   Spacecraft loadForTracing(const std::string& path) const {
     Spacecraft craft = loadSpacecraft(path);
     requireTraceable(craft, strict);
+    if (thermalRays > 0 && craft.hasThermal()) requireInfrared(craft);
     return craft;
   }
 
@@ -68,6 +74,7 @@ struct CommonOptions {
     if (!(flux > 0.0) || !std::isfinite(flux)) throw InputError("--flux", 0, "the irradiance must be a positive number");
     s.bounces = bounces;
     s.diffuseRays = diffuseRays;
+    s.thermalRays = thermalRays;
     s.seed = seed;
     s.flux_Wpm2 = flux;
     s.adaptive = !uniform;

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -78,11 +79,16 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
 struct TableOptions {
   std::string output;
   std::string format = "csv";
+  std::vector<std::string> exclude;
   void addTo(CLI::App& cmd) {
     cmd.add_option("-o,--output", output, "Table file to write")->required();
     cmd.add_option("--format", format, "Table format: csv, spad (GMAT/STK), basilisk (XML) or surfer (three DSAA grids)")
         ->capture_default_str();
+    cmd.add_option("--exclude", exclude,
+                   "Leave a part out of the totals: emitters (for a code that applies antenna thrust itself) or thermal")
+        ->check(CLI::IsMember({"emitters", "thermal"}));
   }
+  bool excludes(const char* part) const { return std::find(exclude.begin(), exclude.end(), part) != exclude.end(); }
 };
 
 /// `TABLE.csv` -> `TABLE.fourier.json`: where `pixsrp eps` puts its fit.
@@ -134,6 +140,11 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
     q.control.threads = common.threads;
     q.settings = common.settings();
     q.model = std::make_unique<SrpModel>(common.loadForTracing(modelPath), common.threads);
+    const Spacecraft& craft = q.model->spacecraft();
+    if (table.excludes("emitters") && craft.emitters.empty())
+      throw InputError("--exclude", 0, fmt::format("{} has no emitters to exclude", modelPath));
+    if (table.excludes("thermal") && !craft.hasThermal())
+      throw InputError("--exclude", 0, fmt::format("{} has no thermal model to exclude", modelPath));
     return q;
   });
   app::ProgressBar bar(common.quiet || !cluster.isRoot(), "dirs/s", 1.0);
@@ -142,6 +153,7 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
   bar.finish();
   if (!cluster.isRoot()) return 0;  // rank 0 writes the table
   result.metadata.commandLine = commandLine;
+  if (!table.exclude.empty()) result = excludeParts(std::move(result), table.excludes("thermal"), table.excludes("emitters"));
   if (format == "csv") writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
   if (format == "spad")
     writeFileAtomically(table.output, [&](std::ostream& out) { writeSpad(out, result, p.model->spacecraft().name); });
@@ -190,13 +202,27 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
     v = lookup.atEps(*eps, r_m, m);
   }
   auto three = [](const Vec3& x) { return fmt::format("[{:.9e}, {:.9e}, {:.9e}]", x.x(), x.y(), x.z()); };
+  // The parts, when the table has them: the same keys for each.
+  std::vector<std::pair<const char*, const eval::SrpPart*>> parts;
+  if (v.hasThermal) parts.emplace_back("thermal", &v.thermal);
+  if (v.hasEmitters) parts.emplace_back("emitters", &v.emitters);
   if (json) {
     std::cout << "{\"accel_mps2\": " << three(v.accel_mps2) << ", \"force_N\": " << three(v.force_N);
     if (v.hasTorque) std::cout << ", \"torque_Nm\": " << three(v.torque_Nm);
+    if (!parts.empty()) {
+      std::cout << ", \"parts\": {";
+      for (std::size_t k = 0; k < parts.size(); ++k)
+        std::cout << (k ? ", " : "") << "\"" << parts[k].first << "\": {\"accel_mps2\": " << three(parts[k].second->accel_mps2)
+                  << ", \"force_N\": " << three(parts[k].second->force_N) << ", \"torque_Nm\": " << three(parts[k].second->torque_Nm) << "}";
+      std::cout << "}";
+    }
     std::cout << "}\n";
   } else {
     std::cout << "accel_mps2: " << three(v.accel_mps2) << "\nforce_N: " << three(v.force_N) << "\n";
     if (v.hasTorque) std::cout << "torque_Nm: " << three(v.torque_Nm) << "\n";
+    for (const auto& [name, part] : parts)
+      std::cout << name << "_accel_mps2: " << three(part->accel_mps2) << "\n" << name << "_force_N: " << three(part->force_N) << "\n"
+                << name << "_torque_Nm: " << three(part->torque_Nm) << "\n";
   }
   return 0;
 }

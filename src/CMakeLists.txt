@@ -67,6 +67,7 @@ add_library(pixsrp_eval ${PIXSRP_LIBRARY_TYPE}
   tables/fourier_json.cpp
   tables/table_csv.cpp
   tables/table_formats.cpp
+  tables/table_parts.cpp
   eval/spad_file.cpp
   eval/srp_lookup.cpp
   eval/spin_drift.cpp

@@ -60,6 +60,7 @@ RunIdentity runIdentity(const std::string& sweep, const SrpModel& model, const s
           {"pitch_m", fmt::format("{}", settings.pitch_m)},
           {"bounces", fmt::format("{}", settings.bounces)},
           {"diffuse_rays", fmt::format("{}", settings.diffuseRays)},
+          {"thermal_rays", fmt::format("{}", settings.thermalRays)},
           {"seed", fmt::format("{}", settings.seed)},
           {"flux_Wpm2", fmt::format("{}", settings.flux_Wpm2)},
           {"array", settings.adaptive ? "adaptive" : "uniform"},
@@ -87,7 +88,7 @@ class TracingTeam {
         detail::computeEach(
             model, directions, settings, execution, [&] { return queue.next(); },
             [&](std::size_t i, const SrpResult* r) {
-              if (r) outbox.put(i, DirectionValues{r->force_N, r->accel_mps2, r->torque_Nm});
+              if (r) outbox.put(i, DirectionValues::of(*r));
               queue.finished();
             },
             wholeDirections, [&] { queue.close(true); });  // threads waiting for work end too

@@ -66,7 +66,10 @@ class MessageReader {
 inline std::vector<std::byte> encodeReport(const ReportMessage& m) {
   MessageWriter w(MessageKind::Report);
   w.put(m.want).put(m.stopping).put(static_cast<std::uint8_t>(m.last)).put(static_cast<std::uint64_t>(m.results.size()));
-  for (const auto& [index, v] : m.results) w.put(static_cast<std::uint64_t>(index)).put(v.force_N).put(v.accel_mps2).put(v.torque_Nm);
+  for (const auto& [index, v] : m.results) {
+    w.put(static_cast<std::uint64_t>(index)).put(static_cast<std::uint8_t>(v.hasParts));
+    for (const Vec3* x : v.vectors()) w.put(*x);
+  }
   return w.take();
 }
 
@@ -80,9 +83,8 @@ inline ReportMessage decodeReport(MessageReader& r) {
   for (std::uint64_t k = 0; k < n; ++k) {
     const auto index = static_cast<std::size_t>(r.get<std::uint64_t>());
     DirectionValues v;
-    v.force_N = r.getVec3();
-    v.accel_mps2 = r.getVec3();
-    v.torque_Nm = r.getVec3();
+    v.hasParts = r.get<std::uint8_t>() != 0;
+    for (Vec3* x : v.vectors()) *x = r.getVec3();
     m.results.emplace_back(index, v);
   }
   return m;

@@ -55,6 +55,7 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
   l.source_ = fileName;
   l.mass_kg_ = t.metadata.mass_kg;
   l.hasTorque_ = t.hasTorque;
+  l.effects_ = t.effects;
   const double scale = fluxScale(flux_Wpm2, t.metadata.flux_Wpm2, fileName);
   l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : t.metadata.flux_Wpm2;
   if (t.kind == SweepKind::LatLonGrid) {
@@ -74,8 +75,7 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
         throw InputError(fileName, 0,
                          fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
                                      d.lat_deg, d.lon_deg));
-      l.force_N_.push_back(scale * t.rows[k].force_N);
-      l.torque_Nm_.push_back(scale * t.rows[k].torque_Nm);
+      l.nodes_.push_back(nodeOf(t.rows[k], scale));
     }
   } else if (t.kind == SweepKind::Eps) {
     l.kind_ = Kind::Eps;
@@ -83,8 +83,7 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
       if (!l.eps_deg_.empty() && !(r.direction.eps_deg > l.eps_deg_.back()))
         throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");
       l.eps_deg_.push_back(r.direction.eps_deg);
-      l.force_N_.push_back(scale * r.force_N);
-      l.torque_Nm_.push_back(scale * r.torque_Nm);
+      l.nodes_.push_back(nodeOf(r, scale));
     }
   } else {
     throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", tableKindName(t.kind)));
@@ -106,7 +105,27 @@ SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string&
   return l;
 }
 
-SrpValue SrpLookup::finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const {
+SrpLookup::Node SrpLookup::nodeOf(const SweepRow& r, double scale) {
+  return {scale * r.force_N,          scale * r.torque_Nm,          scale * r.thermal.force_N,
+          scale * r.thermal.torque_Nm, scale * r.emitters.force_N, scale * r.emitters.torque_Nm};
+}
+
+namespace {
+
+/// sum_k w[k] x nodes[k], channel by channel.
+template <std::size_t N>
+std::array<Vec3, 6> blend(const std::array<double, N>& w, const std::array<const std::array<Vec3, 6>*, N>& nodes) {
+  std::array<Vec3, 6> out;
+  for (std::size_t c = 0; c < 6; ++c) {
+    out[c] = w[0] * (*nodes[0])[c];
+    for (std::size_t k = 1; k < N; ++k) out[c] += w[k] * (*nodes[k])[c];
+  }
+  return out;
+}
+
+}  // namespace
+
+SrpValue SrpLookup::finish(const Node& values, bool hasTorque, double distance_m, double mass_kg) const {
   if (!(mass_kg >= 0.0) || !std::isfinite(mass_kg)) throw InputError(source_, 0, fmt::format("the mass must be positive, not {}", mass_kg));
   const double mass = mass_kg > 0.0 ? mass_kg : mass_kg_;
   if (!(mass > 0.0)) throw InputError(source_, 0, "the table holds no mass: give one (--mass)");
@@ -114,10 +133,16 @@ SrpValue SrpLookup::finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasT
     throw InputError(source_, 0, fmt::format("the Sun distance must be positive and finite, not {} m", distance_m));
   const double scale = (kAstronomicalUnit_m / distance_m) * (kAstronomicalUnit_m / distance_m);
   SrpValue v;
-  v.force_N = scale * force_N;
-  v.torque_Nm = scale * torque_Nm;
+  v.force_N = scale * values[0];
+  v.torque_Nm = scale * values[1];
   v.accel_mps2 = v.force_N / mass;
   v.hasTorque = hasTorque;
+  v.hasThermal = effects_.thermal;
+  v.hasEmitters = effects_.emitters;
+  if (effects_.any()) {
+    v.thermal = {scale * values[2] / mass, scale * values[2], scale * values[3]};
+    v.emitters = {scale * values[4] / mass, scale * values[4], scale * values[5]};
+  }
   return v;
 }
 
@@ -145,10 +170,9 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
   const double fu = u - i, fv = v - j;
   const auto node = [this](int ii, int jj) { return static_cast<std::size_t>(ii) * static_cast<std::size_t>(nLat_ + 1) + static_cast<std::size_t>(jj); };
   const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
-  const Vec3 f = w00 * force_N_[node(i, j)] + w10 * force_N_[node(i + 1, j)] + w01 * force_N_[node(i, j + 1)] + w11 * force_N_[node(i + 1, j + 1)];
-  const Vec3 t = w00 * torque_Nm_[node(i, j)] + w10 * torque_Nm_[node(i + 1, j)] + w01 * torque_Nm_[node(i, j + 1)] +
-                 w11 * torque_Nm_[node(i + 1, j + 1)];
-  return finish(f, t, hasTorque_, distance_m, mass_kg);
+  const Node values = blend<4>({w00, w10, w01, w11}, {&nodes_[node(i, j)], &nodes_[node(i + 1, j)], &nodes_[node(i, j + 1)],
+                                                     &nodes_[node(i + 1, j + 1)]});
+  return finish(values, hasTorque_, distance_m, mass_kg);
 }
 
 SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) const {
@@ -156,14 +180,15 @@ SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) con
   if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
   if (kind_ == Kind::Fourier) {
     if (!(mass_kg_ > 0.0)) throw InputError(source_, 0, "the Fourier model holds no mass in its metadata");
-    return finish(fourier_(eps_deg * kDeg) * mass_kg_, Vec3::Zero(), false, distance_m, mass_kg);
+    return finish({fourier_(eps_deg * kDeg) * mass_kg_, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}, false, distance_m,
+                  mass_kg);
   }
   if (eps_deg < eps_deg_.front() || eps_deg > eps_deg_.back())
     throw InputError(source_, 0, fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));
   const auto it = std::upper_bound(eps_deg_.begin(), eps_deg_.end(), eps_deg);
   const std::size_t hi = std::min<std::size_t>(static_cast<std::size_t>(it - eps_deg_.begin()), eps_deg_.size() - 1), lo = hi - 1;
   const double f = (eps_deg - eps_deg_[lo]) / (eps_deg_[hi] - eps_deg_[lo]);
-  return finish((1 - f) * force_N_[lo] + f * force_N_[hi], (1 - f) * torque_Nm_[lo] + f * torque_Nm_[hi], true, distance_m, mass_kg);
+  return finish(blend<2>({1 - f, f}, {&nodes_[lo], &nodes_[hi]}), true, distance_m, mass_kg);
 }
 
 }  // namespace pixsrp::eval

@@ -24,10 +24,13 @@ std::uint32_t crcOf(const char* data, std::size_t size) {
   return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(data), static_cast<uInt>(size)));
 }
 
+// A record holds the total (9 values), then, for a model with thermal re-radiation or emitters,
+// the parts' force and torque (12 more).
 std::string recordLine(std::size_t index, const DirectionValues& v) {
   std::string body = fmt::format("{}", index);
-  for (const Vec3* x : {&v.force_N, &v.accel_mps2, &v.torque_Nm})
-    for (int k = 0; k < 3; ++k) body += fmt::format(" {:a}", (*x)[k]);
+  const auto vectors = v.vectors();
+  for (std::size_t i = 0; i < (v.hasParts ? vectors.size() : 3); ++i)
+    for (int k = 0; k < 3; ++k) body += fmt::format(" {:a}", (*vectors[i])[k]);
   return body + fmt::format(" {:08x}\n", crcOf(body.data(), body.size()));
 }
 
@@ -41,24 +44,26 @@ std::optional<std::pair<std::size_t, DirectionValues>> parseRecord(const std::st
   const char* p = line.c_str();
   const unsigned long long index = std::strtoull(p, &end, 10);
   if (end == p || *end != ' ') return std::nullopt;
-  double x[9];
-  for (double& value : x) {
+  std::vector<double> x;
+  while (end != line.c_str() + lastSpace && x.size() < 21) {
     p = end;
-    value = std::strtod(p, &end);
-    if (end == p || !std::isfinite(value)) return std::nullopt;
+    x.push_back(std::strtod(p, &end));
+    if (end == p || !std::isfinite(x.back())) return std::nullopt;
   }
-  if (end != line.c_str() + lastSpace) return std::nullopt;
+  if (end != line.c_str() + lastSpace || (x.size() != 9 && x.size() != 21)) return std::nullopt;
   DirectionValues v;
-  v.force_N = Vec3(x[0], x[1], x[2]);
-  v.accel_mps2 = Vec3(x[3], x[4], x[5]);
-  v.torque_Nm = Vec3(x[6], x[7], x[8]);
+  v.hasParts = x.size() == 21;
+  const auto vectors = v.vectors();
+  for (std::size_t i = 0; 3 * i < x.size(); ++i) *vectors[i] = Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
   return std::make_pair(static_cast<std::size_t>(index), v);
 }
 
 bool sameBits(const DirectionValues& a, const DirectionValues& b) {
-  return std::memcmp(a.force_N.data(), b.force_N.data(), sizeof(double) * 3) == 0 &&
-         std::memcmp(a.accel_mps2.data(), b.accel_mps2.data(), sizeof(double) * 3) == 0 &&
-         std::memcmp(a.torque_Nm.data(), b.torque_Nm.data(), sizeof(double) * 3) == 0;
+  if (a.hasParts != b.hasParts) return false;
+  const auto va = a.vectors(), vb = b.vectors();
+  for (std::size_t i = 0; i < va.size(); ++i)
+    if (std::memcmp(va[i]->data(), vb[i]->data(), sizeof(double) * 3) != 0) return false;
+  return true;
 }
 
 double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }

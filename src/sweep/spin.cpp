@@ -46,6 +46,7 @@ SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tra
   table.phases = spin.phases;
   table.step_deg = spin.gammaStep_deg;
   table.metadata = metadataFor(model, settings);
+  table.effects = effectsOf(model, settings);
   const int gammas = static_cast<int>(std::round(steps)) + 1;
 
   // Every (gamma, phase) direction; along the axis (gamma 0 and 180) every phase sees the same
@@ -83,10 +84,21 @@ SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tra
       const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.spinAxes.axis_B)); };
       row.force_N += inSpinFrame(r.force_N);
       row.torque_Nm += inSpinFrame(r.torque_Nm);
+      if (table.effects.any()) {
+        row.thermal.force_N += inSpinFrame(r.thermalForce_N);
+        row.thermal.torque_Nm += inSpinFrame(r.thermalTorque_Nm);
+        row.emitters.force_N += inSpinFrame(r.emitterForce_N);
+        row.emitters.torque_Nm += inSpinFrame(r.emitterTorque_Nm);
+      }
     }
     row.force_N /= spin.phases;
     row.torque_Nm /= spin.phases;
     row.accel_mps2 = row.force_N / mass_kg;
+    for (PartValues* part : {&row.thermal, &row.emitters}) {
+      part->force_N /= spin.phases;
+      part->torque_Nm /= spin.phases;
+      part->accel_mps2 = part->force_N / mass_kg;
+    }
     table.rows.push_back(row);
   }
   return table;

@@ -129,6 +129,7 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
   table.kind = kind;
   table.step_deg = step_deg;
   table.metadata = metadataFor(model, settings);
+  table.effects = effectsOf(model, settings);
   // Exact repeats (the grid's pole rows) are traced once: keyed by both Sun vectors' bits.
   std::map<std::array<double, 6>, std::size_t> traced;
   std::vector<std::size_t> source(directions.size());
@@ -151,9 +152,20 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
     row.direction = directions[i];
     const DirectionValues& r = results[source[i]];
     row.force_N = r.force_N, row.accel_mps2 = r.accel_mps2, row.torque_Nm = r.torque_Nm;
+    if (table.effects.any()) setParts(row, r, model.spacecraft().mass_kg);
     table.rows.push_back(row);
   }
   return table;
+}
+
+TableEffects effectsOf(const SrpModel& model, const TraceSettings& settings) {
+  const Spacecraft& craft = model.spacecraft();
+  return {craft.hasThermal(), !craft.emitters.empty(), craft.hasThermal() ? settings.thermalRays : 0};
+}
+
+void setParts(SweepRow& row, const DirectionValues& v, double mass_kg) {
+  row.thermal = {v.thermalForce_N, v.thermalForce_N / mass_kg, v.thermalTorque_Nm};
+  row.emitters = {v.emitterForce_N, v.emitterForce_N / mass_kg, v.emitterTorque_Nm};
 }
 
 TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings) {

@@ -11,6 +11,13 @@ namespace {
 
 nlohmann::json array3(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 std::string text3(const Vec3& v) { return fmt::format("[{:.9e}, {:.9e}, {:.9e}]", v.x(), v.y(), v.z()); }
+nlohmann::json part(const ForcePart& p) { return {{"force_N", array3(p.force_N)}, {"torque_Nm", array3(p.torque_Nm)}}; }
+std::vector<std::string> effectsOf(const SrpResult& r) {
+  std::vector<std::string> e{"reflection"};
+  if (r.thermal) e.push_back("thermal");
+  if (r.emitters) e.push_back("emitters");
+  return e;
+}
 
 }  // namespace
 
@@ -34,14 +41,23 @@ std::string forceReportJson(const SrpResult& r) {
                   {"absorbed", r.absorbedPower_W},
                   {"escaped", r.escapedPower_W},
                   {"untraced", r.untracedPower_W}};
+  const bool parts = r.thermal || r.emitters;  // a model of sunlight alone reports as it always has
+  if (parts) {
+    j["power_W"]["emitted"] = r.emittedPower_W;
+    j["effects"] = effectsOf(r);
+    j["parts"] = {{"reflection", part(r.parts.reflection)}, {"thermal", part(r.parts.thermal)}, {"emitters", part(r.parts.emitters)}};
+  }
   j["components"] = nlohmann::json::array();
-  for (const auto& c : r.components)
-    j["components"].push_back({{"name", c.name},
-                               {"force_N", array3(c.force_N)},
-                               {"torque_Nm", array3(c.torque_Nm)},
-                               {"hits", c.hits},
-                               {"incident_W", c.incidentPower_W},
-                               {"absorbed_W", c.absorbedPower_W}});
+  for (const auto& c : r.components) {
+    nlohmann::json entry = {{"name", c.name},
+                            {"force_N", array3(c.force_N)},
+                            {"torque_Nm", array3(c.torque_Nm)},
+                            {"hits", c.hits},
+                            {"incident_W", c.incidentPower_W},
+                            {"absorbed_W", c.absorbedPower_W}};
+    if (r.thermal) entry["thermal_force_N"] = array3(c.thermalForce_N), entry["thermal_torque_Nm"] = array3(c.thermalTorque_Nm);
+    j["components"].push_back(entry);
+  }
   return j.dump(2) + "\n";
 }
 
@@ -59,8 +75,17 @@ std::string forceReportText(const SrpResult& r) {
                      r.adaptive ? "adaptive" : "uniform");
   out += fmt::format("hits_per_bounce: [{}]\n", fmt::join(r.hitsPerBounce, ", "));
   out += fmt::format("pitch_m: {}\nbounces: {}\nseconds: {:.3f}\n", r.pitch_m, r.bounces, r.seconds);
-  out += fmt::format("power_W: {{incident: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n", r.incidentPower_W,
-                     r.absorbedPower_W, r.escapedPower_W, r.untracedPower_W);
+  if (r.thermal || r.emitters) {
+    out += fmt::format("power_W: {{incident: {:.9e}, emitted: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n",
+                       r.incidentPower_W, r.emittedPower_W, r.absorbedPower_W, r.escapedPower_W, r.untracedPower_W);
+    out += "parts:\n";
+    for (const auto& [name, p] : {std::pair{"reflection", &r.parts.reflection}, std::pair{"thermal", &r.parts.thermal},
+                                  std::pair{"emitters", &r.parts.emitters}})
+      out += fmt::format("  {:<10} force_N: {}  torque_Nm: {}\n", name, text3(p->force_N), text3(p->torque_Nm));
+  } else {
+    out += fmt::format("power_W: {{incident: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n", r.incidentPower_W,
+                       r.absorbedPower_W, r.escapedPower_W, r.untracedPower_W);
+  }
   out += "components:\n";
   out += fmt::format("  {:<24} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>12}\n", "name", "fx_N", "fy_N", "fz_N", "tx_Nm",
                      "ty_Nm", "tz_Nm", "hits");

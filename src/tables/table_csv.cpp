@@ -30,6 +30,28 @@ constexpr VectorColumn kValueColumns[] = {
     {"t", "Nm", &SweepRow::torque_Nm},
 };
 
+/// The column groups of the parts, after the totals when the table has them: header
+/// `STEMx_PART_UNIT`, e.g. fx_thermal_N, tz_emitters_Nm.
+struct PartColumn {
+  const char* stem;
+  const char* unit;
+  Vec3 PartValues::*member;
+};
+constexpr PartColumn kPartColumns[] = {
+    {"f", "N", &PartValues::force_N},
+    {"a", "mps2", &PartValues::accel_mps2},
+    {"t", "Nm", &PartValues::torque_Nm},
+};
+struct PartGroup {
+  const char* name;
+  bool TableEffects::*present;
+  PartValues SweepRow::*values;
+};
+constexpr PartGroup kPartGroups[] = {
+    {"thermal", &TableEffects::thermal, &SweepRow::thermal},
+    {"emitters", &TableEffects::emitters, &SweepRow::emitters},
+};
+
 /// The label columns of each kind, and whether its rows carry the Sun vector.
 struct Labels {
   std::vector<const char*> names;
@@ -45,13 +67,25 @@ Labels labelsOf(SweepKind kind) {
   return {{"lat_deg", "lon_deg"}, true};
 }
 
-std::vector<std::string> headerOf(SweepKind kind) {
+std::vector<std::string> headerOf(SweepKind kind, const TableEffects& effects = {}) {
   const Labels labels = labelsOf(kind);
   std::vector<std::string> h(labels.names.begin(), labels.names.end());
   if (labels.sun) h.insert(h.end(), {"sun_x", "sun_y", "sun_z"});
   for (const VectorColumn& c : kValueColumns)
     for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}", c.stem, axis, c.unit));
+  for (const PartGroup& g : kPartGroups)
+    if (effects.*g.present)
+      for (const PartColumn& c : kPartColumns)
+        for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}_{}", c.stem, axis, g.name, c.unit));
   return h;
+}
+
+/// "reflection, thermal, emitters": what the totals include.
+std::string effectsText(const TableEffects& e) {
+  std::string text = "reflection";
+  for (const PartGroup& g : kPartGroups)
+    if (e.*g.present) text += std::string(", ") + g.name;
+  return text;
 }
 
 constexpr const char* kSpinFrame = "sun-spin-axis x_s, y_s, z_s (van der Ha & Lappas 2007, Eq. 4); spin averages";
@@ -152,12 +186,16 @@ std::vector<std::pair<std::string, std::string>> tableMetadataLines(const SrpTab
   }
   if (t.kind != SweepKind::List) lines.emplace_back("step_deg", fmt::format("{}", t.step_deg));
   if (t.kind == SweepKind::Spin) lines.emplace_back("frame", kSpinFrame);
+  if (t.effects.any()) {  // a table of sunlight alone has neither line
+    lines.emplace_back("effects", effectsText(t.effects));
+    lines.emplace_back("thermal_rays", fmt::format("{}", t.effects.thermalRays));
+  }
   return lines;
 }
 
 void writeTableCsv(std::ostream& out, const SrpTable& t) {
   for (const auto& [key, value] : tableMetadataLines(t)) fmt::print(out, "# {}: {}\n", key, value);
-  const std::vector<std::string> header = headerOf(t.kind);
+  const std::vector<std::string> header = headerOf(t.kind, t.effects);
   fmt::print(out, "{}\n", fmt::join(header, ","));
 
   const Labels labels = labelsOf(t.kind);
@@ -173,6 +211,10 @@ void writeTableCsv(std::ostream& out, const SrpTable& t) {
       for (int k = 0; k < 3; ++k) cell(d.sun_B[k]);
     for (const VectorColumn& c : kValueColumns)
       for (int k = 0; k < 3; ++k) cell((r.*c.member)[k]);
+    for (const PartGroup& g : kPartGroups)
+      if (t.effects.*g.present)
+        for (const PartColumn& c : kPartColumns)
+          for (int k = 0; k < 3; ++k) cell(((r.*g.values).*c.member)[k]);
     line.push_back('\n');
     out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
@@ -185,6 +227,7 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
   std::string line;
   int lineNo = 0, headerLine = 0;
   std::optional<SweepKind> headerKind;
+  TableEffects headerEffects;
   std::vector<std::pair<int, std::vector<double>>> cellsByLine;
   std::vector<std::string> header;  // the header row, once read
   while (std::getline(in, line)) {
@@ -199,11 +242,15 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
     const std::vector<std::string> cells = detail::csvCells(line);
     if (!headerKind) {
       for (const SweepKind k : {SweepKind::List, SweepKind::Eps, SweepKind::Spin})
-        if (cells == headerOf(k)) headerKind = k, header = cells;
+        for (const bool thermal : {false, true})
+          for (const bool emitters : {false, true}) {
+            const TableEffects e{thermal, emitters, 0};
+            if (cells == headerOf(k, e)) headerKind = k, header = cells, headerEffects = e;
+          }
       if (!headerKind)
         throw InputError(fileName, lineNo,
                          "not a pixsrp table: the header must be lat_deg,lon_deg (or eps_deg,perturb_deg),sun_x,...,tz_Nm, or "
-                         "gamma_deg,fx_N,...,tz_Nm for a spin table (see docs/tables.md)");
+                         "gamma_deg,fx_N,...,tz_Nm for a spin table, then the thermal and emitters columns if any (see docs/tables.md)");
       headerLine = lineNo;
       continue;
     }
@@ -225,6 +272,11 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
 
   for (const MetadataField& f : kMetadataFields) f.read(t.metadata, meta, f.key);
   t.step_deg = meta.number("step_deg", 0.0);
+  t.effects = headerEffects;
+  t.effects.thermalRays = meta.whole("thermal_rays");
+  if (meta.text("effects") && *meta.text("effects") != effectsText(t.effects))
+    throw InputError(fileName, meta.line("effects"),
+                     fmt::format("effects '{}' do not match the columns, which hold '{}'", *meta.text("effects"), effectsText(t.effects)));
   if (t.kind == SweepKind::Spin) {
     t.spinAxes.axis_B = meta.vector("spin_axis_B", Vec3::UnitZ());
     t.spinAxes.reference_B = meta.vector("phase_reference_B", Vec3::UnitX());
@@ -259,6 +311,12 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
       r.*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
       next += 3;
     }
+    for (const PartGroup& g : kPartGroups)
+      if (t.effects.*g.present)
+        for (const PartColumn& c : kPartColumns) {
+          (r.*g.values).*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
+          next += 3;
+        }
     t.rows.push_back(r);
   }
   if (t.kind == SweepKind::Spin && (t.rows.size() < 2 || t.rows.back().gamma_deg != 180.0))

@@ -4,6 +4,7 @@
 // evaluation is const) and without allocating. Bad arguments (a Sun vector that is zero, NaN or
 // infinite, a distance or mass that is not positive) throw pixsrp::InputError; nothing reaches an
 // index unchecked. See docs/library.md.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,21 @@
 
 namespace pixsrp::eval {
 
-struct SrpValue {
+/// One part of an evaluated value (docs/thermal.md).
+struct SrpPart {
   Vec3 accel_mps2 = Vec3::Zero();
   Vec3 force_N = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();
+};
+
+struct SrpValue {
+  Vec3 accel_mps2 = Vec3::Zero();  // the total: every effect the table includes
+  Vec3 force_N = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();
   bool hasTorque = false;
+  SrpPart thermal;                 // of the total, thermal re-radiation, when hasThermal
+  SrpPart emitters;                // of the total, the emitters, when hasEmitters
+  bool hasThermal = false, hasEmitters = false;
 };
 
 class SrpLookup {
@@ -45,6 +56,8 @@ class SrpLookup {
   double mass_kg() const { return mass_kg_; }
   /// The irradiance at 1 AU the forces are for [W/m^2].
   double flux_Wpm2() const { return flux_Wpm2_; }
+  /// Which effects the values include and give as parts (a Fourier model: its total only).
+  const TableEffects& effects() const { return effects_; }
 
   /// Grids: bilinear in (lon, lat) between the four nodes around the Sun's direction, continuous
   /// across lon +-180 and at the poles (a pole row is one direction). Equal to the node value at a
@@ -59,14 +72,18 @@ class SrpLookup {
   SrpValue atEps(double eps_deg, double distance_m = kAstronomicalUnit_m, double mass_kg = 0.0) const;
 
  private:
-  SrpValue finish(const Vec3& force_N, const Vec3& torque_Nm, bool hasTorque, double distance_m, double mass_kg) const;
+  /// A node's values: total force and torque, then the thermal and the emitters' force and torque.
+  using Node = std::array<Vec3, 6>;
+  static Node nodeOf(const SweepRow& row, double scale);
+  SrpValue finish(const Node& values, bool hasTorque, double distance_m, double mass_kg) const;
   Kind kind_ = Kind::LatLonGrid;
   double mass_kg_ = 0.0;
   double flux_Wpm2_ = kDefaultFlux_Wpm2;
   double lonStep_deg_ = 0.0, latStep_deg_ = 0.0;
   int nLat_ = 0, nLon_ = 0;              // grid cells: nodes are (nLon_ + 1) x (nLat_ + 1)
   bool hasTorque_ = true;
-  std::vector<Vec3> force_N_, torque_Nm_;  // grid nodes lon-major, or EPS rows
+  TableEffects effects_;
+  std::vector<Node> nodes_;              // grid nodes lon-major, or EPS rows
   std::vector<double> eps_deg_;
   FourierModel fourier_;  // accelerations at 1 AU, scaled to the flux; force = accel x table mass
   std::string source_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // The checkpoint of a sweep (`--checkpoint FILE`): the directions traced so far, saved as each one
 // finishes, so that a run stopped at any moment can be resumed (`--resume`) into the same table.
 //
@@ -20,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "pixsrp/trace/srp_result.h"
 #include "pixsrp/vec.h"
 
 namespace pixsrp {
@@ -29,6 +31,25 @@ struct DirectionValues {
   Vec3 force_N = Vec3::Zero();
   Vec3 accel_mps2 = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+  // The parts besides reflection (docs/thermal.md), when the model has them.
+  bool hasParts = false;
+  Vec3 thermalForce_N = Vec3::Zero(), thermalTorque_Nm = Vec3::Zero();
+  Vec3 emitterForce_N = Vec3::Zero(), emitterTorque_Nm = Vec3::Zero();
+
+  static DirectionValues of(const SrpResult& r) {
+    DirectionValues v{r.force_N, r.accel_mps2, r.torque_Nm};
+    v.hasParts = r.thermal || r.emitters;
+    v.thermalForce_N = r.parts.thermal.force_N, v.thermalTorque_Nm = r.parts.thermal.torque_Nm;
+    v.emitterForce_N = r.parts.emitters.force_N, v.emitterTorque_Nm = r.parts.emitters.torque_Nm;
+    return v;
+  }
+  /// The vectors in record order: total force, acceleration, torque, then the parts' force and torque.
+  std::array<const Vec3*, 7> vectors() const {
+    return {&force_N, &accel_mps2, &torque_Nm, &thermalForce_N, &thermalTorque_Nm, &emitterForce_N, &emitterTorque_Nm};
+  }
+  std::array<Vec3*, 7> vectors() {
+    return {&force_N, &accel_mps2, &torque_Nm, &thermalForce_N, &thermalTorque_Nm, &emitterForce_N, &emitterTorque_Nm};
+  }
 };
 
 /// What a run is: the fields a checkpoint's header records, in order. A checkpoint resumes only

@@ -43,5 +43,11 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
 /// there to read, mass, centre of mass, settings, UTC now); the caller fills in the command line.
 TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
 
+/// Which effects a table of `model` includes (its thermal models, its emitters, the thermal rays).
+TableEffects effectsOf(const SrpModel& model, const TraceSettings& settings);
+
+/// A table row's parts from a direction's values, accelerations for `mass_kg`.
+void setParts(SweepRow& row, const DirectionValues& values, double mass_kg);
+
 
 }  // namespace pixsrp

@@ -46,14 +46,33 @@ struct TableMetadata {
   std::string utcTime;                  // ISO 8601
 };
 
+/// One part of a row's values (docs/thermal.md): the force, acceleration and torque of one kind
+/// of photons, in the row's frame.
+struct PartValues {
+  Vec3 force_N = Vec3::Zero();
+  Vec3 accel_mps2 = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();
+};
+
 /// One row: its direction (or, in a spin table, its solar aspect angle) and the values there.
 /// A new column is a member here and one line of the column list in table_csv.cpp.
 struct SweepRow {
   SweepDirection direction;
   double gamma_deg = 0.0;         // spin tables: the solar aspect angle
-  Vec3 force_N = Vec3::Zero();    // at 1 AU; spin tables in the sun-spin-axis frame x_s, y_s, z_s
+  Vec3 force_N = Vec3::Zero();    // the total, at 1 AU; spin tables in the sun-spin-axis frame x_s, y_s, z_s
   Vec3 accel_mps2 = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
+  PartValues thermal;             // of the total, thermal re-radiation (SrpTable::hasThermal)
+  PartValues emitters;            // of the total, the emitters (SrpTable::hasEmitters)
+};
+
+/// Which effects a table's totals include, besides reflected and absorbed sunlight.
+struct TableEffects {
+  bool thermal = false;   // thermal re-radiation: its part has columns of its own
+  bool emitters = false;  // power the spacecraft emits: likewise
+  int thermalRays = 0;    // infrared rays per emitting side (0: the heat's recoil, untraced)
+
+  bool any() const { return thermal || emitters; }
 };
 
 struct SrpTable {
@@ -66,9 +85,15 @@ struct SrpTable {
   SpinAxes spinAxes;              // spin tables
   int phases = 0;                 // spin tables: spin phases averaged per gamma
   bool hasTorque = true;          // false for a SPAD file without torque columns
+  TableEffects effects;           // the `effects` metadata and the part columns
   std::vector<SweepRow> rows;
 
   double lonStep() const { return lonStep_deg > 0.0 ? lonStep_deg : step_deg; }
 };
+
+/// The table with the thermal part (`thermal`) and/or the emitters' part (`emitters`) taken out
+/// of its totals and its columns, for a user who models those effects elsewhere (`--exclude`).
+/// Throws std::invalid_argument when the table does not include an effect asked to be excluded.
+SrpTable excludeParts(SrpTable table, bool thermal, bool emitters);
 
 }  // namespace pixsrp

@@ -2,20 +2,25 @@
 # panel carrying a cylindrical L-band antenna array, and two sun-tracking solar wings on the +Y
 # and -Y yokes. Body frame as in Ziebart 2004:
 # +Z to the Earth (antenna boresight), +Y along the solar-array axis, X completing the set.
+# Thermal (docs/thermal.md): the MLI bus re-emits at once what it absorbs (insulated, the Galileo
+# metadata's convention); the wings are thin plates in equilibrium that turn 12 % of the incident
+# sunlight into electricity and radiate the rest of what they absorb from cells and back in
+# proportion to their emissivities; the navigation antenna radiates 85 W of L-band to the Earth.
 name: GNSS box-wing (GPS IIR-like)
 units: m
 mass: 1080.0
 center_of_mass: [0.0, 0.0, 0.0]
 materials:
-  mli:     {specular: 0.0, diffuse: 0.06}                 # black Kapton MLI blanket
-  radiator: {specular: 0.60, diffuse: 0.20}               # OSR radiator panels
-  antenna: {reflectivity: 0.20, specularity: 0.0}
-  cells:   {reflectivity: 0.28, specularity: 0.85}        # solar cells (front of the wings)
-  wing_back: {specular: 0.0, diffuse: 0.10}               # back of the wings
+  mli:     {specular: 0.0, diffuse: 0.06, emissivity: 0.80}                # black Kapton MLI blanket
+  radiator: {specular: 0.60, diffuse: 0.20, emissivity: 0.80}              # OSR radiator panels
+  antenna: {reflectivity: 0.20, specularity: 0.0, emissivity: 0.85}
+  cells:   {reflectivity: 0.28, specularity: 0.85, emissivity: 0.82}       # solar cells (front of the wings)
+  wing_back: {specular: 0.0, diffuse: 0.10, emissivity: 0.88}              # back of the wings
 components:
   - name: bus
     box: {center: [0, 0, 0], size: [1.9, 1.7, 2.0]}
     material: mli
+    thermal: insulated
   - name: radiator_px
     polygon: [[0.951, -0.7, -0.8], [0.951, 0.7, -0.8], [0.951, 0.7, 0.8], [0.951, -0.7, 0.8]]
     material: radiator
@@ -32,10 +37,12 @@ components:
     polygon: [[0, 1.5, -1.0], [0, 5.3, -1.0], [0, 5.3, 1.0], [0, 1.5, 1.0]]   # front +X at angle 0
     material: cells
     back_material: wing_back
+    thermal: {two_sided: {electrical_efficiency: 0.12}}
   - name: wing_my
     polygon: [[0, -1.5, -1.0], [0, -1.5, 1.0], [0, -5.3, 1.0], [0, -5.3, -1.0]]
     material: cells
     back_material: wing_back
+    thermal: {two_sided: {electrical_efficiency: 0.12}}
 articulations:
   - name: solar_arrays
     components: [wing_py, wing_my]
@@ -43,3 +50,8 @@ articulations:
     pivot: [0, 0, 0]
     normal: [1, 0, 0]
     mode: sun_tracking
+emitters:
+  - name: nav_antenna                  # L-band navigation signal: recoil -(P/c) u, away from the Earth
+    power_W: 85.0
+    direction: [0, 0, 1]
+    position: [0, 0, 1.35]

@@ -1,6 +1,9 @@
 #include "pixsrp/geometry/model_check.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <set>
 
 #include <algorithm>
 #include <cmath>
@@ -153,6 +156,35 @@ void checkMeshes(const Spacecraft& craft, const CheckOptions& options, double sc
     }
 }
 
+/// "0.8", or "-" for a side without emissivity.
+std::string emissivityText(const Material& m) { return m.infrared.emissivity ? fmt::format("{}", *m.infrared.emissivity) : "-"; }
+
+/// The emissivities of a component's sides ("front 0.8, back 0.88"; per mesh material), and a
+/// warning where a component that re-radiates has a side without one.
+void describeThermal(const Spacecraft& craft, const Component& c, ComponentSummary& cs, std::vector<ModelWarning>& out) {
+  cs.thermal = c.thermal.kind == ThermalModel::Kind::TwoSided ? fmt::format("two_sided eta={}", c.thermal.electricalEfficiency)
+                                                              : thermalName(c.thermal.kind);
+  std::vector<std::string> sides;
+  std::vector<std::string> missing;
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t p = 0; p < primitiveCount(c.shape); ++p) pairs.insert({c.materialOf(p, true), c.materialOf(p, false)});
+  for (const auto& [f, b] : pairs) {
+    const Material& front = craft.materials[static_cast<std::size_t>(f)];
+    const Material& back = craft.materials[static_cast<std::size_t>(b)];
+    sides.push_back(fmt::format("front {}, back {}", emissivityText(front), emissivityText(back)));
+    for (const Material* m : {&front, &back})
+      if (!m->infrared.emissivity && std::find(missing.begin(), missing.end(), m->name) == missing.end()) missing.push_back(m->name);
+  }
+  cs.emissivity = fmt::format("{}", fmt::join(sides, "; "));
+  if (c.thermal.on())
+    for (const std::string& name : missing)
+      out.push_back({c.name,
+                     fmt::format("thermal {}: material '{}' has no emissivity; its side re-emits what it absorbs all the same, but "
+                                 "absorbs no infrared, and --thermal-rays refuses the model until it has one",
+                                 thermalName(c.thermal.kind), name),
+                     ModelWarning::Severity::Warning, c.sourceLine});
+}
+
 }  // namespace
 
 ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& options) {
@@ -168,6 +200,7 @@ ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& option
     const std::string kind = c.tessellation ? fmt::format("{} (tessellate {})", c.kind, c.tessellation) : c.kind;
     ComponentSummary cs{c.name, kind, primitiveCount(c.shape), area_m2(c.shape),
                         c.articulation >= 0 ? craft.articulations[c.articulation].name : std::string()};
+    describeThermal(craft, c, cs, s.warnings);
     s.triangles += std::holds_alternative<TriangleMesh>(c.shape) ? cs.primitives : 0;
     s.area_m2 += cs.area_m2;
     for (std::size_t p = 0; p < cs.primitives; ++p) {
@@ -177,6 +210,11 @@ ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& option
     }
     s.components.push_back(std::move(cs));
   }
+  s.thermal = craft.hasThermal();
+  for (const Emitter& e : craft.emitters)
+    s.emitters.push_back({e.name, e.kind == Emitter::Kind::Beam ? "beam" : "lambertian", e.power_W,
+                          e.kind == Emitter::Kind::Beam ? fmt::format("direction [{}, {}, {}]", e.direction.x(), e.direction.y(), e.direction.z())
+                                                        : fmt::format("component {}", craft.components[static_cast<std::size_t>(e.component)].name)});
   checkMeshes(craft, options, scale, s.warnings);
   if (craft.centerOfMass_m.x() < s.bounds.lo.x() || craft.centerOfMass_m.y() < s.bounds.lo.y() ||
       craft.centerOfMass_m.z() < s.bounds.lo.z() || craft.centerOfMass_m.x() > s.bounds.hi.x() ||

@@ -106,6 +106,14 @@ std::string checkReportText(const ModelSummary& s) {
   out += fmt::format("\n  {:<24} {:<26} {:>10} {:>14}  {}\n", "component", "kind", "prims", "area_m2", "articulation");
   for (const auto& c : s.components)
     out += fmt::format("  {:<24} {:<26} {:>10} {:>14.6f}  {}\n", c.name, c.kind, c.primitives, c.area_m2, c.articulation);
+  if (s.thermal || !s.emitters.empty()) {  // the thermal table only for a model that re-radiates or emits
+    out += fmt::format("\n  {:<24} {:<22} {}\n", "component", "thermal", "emissivity (front, back)");
+    for (const auto& c : s.components) out += fmt::format("  {:<24} {:<22} {}\n", c.name, c.thermal, c.emissivity);
+  }
+  if (!s.emitters.empty()) {
+    out += fmt::format("\n  {:<24} {:<12} {:>10}  {}\n", "emitter", "kind", "power_W", "where");
+    for (const auto& e : s.emitters) out += fmt::format("  {:<24} {:<12} {:>10}  {}\n", e.name, e.kind, e.power_W, e.where);
+  }
   out += fmt::format("\n  {:<24} {:>14} {:>14}\n", "material", "front_m2", "back_m2");
   for (const auto& m : s.materials) out += fmt::format("  {:<24} {:>14.6f} {:>14.6f}\n", m.name, m.front_m2, m.back_m2);
   const std::size_t errors = errorCount(s);

@@ -22,7 +22,10 @@ run() {  # run NAME ARGS...: stdout to NAME.txt
   "$pixsrp" "$@" >"$out/$name.txt" 2>"$work/err" || { echo "FAIL: $*"; cat "$work/err"; fail=1; }
 }
 q="--quiet --threads 2"
-bw="$models/gnss_boxwing.yaml"
+# The box-wing of sunlight alone, as it was bundled before it had thermal blocks (the same bytes,
+# so the same checksum in the tables); the bundled one, with its thermal models and antenna, below.
+bw="$here/models/gnss_boxwing.yaml"
+th="$models/gnss_boxwing.yaml"
 run force_boxwing force "$bw" --sun 0.3,-0.5,0.8 --pitch 1cm --json $q
 run force_boxwing_hits force "$bw" --sun 0.3,-0.5,0.8 --pitch 6cm --json --hits "$out/boxwing_hits.ply" $q
 run force_boxwing_eps force "$bw" --eps 37 --perturb-deg 4 --pitch 1cm $q
@@ -51,6 +54,13 @@ run eval_spad eval "$out/grid15.spo" --sun 0.2,0.7,-0.1 --mass 1080 --json
 run eval_eps eval "$out/eps5.csv" --eps 47.5 --distance-au 1.3
 run eval_fourier eval "$out/eps5.fourier.json" --eps 47.5 --json
 for m in "$models"/*.yaml; do run "check_$(basename "$m" .yaml)" check "$m"; done
+# Thermal re-radiation and emitters (docs/thermal.md).
+run force_thermal force "$th" --sun 0.3,-0.5,0.8 --pitch 1cm --json $q
+run force_thermal_rays force "$th" --eps 37 --pitch 3cm --thermal-rays 4 --json $q
+run eps_thermal eps "$th" --step 10 --pitch 2cm -o "$out/eps10_thermal.csv" $q
+run grid_thermal_spad grid "$th" --step 30 --pitch 2cm --format spad --exclude emitters -o "$out/grid30_thermal.spo" $q
+run spin_thermal spin "$th" --axis 0,1,0 --phases 4 --gamma-step 30 --pitch 3cm -o "$out/spin_thermal.csv" $q
+run eval_thermal eval "$out/eps10_thermal.csv" --eps 47.5 --json
 
 # What may differ between runs of the same inputs: the version, the time, the command line and
 # the spin table's path (temporary), the folder the models are in, the tracing time.

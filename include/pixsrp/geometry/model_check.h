@@ -22,6 +22,15 @@ struct ComponentSummary {
   std::size_t primitives = 0;  // triangles, or 1 for an analytic surface
   double area_m2 = 0.0;
   std::string articulation;    // empty when fixed to the body
+  std::string thermal;         // its thermal model (none, insulated, two_sided eta=..., isothermal)
+  std::string emissivity;      // the front and back emissivities it will use, "-" where a side has none
+};
+
+struct EmitterSummary {
+  std::string name;
+  std::string kind;   // "beam" or "lambertian"
+  double power_W = 0.0;
+  std::string where;  // the beam's direction, or the radiator's component
 };
 
 struct MaterialArea {
@@ -40,6 +49,8 @@ struct ModelSummary {
   double area_m2 = 0.0;
   std::vector<ComponentSummary> components;
   std::vector<MaterialArea> materials;
+  std::vector<EmitterSummary> emitters;
+  bool thermal = false;  // some component re-radiates
   std::vector<ModelWarning> warnings;
 };
 
@@ -55,7 +66,8 @@ struct CheckOptions {
 /// - warnings: open meshes (fine for a sheet), non-manifold or inconsistently wound meshes,
 ///   degenerate (zero-area) and duplicated faces, self-intersecting meshes, components whose faces
 ///   cross, components with faces that coincide (overlap in the same plane, facing the same way),
-///   a centre of mass outside the bounds.
+///   a centre of mass outside the bounds, a component with a thermal model whose side has no
+///   emissivity (the infrared of --thermal-rays has none to be absorbed with there).
 /// Non-planar and self-crossing polygons are rejected when the file is read (spacecraft_loader).
 ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& options = {});
 

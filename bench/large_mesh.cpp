@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   Spacecraft craft;
   craft.name = "large mesh";
   craft.mass_kg = 1000.0;
-  craft.materials.push_back({"paint", Optics{0.5, 0.4}});
+  craft.materials.push_back({"paint", Optics{0.5, 0.4}, {}, 0});
   Component c;
   c.name = "mesh_sphere";
   c.kind = "mesh";

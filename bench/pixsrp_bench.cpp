@@ -3,10 +3,15 @@
 // kernel): rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
 // (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive one.
 // Prints figures; asserts nothing but that the kernel and bare Embree see the same hits.
+// For a model with thermal models or emitters, also the cost of thermal re-radiation: the same
+// directions with it off (a copy of the model without thermal models and emitters), on, and traced
+// with 8 infrared rays, interleaved and the fastest of 5 rounds kept, and the Monte Carlo scatter of
+// the force with 8 rays over seeds (docs/thermal.md).
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -59,6 +64,8 @@ void print(const char* what, const Figures& f, const Figures& one, double direct
              static_cast<double>(f.primaryRays) / f.seconds * 1e-6, static_cast<double>(f.rays) / f.seconds * 1e-6, f.seconds / directions,
              static_cast<double>(f.primaryHits) / static_cast<double>(f.primaryRays), one.seconds / f.seconds);
 }
+
+void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m);
 
 int benchModel(const std::string& path, double pitch_m) {
   const Spacecraft craft = loadSpacecraft(path);
@@ -115,7 +122,67 @@ int benchModel(const std::string& path, double pitch_m) {
     }
     if (!run.bareEmbree && !run.adaptive && run.bounces == 0) agree = byThreads[1].primaryHits == byThreads[0].primaryHits;
   }
+  benchThermal(craft, suns, pitch_m);
   return agree ? 0 : 1;
+}
+
+/// Seconds per direction of `model` over `suns`, the fastest of `rounds` (interleaved by the caller).
+double secondsPerDirection(const SrpModel& model, const std::vector<Vec3>& suns, const TraceSettings& s) {
+  const auto t0 = Clock::now();
+  for (const Vec3& sun : suns) (void)model.compute(sun, s);
+  return seconds(t0) / static_cast<double>(suns.size());
+}
+
+void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m) {
+  if (!craft.hasParts()) return;
+  Spacecraft cold = craft;
+  for (Component& c : cold.components) c.thermal = {};
+  cold.emitters.clear();
+  const SrpModel on{Spacecraft(craft)}, off{std::move(cold)};
+  struct Case {
+    const char* name;
+    const SrpModel* model;
+    bool adaptive;
+    int thermalRays;
+    double best = 1e300;
+  };
+  Case cases[] = {{"thermal off, adaptive", &off, true, 0},   {"thermal on, adaptive", &on, true, 0},
+                  {"thermal off, uniform", &off, false, 0},   {"thermal on, uniform", &on, false, 0},
+                  {"thermal rays K = 8, uniform", &on, false, 8}};
+  for (int round = 0; round < 5; ++round)
+    for (Case& c : cases) {
+      TraceSettings s;
+      s.pitch_m = pitch_m;
+      s.adaptive = c.adaptive;
+      s.thermalRays = c.thermalRays;
+      c.best = std::min(c.best, secondsPerDirection(*c.model, suns, s));
+    }
+  fmt::print("  thermal re-radiation, 3 bounces, every thread; s/dir, the fastest of 5 interleaved rounds:\n");
+  for (const Case& c : cases) fmt::print("    {:<30} {:>9.4f}\n", c.name, c.best);
+  fmt::print("    cost of thermal on: adaptive {:+.1f} %, uniform {:+.1f} %; K = 8 rays over uniform on: {:.2f}x\n",
+             100.0 * (cases[1].best / cases[0].best - 1.0), 100.0 * (cases[3].best / cases[2].best - 1.0), cases[4].best / cases[3].best);
+  // Monte Carlo scatter of K = 8 rays: the force over 8 seeds at one direction.
+  const Vec3 sun = sunFromEps(30.0);
+  std::vector<SrpResult> runs;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    TraceSettings s;
+    s.pitch_m = pitch_m;
+    s.thermalRays = 8;
+    s.seed = seed;
+    runs.push_back(on.compute(sun, s));
+  }
+  Vec3 mean = Vec3::Zero(), thermalMean = Vec3::Zero();
+  for (const auto& r : runs) mean += r.force_N / 8.0, thermalMean += r.parts.thermal.force_N / 8.0;
+  double var = 0.0, thermalVar = 0.0;
+  for (const auto& r : runs) var += (r.force_N - mean).squaredNorm() / 7.0, thermalVar += (r.parts.thermal.force_N - thermalMean).squaredNorm() / 7.0;
+  TraceSettings plain;
+  plain.pitch_m = pitch_m;
+  plain.adaptive = false;
+  const SrpResult untraced = on.compute(sun, plain);
+  fmt::print("    K = 8 at EPS 30, 8 seeds: force scatter {:.2e} of |F|, thermal part scatter {:.2e} of its size; traced minus untraced "
+             "thermal part {:.2e} of |F|\n",
+             std::sqrt(var) / mean.norm(), std::sqrt(thermalVar) / thermalMean.norm(),
+             (thermalMean - untraced.parts.thermal.force_N).norm() / mean.norm());
 }
 
 }  // namespace

@@ -76,5 +76,21 @@ expect_bad "silhouette without --sun" "go together" "" check "$work/open.yaml" -
 "$pixsrp" check "$work/open.yaml" --silhouette --sun 0,0,1 >"$work/out" 2>&1 || { echo "FAIL: check --silhouette"; cat "$work/out"; fail=1; }
 grep -q '^silhouette_area_m2: 1.000000000$' "$work/out" || { echo "FAIL: silhouette area of the sheet"; cat "$work/out"; fail=1; }
 
+# Thermal: infrared rays need every emissivity; --exclude needs the part.
+cat >"$work/warm.yaml" <<'YAML'
+mass: 10
+materials:
+  m: {specular: 0.1, diffuse: 0.2}
+components:
+  - polygon: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+    material: m
+    thermal: insulated
+YAML
+expect_bad "thermal rays without emissivity" "^$work/warm.yaml:3: error: material 'm' needs 'emissivity'" "$work/hits.ply" force "$work/warm.yaml" --sun 0,0,1 --thermal-rays 4 --hits "$work/hits.ply"
+expect_bad "exclude emitters of none" "^--exclude: error: .*has no emitters" "$work/grid.csv" grid "$work/warm.yaml" --step 90 --exclude emitters -o "$work/grid.csv"
+expect_bad "exclude what" "exclude" "$work/grid.csv" grid "$work/warm.yaml" --step 90 --exclude antenna -o "$work/grid.csv"
+"$pixsrp" check "$work/warm.yaml" >"$work/out" 2>&1
+grep -q "warning: component 'polygon#1': thermal insulated: material 'm' has no emissivity" "$work/out" || { echo "FAIL: check warns of the missing emissivity"; cat "$work/out"; fail=1; }
+
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi
 exit $fail

@@ -42,7 +42,7 @@ inline Spacecraft craftOf(std::vector<Shape> shapes, std::vector<Optics> optics,
   c.name = "test";
   c.mass_kg = mass_kg;
   c.centerOfMass_m = com;
-  for (std::size_t i = 0; i < optics.size(); ++i) c.materials.push_back({"m" + std::to_string(i), optics[i]});
+  for (std::size_t i = 0; i < optics.size(); ++i) c.materials.push_back({"m" + std::to_string(i), optics[i], {}, 0});
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     Component comp;
     comp.name = "c" + std::to_string(i);

@@ -60,6 +60,7 @@ def settings(
     pitch: Length = "5mm",
     bounces: int = 3,
     diffuse_rays: int = 0,
+    thermal_rays: int = 0,
     seed: int = DEFAULT_SEED,
     flux_Wpm2: float = DEFAULT_FLUX_Wpm2,
     threads: int = 0,
@@ -68,14 +69,15 @@ def settings(
     """The tracing options of every command (``--pitch``, ``--bounces``, ...), with their defaults.
 
     ``threads`` is how the trace runs, not what it computes: the library takes it apart from the rest."""
-    if bounces < 0 or diffuse_rays < 0 or threads < 0:
-        raise ValueError("bounces, diffuse_rays and threads must not be negative")
+    if bounces < 0 or diffuse_rays < 0 or thermal_rays < 0 or threads < 0:
+        raise ValueError("bounces, diffuse_rays, thermal_rays and threads must not be negative")
     if not (flux_Wpm2 > 0.0 and math.isfinite(flux_Wpm2)):
         raise ValueError("the flux must be a positive number")
     s = TraceSettings()
     s.pitch_m = length_m(pitch)
     s.bounces = int(bounces)
     s.diffuse_rays = int(diffuse_rays)
+    s.thermal_rays = int(thermal_rays)
     s.seed = int(seed)
     s.flux_Wpm2 = float(flux_Wpm2)
     s.threads = int(threads)
@@ -260,7 +262,8 @@ class Lookup:
         return np.ascontiguousarray(d.reshape(-1))
 
     def at_sun(self, sun_B, distance_m=None, distance_au=None, mass_kg: float = 0.0) -> dict:
-        """Sun direction(s) in B (3 or n x 3, any length): ``{"accel_mps2", "force_N", "torque_Nm"}`` arrays, n x 3."""
+        """Sun direction(s) in B (3 or n x 3, any length): ``{"accel_mps2", "force_N", "torque_Nm"}`` arrays, n x 3, and
+        for a table with thermal or emitters parts ``"parts": {"thermal": {...}, "emitters": {...}}`` of the same arrays."""
         if mass_kg < 0.0:
             raise ValueError("the mass must be positive")
         return self._l.at_sun(_vectors(sun_B, "sun_B"), self._distance(distance_m, distance_au), float(mass_kg))

@@ -1,5 +1,5 @@
-"""Pictures of SRP models (matplotlib): lat/lon maps, EPS curves with their Fourier fit, spin tables, spin-axis
-drift tracks and hit point clouds. Each function draws into a new figure (or the axes given) and returns the
+"""Pictures of SRP models (matplotlib): lat/lon maps, EPS curves with their Fourier fit, the parts of the force
+(reflection, thermal, emitters), spin tables, spin-axis drift tracks and hit point clouds. Each function draws into a new figure (or the axes given) and returns the
 figure and what it drew, so that a script can adjust it; :func:`main` is the ``pixsrp-plot`` command.
 
 Accelerations are drawn in nm/s^2 (the unit POD analysts read SRP in), forces in micronewtons, torques in
@@ -120,6 +120,47 @@ def plot_eps(table, order: Optional[int] = None):
     bottom.axhline(0.0, color="0.5", lw=0.5)
     bottom.set_xlim(eps.min(), eps.max())
     return fig, fit
+
+
+PARTS = ("reflection", "thermal", "emitters")
+
+
+def table_parts(table) -> dict:
+    """A table's accelerations by part (m/s^2, rows x 3): ``total``, ``reflection`` (the total less the other parts) and
+    each of ``thermal`` and ``emitters`` the table has."""
+    total = np.asarray(table.accel_mps2)
+    parts = {"total": total}
+    others = [name for name in PARTS[1:] if name in table.effects]
+    if not others:
+        raise ValueError("the table has no thermal or emitters parts: its model re-radiates nothing and emits nothing")
+    rest = total.copy()
+    for name in others:
+        parts[name] = np.asarray(table.part(name)["accel_mps2"])
+        rest = rest - parts[name]
+    parts["reflection"] = rest
+    return parts
+
+
+def plot_parts(table):
+    """The parts of an EPS or spin table's acceleration (nm/s^2) against its angle, one panel per axis: the total,
+    reflected and absorbed sunlight, thermal re-radiation and the emitters. Returns (figure, {part: rows x 3})."""
+    if table.kind not in ("eps", "spin"):
+        raise ValueError(f"parts are drawn against EPS or the solar aspect angle, not for a '{table.kind}' table")
+    parts = table_parts(table)
+    angle = np.asarray(table.eps_deg if table.kind == "eps" else table.gamma_deg)
+    fig, axes = _figure(nrows=3, layout="constrained", sharex=True)
+    styles = {"total": ("k", "-", 1.6), "reflection": ("C0", "--", 1.0), "thermal": ("C3", "-", 1.0), "emitters": ("C2", ":", 1.2)}
+    for k, a in enumerate(axes):
+        for name, values in parts.items():
+            colour, line, width = styles[name]
+            a.plot(angle, values[:, k] * NM, line, color=colour, lw=width, label=name)
+        a.set_ylabel(f"a_{'xyz'[k]} [nm/s$^2$]")
+        a.axhline(0.0, color="0.6", lw=0.5)
+    axes[0].legend(ncol=4, fontsize="small")
+    axes[0].set_title(_title(table, "parts of the acceleration at 1 AU"))
+    axes[-1].set_xlabel("EPS angle [deg]" if table.kind == "eps" else "solar aspect angle [deg]")
+    axes[-1].set_xlim(angle.min(), angle.max())
+    return fig, parts
 
 
 def plot_spin(table):
@@ -251,9 +292,13 @@ def _title(table, what: str) -> str:
     return f"{what}: {model}, pitch {float(pitch) * 1e3:g} mm" if model and pitch else what
 
 
-def plot_file(paths: Sequence[str], quantity: Optional[str] = None, order: Optional[int] = None):
-    """Whatever the file(s) hold, as ``pixsrp-plot`` draws it: a figure."""
+def plot_file(paths: Sequence[str], quantity: Optional[str] = None, order: Optional[int] = None, parts: bool = False):
+    """Whatever the file(s) hold, as ``pixsrp-plot`` draws it: a figure. ``parts``: an EPS or spin table's parts."""
     first = paths[0]
+    if parts:
+        if len(paths) > 1 or first.endswith(".ply"):
+            raise ValueError("--parts draws one EPS or spin table")
+        return plot_parts(read_table(first))[0]
     if first.endswith(".ply"):
         return plot_hits(read_hits(first))[0]
     kind = _table_kind(first)
@@ -293,11 +338,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--quantity", choices=["all", "norm", "ax", "ay", "az"], default=None,
                         help="grids: one map of this quantity instead of all four")
     parser.add_argument("--fourier-order", type=int, default=None, help="EPS tables: order of the fit drawn")
+    parser.add_argument("--parts", action="store_true",
+                        help="EPS and spin tables: the acceleration's parts (reflection, thermal, emitters) instead")
     parser.add_argument("--dpi", type=int, default=100)
     args = parser.parse_args(argv)
     plt.switch_backend("Agg")  # files only: no display needed
     try:
-        fig = plot_file(args.tables, args.quantity, args.fourier_order)
+        fig = plot_file(args.tables, args.quantity, args.fourier_order, args.parts)
     except (ValueError, OSError) as e:
         print(f"pixsrp-plot: error: {e}", file=sys.stderr)
         return 2

@@ -27,6 +27,7 @@ using eval::SrpLookup;
 using eval::SrpValue;
 
 /// n values of a lookup as {"accel_mps2", "force_N", "torque_Nm"} arrays, n x 3.
+/// With parts in the table, d["parts"] = {"thermal": {...}, "emitters": {...}} of the same arrays.
 nb::dict valuesDict(const std::vector<SrpValue>& values) {
   std::vector<Vec3> a, f, t;
   for (const SrpValue& v : values) a.push_back(v.accel_mps2), f.push_back(v.force_N), t.push_back(v.torque_Nm);
@@ -34,6 +35,20 @@ nb::dict valuesDict(const std::vector<SrpValue>& values) {
   d["accel_mps2"] = toNumpy(a);
   d["force_N"] = toNumpy(f);
   if (values.empty() || values.front().hasTorque) d["torque_Nm"] = toNumpy(t);
+  if (values.empty()) return d;
+  nb::dict parts;
+  for (const auto& [name, present, member] : {std::tuple{"thermal", values.front().hasThermal, &SrpValue::thermal},
+                                              std::tuple{"emitters", values.front().hasEmitters, &SrpValue::emitters}}) {
+    if (!present) continue;
+    std::vector<Vec3> pa, pf, pt;
+    for (const SrpValue& v : values) pa.push_back((v.*member).accel_mps2), pf.push_back((v.*member).force_N), pt.push_back((v.*member).torque_Nm);
+    nb::dict part;
+    part["accel_mps2"] = toNumpy(pa);
+    part["force_N"] = toNumpy(pf);
+    part["torque_Nm"] = toNumpy(pt);
+    parts[name] = part;
+  }
+  if (parts.size() > 0) d["parts"] = parts;
   return d;
 }
 

@@ -110,6 +110,7 @@ void bindModel(nb::module_& m) {
       .def_rw("pitch_m", &PyTraceSettings::pitch_m)
       .def_rw("bounces", &PyTraceSettings::bounces)
       .def_rw("diffuse_rays", &PyTraceSettings::diffuseRays)
+      .def_rw("thermal_rays", &PyTraceSettings::thermalRays)
       .def_rw("seed", &PyTraceSettings::seed)
       .def_rw("flux_Wpm2", &PyTraceSettings::flux_Wpm2)
       .def_rw("threads", &PyTraceSettings::threads)
@@ -132,6 +133,28 @@ void bindModel(nb::module_& m) {
       .def_ro("absorbed_power_W", &SrpResult::absorbedPower_W)
       .def_ro("escaped_power_W", &SrpResult::escapedPower_W)
       .def_ro("untraced_power_W", &SrpResult::untracedPower_W)
+      .def_ro("emitted_power_W", &SrpResult::emittedPower_W)
+      .def_prop_ro("effects",
+                   [](const SrpResult& r) {
+                     std::vector<std::string> e{"reflection"};
+                     if (r.thermal) e.push_back("thermal");
+                     if (r.emitters) e.push_back("emitters");
+                     return e;
+                   })
+      .def_prop_ro(
+          "parts",
+          [](const SrpResult& r) {
+            nb::dict d;
+            for (const auto& [name, p] : {std::pair{"reflection", &r.parts.reflection}, std::pair{"thermal", &r.parts.thermal},
+                                          std::pair{"emitters", &r.parts.emitters}}) {
+              nb::dict part;
+              part["force_N"] = toNumpy(p->force_N);
+              part["torque_Nm"] = toNumpy(p->torque_Nm);
+              d[name] = part;
+            }
+            return d;
+          },
+          "{'reflection' | 'thermal' | 'emitters': {'force_N', 'torque_Nm'}}, summing to the totals")
       .def_ro("seconds", &SrpResult::seconds)
       .def_ro("pitch_m", &SrpResult::pitch_m)
       .def_ro("bounces", &SrpResult::bounces)
@@ -145,6 +168,8 @@ void bindModel(nb::module_& m) {
                    [](const SrpResult& r) { return vectorColumn(r.components, [](const ComponentResult& c) { return c.force_N; }); })
       .def_prop_ro("component_torque_Nm",
                    [](const SrpResult& r) { return vectorColumn(r.components, [](const ComponentResult& c) { return c.torque_Nm; }); })
+      .def_prop_ro("component_thermal_force_N",
+                   [](const SrpResult& r) { return vectorColumn(r.components, [](const ComponentResult& c) { return c.thermalForce_N; }); })
       .def_prop_ro("hit_points_B",
                    [](const SrpResult& r) { return vectorColumn(r.hits, [](const HitRecord& h) { return h.point_B; }); })
       .def_prop_ro("hit_normals_B",

@@ -61,6 +61,33 @@ void bindTables(nb::module_& m) {
       .def_prop_ro("force_N", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.force_N; }); })
       .def_prop_ro("accel_mps2", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.accel_mps2; }); })
       .def_prop_ro("torque_Nm", [](const SrpTable& t) { return vectorColumn(t.rows, [](const SweepRow& r) { return r.torque_Nm; }); })
+      .def_prop_ro("effects",
+                   [](const SrpTable& t) {
+                     std::vector<std::string> e{"reflection"};
+                     if (t.effects.thermal) e.push_back("thermal");
+                     if (t.effects.emitters) e.push_back("emitters");
+                     return e;
+                   },
+                   "What the totals include: reflection, and thermal and emitters when the model has them")
+      .def(
+          "part",
+          [](const SrpTable& t, const std::string& name) {
+            if (name != "thermal" && name != "emitters") throw std::invalid_argument("a part is 'thermal' or 'emitters'");
+            const bool thermal = name == "thermal";
+            if (!(thermal ? t.effects.thermal : t.effects.emitters)) throw std::invalid_argument("the table has no '" + name + "' part");
+            const auto of = [thermal](const SweepRow& r) -> const PartValues& { return thermal ? r.thermal : r.emitters; };
+            nb::dict d;
+            d["force_N"] = vectorColumn(t.rows, [&](const SweepRow& r) { return of(r).force_N; });
+            d["accel_mps2"] = vectorColumn(t.rows, [&](const SweepRow& r) { return of(r).accel_mps2; });
+            d["torque_Nm"] = vectorColumn(t.rows, [&](const SweepRow& r) { return of(r).torque_Nm; });
+            return d;
+          },
+          nb::arg("name"), "One part's force_N, accel_mps2 and torque_Nm columns: 'thermal' or 'emitters'")
+      .def(
+          "exclude",
+          [](const SrpTable& t, bool thermal, bool emitters) { return excludeParts(t, thermal, emitters); },
+          nb::arg("thermal") = false, nb::arg("emitters") = false,
+          "The table with a part taken out of its totals and columns (as --exclude does)")
       .def(
           "write_csv",
           [](const SrpTable& t, const std::filesystem::path& path) {

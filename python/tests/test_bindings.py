@@ -42,7 +42,8 @@ def test_hit_cloud_is_the_command_lines(boxwing, cli, models, tmp_path):
     cli("force", models / "gnss_boxwing.yaml", "--sun", "1,0.5,0.2", "--pitch", PITCH, "--hits", tmp_path / "cli.ply", "--json")
     assert (tmp_path / "py.ply").read_bytes() == (tmp_path / "cli.ply").read_bytes()
     assert r.hit_points_B.shape == (len(r.hit_bounces), 3) and len(r.hit_bounces) == sum(r.hits_per_bounce)
-    np.testing.assert_allclose(r.hit_forces_N.sum(axis=0), r.force_N, rtol=1e-9)
+    # The hits carry the light's force and the heat re-emitted where they are; the antenna beam is no hit.
+    np.testing.assert_allclose(r.hit_forces_N.sum(axis=0), r.force_N - r.parts["emitters"]["force_N"], rtol=1e-9)
 
 
 def test_grid_table_and_every_writer_are_the_command_lines(boxwing, cli, models, tmp_path):

@@ -70,6 +70,20 @@ def test_eps_curves_carry_the_fit_and_its_residuals(boxwing, tmp_path):
     expect_picture(saved(fig, tmp_path / "eps.png"), 1000, 750)
 
 
+def test_parts_plot_draws_the_tables_parts(boxwing, models, tmp_path):
+    table = boxwing.eps(step_deg=10, pitch=PITCH)
+    fig, parts = plot.plot_parts(table)
+    assert set(parts) == {"total", "reflection", "thermal", "emitters"}
+    for k, a in enumerate(fig.axes[:3]):
+        drawn = {line.get_label(): line.get_ydata() for line in a.get_lines() if line.get_label() in parts}
+        np.testing.assert_allclose(drawn["total"], np.asarray(table.accel_mps2)[:, k] * 1e9)
+        np.testing.assert_allclose(drawn["thermal"], np.asarray(table.part("thermal")["accel_mps2"])[:, k] * 1e9)
+        np.testing.assert_allclose(drawn["reflection"] + drawn["thermal"] + drawn["emitters"], drawn["total"], rtol=1e-12, atol=1e-12)
+    expect_picture(saved(fig, tmp_path / "parts.png"), 1000, 750)
+    with pytest.raises(ValueError, match="no thermal or emitters parts"):
+        plot.plot_parts(pixsrp.Model(models / "minisat_box.yaml").eps(step_deg=30, pitch=PITCH))
+
+
 def test_spin_table_and_drift_tracks(models, tmp_path):
     spin = pixsrp.Model(models / "contour_cylinder.yaml").spin(gamma_step_deg=10, phases=8, pitch=PITCH)
     fig, (top, bottom) = plot.plot_spin(spin)
@@ -109,7 +123,7 @@ def test_the_pixsrp_plot_command_draws_every_kind_of_file(boxwing, grid, models,
     spin.write_csv(tmp_path / "spin.csv")
     boxwing.force(sun=[0, 0.3, 1], pitch="3cm", hits=True).write_hits_ply(tmp_path / "hits.ply")
     cases = [(["grid.csv"], 1000, 750), (["grid.csv", "--quantity", "ay"], 1000, 750), (["eps.csv"], 1000, 750),
-             (["dirs.csv"], 1000, 750), (["spin.csv"], 1000, 750), (["hits.ply"], 1000, 750)]
+             (["dirs.csv"], 1000, 750), (["spin.csv"], 1000, 750), (["hits.ply"], 1000, 750), (["eps.csv", "--parts"], 1000, 750)]
     for args, width, height in cases:
         out = tmp_path / (args[0] + ".png")
         done = run_plot(*[tmp_path / a if a.endswith((".csv", ".ply")) else a for a in args], "-o", out)

@@ -199,7 +199,7 @@ ModelSummary checkSpacecraft(const Spacecraft& craft, const CheckOptions& option
   for (const auto& c : craft.components) {
     const std::string kind = c.tessellation ? fmt::format("{} (tessellate {})", c.kind, c.tessellation) : c.kind;
     ComponentSummary cs{c.name, kind, primitiveCount(c.shape), area_m2(c.shape),
-                        c.articulation >= 0 ? craft.articulations[c.articulation].name : std::string()};
+                        c.articulation >= 0 ? craft.articulations[c.articulation].name : std::string(), {}, {}};
     describeThermal(craft, c, cs, s.warnings);
     s.triangles += std::holds_alternative<TriangleMesh>(c.shape) ? cs.primitives : 0;
     s.area_m2 += cs.area_m2;

@@ -21,6 +21,7 @@ struct PathStep {
   Vec3 thermalTorque_Nm = Vec3::Zero();
   double emitted_W = 0.0;              // re-emitted because of this hit (thermal models)
   double pooled_W = 0.0;               // of which to the component's one temperature (isothermal)
+  bool thermal = false;                // the thermal fields are set: a re-radiating hit, or infrared
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
@@ -31,16 +32,14 @@ struct alignas(64) Accumulator {
     std::uint64_t hits = 0;
     double incident_W = 0.0;
     double absorbed_W = 0.0;
-    Vec3 thermalForce_N = Vec3::Zero();
+    Vec3 thermalForce_N = Vec3::Zero();  // thermal re-radiation (the totals are summed from these)
     Vec3 thermalTorque_Nm = Vec3::Zero();
+    double emitted_W = 0.0;
     double pooled_W = 0.0;  // absorbed sunlight an isothermal component radiates from all of it
   };
 
   Vec3 force_N = Vec3::Zero();  // reflection: the momentum of the sunlight
   Vec3 torque_Nm = Vec3::Zero();
-  Vec3 thermalForce_N = Vec3::Zero();  // thermal re-radiation
-  Vec3 thermalTorque_Nm = Vec3::Zero();
-  double emitted_W = 0.0;
   std::uint64_t rays = 0;
   std::uint64_t primaryRays = 0;
   std::uint64_t samples = 0;  // primary rays of adaptive samples (the rest are pixels)
@@ -54,9 +53,6 @@ struct alignas(64) Accumulator {
   void reset(std::size_t componentCount, int bounces) {
     force_N.setZero();
     torque_Nm.setZero();
-    thermalForce_N.setZero();
-    thermalTorque_Nm.setZero();
-    emitted_W = 0.0;
     rays = 0;
     primaryRays = 0;
     samples = 0;
@@ -79,12 +75,10 @@ struct alignas(64) Accumulator {
     c.incident_W += weight * s.incident_W;
     c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
-    if (s.emitted_W > 0.0 || !s.thermalForce_N.isZero(0.0)) {
-      thermalForce_N += weight * s.thermalForce_N;
-      thermalTorque_Nm += weight * s.thermalTorque_Nm;
-      emitted_W += weight * s.emitted_W;
+    if (s.thermal) {
       c.thermalForce_N += weight * s.thermalForce_N;
       c.thermalTorque_Nm += weight * s.thermalTorque_Nm;
+      c.emitted_W += weight * s.emitted_W;
       c.pooled_W += weight * s.pooled_W;
     }
   }
@@ -110,9 +104,6 @@ struct alignas(64) Accumulator {
   void add(const Accumulator& o) {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;
-    thermalForce_N += o.thermalForce_N;
-    thermalTorque_Nm += o.thermalTorque_Nm;
-    emitted_W += o.emitted_W;
     rays += o.rays;
     primaryRays += o.primaryRays;
     samples += o.samples;
@@ -128,6 +119,7 @@ struct alignas(64) Accumulator {
       components[i].absorbed_W += o.components[i].absorbed_W;
       components[i].thermalForce_N += o.components[i].thermalForce_N;
       components[i].thermalTorque_Nm += o.components[i].thermalTorque_Nm;
+      components[i].emitted_W += o.components[i].emitted_W;
       components[i].pooled_W += o.components[i].pooled_W;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());

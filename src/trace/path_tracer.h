@@ -140,13 +140,16 @@ class PathTracer {
                   arm.cross(out.force_N), power_W, absorbed_W};
     Reemission heat;
     if (infrared) {
+      step.thermal = true;
       step.thermalForce_N = step.force_N;
       step.thermalTorque_Nm = step.torque_Nm;
       step.force_N.setZero();
       step.torque_Nm.setZero();
     } else if (component.thermal.on()) {
-      const int other = component.materialOf(hit.primID, !front);
-      heat = reemission(component.thermal, power_W, absorbed_W, infrared_.emissivity[material], infrared_.emissivity[other]);
+      const double litShare =
+          component.thermal.kind == ThermalModel::Kind::TwoSided ? infrared_.share(material, component.materialOf(hit.primID, !front)) : 1.0;
+      heat = reemission(component.thermal, power_W, absorbed_W, litShare);
+      step.thermal = true;
       step.thermalForce_N = heat.recoil_N(normalLit);
       step.thermalTorque_Nm = arm.cross(step.thermalForce_N);
       step.emitted_W = heat.total_W();

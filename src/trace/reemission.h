@@ -10,6 +10,9 @@
 
 namespace pixsrp::detail {
 
+/// -(2/3) / c: the Lambertian recoil of one watt [N/W], a product in the kernel, not a division.
+inline constexpr double kLambertRecoil_NpW = -(2.0 / 3.0) / kSpeedOfLight_mps;
+
 /// Power re-emitted because of one hit.
 struct Reemission {
   double lit_W = 0.0;     // from the lit side (insulated, two_sided)
@@ -18,19 +21,19 @@ struct Reemission {
 
   double total_W() const { return lit_W + other_W + pooled_W; }
   /// The recoil of the lit and other sides' emission, n the lit side's normal.
-  Vec3 recoil_N(const Vec3& normalLit) const { return (-(2.0 / 3.0) * (lit_W - other_W) / kSpeedOfLight_mps) * normalLit; }
+  Vec3 recoil_N(const Vec3& normalLit) const { return (kLambertRecoil_NpW * (lit_W - other_W)) * normalLit; }
 };
 
-/// What a side of incident power `incident_W` that absorbs `absorbed_W` re-emits, the lit side of
-/// emissivity `epsLit` and the other of `epsOther` (both used by two_sided only).
-inline Reemission reemission(const ThermalModel& t, double incident_W, double absorbed_W, double epsLit, double epsOther) {
+/// What a side of incident power `incident_W` that absorbs `absorbed_W` re-emits; `litShare` is
+/// the lit side's emissivity over the sum of both sides' (used by two_sided only).
+inline Reemission reemission(const ThermalModel& t, double incident_W, double absorbed_W, double litShare) {
   Reemission r;
   switch (t.kind) {
     case ThermalModel::Kind::None: break;
     case ThermalModel::Kind::Insulated: r.lit_W = absorbed_W; break;
     case ThermalModel::Kind::TwoSided: {
       const double q = absorbed_W - t.electricalEfficiency * incident_W;
-      r.lit_W = q * epsLit / (epsLit + epsOther);
+      r.lit_W = q * litShare;
       r.other_W = q - r.lit_W;
       break;
     }
@@ -54,15 +57,19 @@ namespace pixsrp::detail {
 
 /// The infrared properties the tracer looks up per material.
 struct InfraredTables {
-  std::vector<double> emissivity;  // per material, 0 where the file gives none
-  std::vector<Optics> optics;      // per material, infraredOptics
+  std::vector<Optics> optics;     // per material, infraredOptics
+  std::vector<double> litShare;   // [lit x n + other]: eps_lit / (eps_lit + eps_other), 0 where both are 0
+  std::size_t n = 0;
 
-  explicit InfraredTables(const std::vector<Material>& materials) {
-    for (const auto& m : materials) {
-      emissivity.push_back(m.infrared.emissivity.value_or(0.0));
-      optics.push_back(infraredOptics(m.infrared));
-    }
+  explicit InfraredTables(const std::vector<Material>& materials) : n(materials.size()) {
+    for (const auto& m : materials) optics.push_back(infraredOptics(m.infrared));
+    for (const auto& lit : materials)
+      for (const auto& other : materials) {
+        const double a = lit.infrared.emissivity.value_or(0.0), b = other.infrared.emissivity.value_or(0.0);
+        litShare.push_back(a + b > 0.0 ? a / (a + b) : 0.0);
+      }
   }
+  double share(int lit, int other) const { return litShare[static_cast<std::size_t>(lit) * n + static_cast<std::size_t>(other)]; }
 };
 
 }  // namespace pixsrp::detail

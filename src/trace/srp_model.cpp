@@ -235,8 +235,11 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     // Thermal models and emitters add parts; without them the total is the reflection, bit for bit.
     r.thermal = craft_.hasThermal();
     r.emitters = !craft_.emitters.empty();
-    r.parts.thermal = {total.thermalForce_N, total.thermalTorque_Nm};
-    r.emittedPower_W = total.emitted_W;
+    for (const auto& c : total.components) {  // in component order: thread-count independent
+      r.parts.thermal.force_N += c.thermalForce_N;
+      r.parts.thermal.torque_Nm += c.thermalTorque_Nm;
+      r.emittedPower_W += c.emitted_W;
+    }
     impl_->surfaceEmitters.add(total, scene.bodyFromComponent(), bodyFromGroup, r);
     for (auto& c : r.components) {
       c.force_N += c.thermalForce_N;

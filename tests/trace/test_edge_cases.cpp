@@ -171,6 +171,8 @@ TEST(EdgeCases, BoxWingFarFromTheOriginKeepsItsForceAndTorque) {
     if (auto* cyl = std::get_if<Cylinder>(&c.shape)) cyl->base_m += by, cyl->top_m += by;
   }
   for (Articulation& a : far.articulations) a.pivot_m += by;
+  for (Emitter& e : far.emitters)  // the antenna beam's point of departure moves with the rest
+    if (e.position_m) *e.position_m += by;
   far.centerOfMass_m += by;
   const Vec3 s = Vec3(0.4, -0.3, 0.85).normalized();
   TraceSettings st;

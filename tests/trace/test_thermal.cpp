@@ -223,7 +223,9 @@ TEST(Thermal, IsothermalPrimitivesMatchTheirTessellation) {
     const double scale = (2.0 / 3.0) / kSpeedOfLight_mps;
     EXPECT_LT((perWatt[0] - perWatt[1]).norm(), 1e-4 * scale);
     EXPECT_LT((torquePerWatt[0] - torquePerWatt[1]).norm(), 1e-4 * scale);
-    if (label != "cylinder") EXPECT_GT(perWatt[0].norm(), 0.05 * scale);
+    if (label != "cylinder") {
+      EXPECT_GT(perWatt[0].norm(), 0.05 * scale);
+    }
   }
 }
 

@@ -25,6 +25,7 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   trace/pixel_array.cpp
   trace/srp_model.cpp
   trace/surface_emission.cpp
+  trace/surface_sampler.cpp
   # sweep: directions, sweeps, spin averages, the Fourier fit, checkpoints
   sweep/checkpoint.cpp
   sweep/fourier.cpp

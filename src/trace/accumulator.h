@@ -22,6 +22,7 @@ struct PathStep {
   double emitted_W = 0.0;              // re-emitted because of this hit (thermal models)
   double pooled_W = 0.0;               // of which to the component's one temperature (isothermal)
   bool thermal = false;                // the thermal fields are set: a re-radiating hit, or infrared
+  bool emitterRay = false;             // infrared of an emitter: its momentum is the emitters' part
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
@@ -36,6 +37,8 @@ struct alignas(64) Accumulator {
     Vec3 thermalTorque_Nm = Vec3::Zero();
     double emitted_W = 0.0;
     double pooled_W = 0.0;  // absorbed sunlight an isothermal component radiates from all of it
+    Vec3 emitterForce_N = Vec3::Zero();  // of emitters' rays that strike it (thermal rays on)
+    Vec3 emitterTorque_Nm = Vec3::Zero();
   };
 
   Vec3 force_N = Vec3::Zero();  // reflection: the momentum of the sunlight
@@ -75,7 +78,10 @@ struct alignas(64) Accumulator {
     c.incident_W += weight * s.incident_W;
     c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
-    if (s.thermal) {
+    if (s.emitterRay) {
+      c.emitterForce_N += weight * s.thermalForce_N;
+      c.emitterTorque_Nm += weight * s.thermalTorque_Nm;
+    } else if (s.thermal) {
       c.thermalForce_N += weight * s.thermalForce_N;
       c.thermalTorque_Nm += weight * s.thermalTorque_Nm;
       c.emitted_W += weight * s.emitted_W;
@@ -121,6 +127,8 @@ struct alignas(64) Accumulator {
       components[i].thermalTorque_Nm += o.components[i].thermalTorque_Nm;
       components[i].emitted_W += o.components[i].emitted_W;
       components[i].pooled_W += o.components[i].pooled_W;
+      components[i].emitterForce_N += o.components[i].emitterForce_N;
+      components[i].emitterTorque_Nm += o.components[i].emitterTorque_Nm;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());
   }

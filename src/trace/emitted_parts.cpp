@@ -1,20 +1,74 @@
 #include "trace/emitted_parts.h"
 
+#include <cmath>
+
 #include "pixsrp/constants.h"
+#include "trace/random.h"
 
 namespace pixsrp::detail {
 
 SurfaceEmitters::SurfaceEmitters(const Spacecraft& craft) : craft_(craft) {
-  isothermal_.resize(craft.components.size());
-  front_.resize(craft.components.size());
-  for (std::size_t c = 0; c < craft.components.size(); ++c)
-    if (craft.components[c].thermal.kind == ThermalModel::Kind::Isothermal) isothermal_[c] = isothermalSides(craft.components[c], craft.materials);
-  for (const Emitter& e : craft.emitters)
-    if (e.kind == Emitter::Kind::Lambertian) front_[static_cast<std::size_t>(e.component)] = frontSides(craft.components[static_cast<std::size_t>(e.component)]);
+  const std::size_t n = craft.components.size();
+  isothermal_.resize(n);
+  front_.resize(n);
+  isothermalSampler_.resize(n);
+  frontSampler_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (craft.components[c].thermal.kind != ThermalModel::Kind::Isothermal) continue;
+    isothermal_[c] = isothermalSides(craft.components[c], craft.materials);
+    int closed = 0;
+    std::vector<SurfacePiece> pieces = surfacePieces(craft.components[c], closed);
+    const auto sides = isothermalSideList(pieces, closed, craft.materials);
+    isothermalSampler_[c] = SurfaceSampler(craft.components[c], std::move(pieces), sides);
+  }
+  for (const Emitter& e : craft.emitters) {
+    if (e.kind != Emitter::Kind::Lambertian) continue;
+    const auto c = static_cast<std::size_t>(e.component);
+    front_[c] = frontSides(craft.components[c]);
+    int closed = 0;
+    std::vector<SurfacePiece> pieces = surfacePieces(craft.components[c], closed);
+    const auto sides = frontSideList(pieces);
+    frontSampler_[c] = SurfaceSampler(craft.components[c], std::move(pieces), sides);
+  }
+}
+
+std::vector<PathTracer::EmissionRay> SurfaceEmitters::emissionRays(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent,
+                                                                   const std::vector<Rigid3>& bodyFromGroup, int thermalRays,
+                                                                   double pitch_m, std::uint64_t seed, double launchOffset_m) const {
+  std::vector<PathTracer::EmissionRay> rays;
+  // One stream per emitting surface, apart from the pixels' (a different seed per source).
+  const auto spread = [&](const SurfaceSampler& sampler, const Rigid3& pose, double power_W, std::uint64_t stream, bool emitter) {
+    if (!(power_W > 0.0) || sampler.empty()) return;
+    const double count = std::ceil(static_cast<double>(thermalRays) * sampler.area_m2() / (pitch_m * pitch_m));
+    const auto n = static_cast<std::uint64_t>(count);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      PixelRng rng(seed ^ (0xE1F3A5C7B9D2E4F6ull * (stream + 1)), i);
+      const double u1 = rng.uniform(), u2 = rng.uniform();
+      const SideSample s = sampler.sample(u1, u2);
+      const Vec3 normal_B = pose.linear() * s.normal;
+      rays.push_back({pose * s.point_m + launchOffset_m * normal_B, normal_B, power_W * s.weight / count, rng.next(), false, emitter});
+    }
+  };
+  for (std::size_t c = 0; c < craft_.components.size(); ++c)
+    if (craft_.components[c].thermal.kind == ThermalModel::Kind::Isothermal)
+      spread(isothermalSampler_[c], bodyFromComponent[c], total.components[c].pooled_W, c, false);
+  for (std::size_t k = 0; k < craft_.emitters.size(); ++k) {
+    const Emitter& e = craft_.emitters[k];
+    const std::uint64_t stream = craft_.components.size() + k;
+    if (e.kind == Emitter::Kind::Lambertian) {
+      const auto c = static_cast<std::size_t>(e.component);
+      spread(frontSampler_[c], bodyFromComponent[c], e.power_W, stream, true);
+    } else if (e.position_m && e.power_W > 0.0) {
+      const Rigid3 pose = e.articulation >= 0 ? bodyFromGroup[static_cast<std::size_t>(e.articulation)] : Rigid3::Identity();
+      const Vec3 u_B = pose.linear() * e.direction;
+      rays.push_back({pose * *e.position_m + launchOffset_m * u_B, u_B, e.power_W, stream, true, true});
+    }
+  }
+  return rays;
 }
 
 void SurfaceEmitters::add(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const std::vector<Rigid3>& bodyFromGroup,
-                          SrpResult& r) const {
+                          bool traced, SrpResult& r) const {
   const Vec3& cm = craft_.centerOfMass_m;
   Vec3 f, t;
   for (std::size_t c = 0; c < craft_.components.size(); ++c) {
@@ -40,7 +94,8 @@ void SurfaceEmitters::add(const Accumulator& total, const std::vector<Rigid3>& b
     r.parts.emitters.force_N += f;
     r.parts.emitters.torque_Nm += t;
     r.emittedPower_W += e.power_W;
-    r.untracedPower_W += e.power_W;
+    // Traced as rays when thermal rays are on, but for a beam with no point to leave from.
+    if (!traced || (e.kind == Emitter::Kind::Beam && !e.position_m)) r.untracedPower_W += e.power_W;
   }
 }
 

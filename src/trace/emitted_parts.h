@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "trace/accumulator.h"
+#include "trace/path_tracer.h"
 #include "trace/surface_emission.h"
+#include "trace/surface_sampler.h"
 
 namespace pixsrp::detail {
 
@@ -13,15 +15,24 @@ class SurfaceEmitters {
  public:
   explicit SurfaceEmitters(const Spacecraft& craft);
 
-  /// Adds to `r` the isothermal components' emission of the power `total` pooled, and the
-  /// emitters', for the posed components and groups; its parts, components and ledger.
+  /// Adds to `r` the recoil of the isothermal components' emission of the power `total` pooled,
+  /// and the emitters', for the posed components and groups; its parts, components and ledger.
+  /// `traced`: the emission is traced as rays too (emissionRays), so it is not untraced power.
   void add(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const std::vector<Rigid3>& bodyFromGroup,
-           SrpResult& r) const;
+           bool traced, SrpResult& r) const;
+
+  /// The rays of that emission when thermal rays are on: `thermalRays` per pixel area (pitch^2) of
+  /// each emitting surface, points drawn over it (surface_sampler.h), and one ray for a beam with a
+  /// position. Deterministic in `seed`; launched `launchOffset_m` off the surface.
+  std::vector<PathTracer::EmissionRay> emissionRays(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent,
+                                                    const std::vector<Rigid3>& bodyFromGroup, int thermalRays, double pitch_m,
+                                                    std::uint64_t seed, double launchOffset_m) const;
 
  private:
   const Spacecraft& craft_;
   std::vector<EmissionMoments> isothermal_;  // per component (empty moments unless isothermal)
   std::vector<EmissionMoments> front_;       // per component named by a radiator
+  std::vector<SurfaceSampler> isothermalSampler_, frontSampler_;
 };
 
 }  // namespace pixsrp::detail

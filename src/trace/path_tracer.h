@@ -35,6 +35,30 @@ class PathTracer {
 
   const PixelArray& pixelArray() const { return pa_; }
 
+  /// An infrared ray of emission from a whole surface (surface_sampler.h) or an emitter.
+  struct EmissionRay {
+    Vec3 launch_B;      // just off the emitting side
+    Vec3 direction_B;   // the side's normal (cosine-distributed about it), or a beam's direction
+    double power_W;
+    std::uint64_t seed;
+    bool beam;          // leaves along direction_B itself
+    bool emitter;       // its momentum is the emitters' part (else thermal)
+  };
+
+  /// Traces emission rays to their ends, booking where they strike into `sink`: absorbed with the
+  /// struck side's emissivity, reflected with its ir_specular and the rest diffusely. Their hits
+  /// count from bounce 1, as secondaries.
+  template <class Sink>
+  void traceEmission(const EmissionRay* rays, std::size_t n, Sink& sink) const {
+    Packet packet;
+    packet.sources.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const EmissionRay& r = rays[i];
+      packet.sources.push_back({r.launch_B, r.direction_B, r.power_W, 0, 0, r.seed, 1, true, r.beam, r.emitter});
+    }
+    follow(packet, [&](int) -> Sink& { return sink; });
+  }
+
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
   /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too.
   template <class Sink>
@@ -53,7 +77,7 @@ class PathTracer {
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
       Flight& f = packet.lanes[lane];
-      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, false, 0,
+      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, false, false, 0,
            PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
       packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
     }
@@ -89,7 +113,7 @@ class PathTracer {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
-      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
+      f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
       packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources);
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
@@ -124,7 +148,8 @@ class PathTracer {
   /// the infrared for an infrared ray) and the component's thermal model, and books force, torque,
   /// power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
   template <class Sink>
-  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, bool infrared, Sink& sink) const {
+  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, bool infrared, bool emitter,
+                Sink& sink) const {
     const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
     const Component& component = craft_.components[hit.geomID];
     const bool front = dir.dot(h.frontNormal_B) < 0.0;
@@ -141,6 +166,7 @@ class PathTracer {
     Reemission heat;
     if (infrared) {
       step.thermal = true;
+      step.emitterRay = emitter;
       step.thermalForce_N = step.force_N;
       step.thermalTorque_Nm = step.torque_Nm;
       step.force_N.setZero();
@@ -170,6 +196,7 @@ class PathTracer {
     int bounce;  // of the hit the next cast finds
     bool scattered;
     bool infrared;  // a thermal ray (scattered too)
+    bool emitter;   // an emitter's ray (infrared too)
     std::uint16_t sink;  // which sink books the path
     PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
   };
@@ -184,6 +211,8 @@ class PathTracer {
     std::uint64_t seed;
     int rays;
     bool infrared;
+    bool beam = false;     // one ray along normalLit_B itself, not cosine-distributed
+    bool emitter = false;  // an emitter's
     int issued = 0;
   };
 
@@ -207,7 +236,7 @@ class PathTracer {
   /// ledger closes exactly.
   template <class Sink>
   bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources) const {
-    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, sink);
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, f.emitter, sink);
     const bool last = f.bounce >= settings_.bounces;
     // Re-emitted heat: traced from the hits of a pixel's own path as thermal rays, otherwise
     // counted in its recoil only; isothermal heat leaves the component afterwards (surface_emission.h).
@@ -223,7 +252,7 @@ class PathTracer {
         }
       }
     }
-    if (s.heat.pooled_W > 0.0) sink.untraced(s.heat.pooled_W);
+    if (s.heat.pooled_W > 0.0 && settings_.thermalRays == 0) sink.untraced(s.heat.pooled_W);  // else traced from the surfaces
     if (f.scattered) {
       f.power_W *= s.optics->reflectivity;
       if (f.power_W <= 0.0) return false;
@@ -279,8 +308,8 @@ class PathTracer {
           ScatterSource& src = packet.sources[packet.nextSource];
           PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
           const double u1 = rng.uniform(), u2 = rng.uniform();
-          packet.lanes[lane] = {src.launch_B, detail::cosineDirection(src.normalLit_B, u1, u2), src.share_W, src.fromBounce + 1, true,
-                                src.infrared, src.sink, rng};
+          const Vec3 dir = src.beam ? src.normalLit_B : detail::cosineDirection(src.normalLit_B, u1, u2);
+          packet.lanes[lane] = {src.launch_B, dir, src.share_W, src.fromBounce + 1, true, src.infrared, src.emitter, src.sink, rng};
           packet.live[lane] = true;
           if (++src.issued == src.rays) ++packet.nextSource;
         }

@@ -208,6 +208,25 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     if (execution.progress) execution.progress(pa.size() * (first + count) / blockCount, pa.size());
   }
 
+  // With thermal rays, the emission of whole surfaces (isothermal components, radiators, beams)
+  // is traced too: its rays in chunks over the threads, summed in chunk order.
+  const bool emissionTraced = settings.thermalRays > 0 && craft_.hasParts();
+  if (emissionTraced) {
+    const auto rays = impl_->surfaceEmitters.emissionRays(total, scene.bodyFromComponent(), bodyFromGroup, settings.thermalRays,
+                                                          settings.pitch_m, settings.seed, scene.launchOffset_m());
+    constexpr std::size_t kChunk = 4096;
+    const std::size_t chunks = (rays.size() + kChunk - 1) / kChunk;
+    std::vector<Accumulator> parts(chunks);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (std::size_t k = 0; k < chunks; ++k) {
+      if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;
+      parts[k].reset(nComponents, settings.bounces);
+      tracer.traceEmission(rays.data() + k * kChunk, std::min(kChunk, rays.size() - k * kChunk), parts[k]);
+    }
+    if (execution.cancel && execution.cancel->load()) throw TraceCancelled();
+    for (const Accumulator& a : parts) total.add(a);
+  }
+
   SrpResult r;
   r.sun_B = sun_B;
   r.force_N = total.force_N;
@@ -240,10 +259,13 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
       r.parts.thermal.torque_Nm += c.thermalTorque_Nm;
       r.emittedPower_W += c.emitted_W;
     }
-    impl_->surfaceEmitters.add(total, scene.bodyFromComponent(), bodyFromGroup, r);
-    for (auto& c : r.components) {
-      c.force_N += c.thermalForce_N;
-      c.torque_Nm += c.thermalTorque_Nm;
+    impl_->surfaceEmitters.add(total, scene.bodyFromComponent(), bodyFromGroup, emissionTraced, r);
+    for (std::size_t c = 0; c < nComponents; ++c) {
+      auto& out = r.components[c];
+      out.force_N += out.thermalForce_N + total.components[c].emitterForce_N;
+      out.torque_Nm += out.thermalTorque_Nm + total.components[c].emitterTorque_Nm;
+      r.parts.emitters.force_N += total.components[c].emitterForce_N;  // emitters' rays that strike it
+      r.parts.emitters.torque_Nm += total.components[c].emitterTorque_Nm;
     }
     r.force_N = r.parts.reflection.force_N + r.parts.thermal.force_N + r.parts.emitters.force_N;
     r.torque_Nm = r.parts.reflection.torque_Nm + r.parts.thermal.torque_Nm + r.parts.emitters.torque_Nm;

@@ -14,6 +14,30 @@
 
 namespace pixsrp::detail {
 
+/// One piece of a component's surface as seen from its front: a mesh triangle or a part of a
+/// curved shape, with its area, vector area and moment.
+struct SurfacePiece {
+  double area_m2;
+  Vec3 vectorArea_m2, moment_m3;
+  int frontMaterial, backMaterial;
+  int part;              // of a curved shape (SurfacePart order), -1 for a triangle
+  std::size_t triangle;  // of a mesh
+};
+
+/// The pieces of a component, and whether it is closed with its fronts outside (+1), inside (-1),
+/// or open (0).
+std::vector<SurfacePiece> surfacePieces(const Component& c, int& closed);
+
+/// A piece's emitting side and its weight: the front (+1) or back (-1) with weight w (emissivity,
+/// or 1).
+struct EmittingSide {
+  std::size_t piece;
+  double side, weight;
+};
+/// The sides isothermalSides and frontSides sum over.
+std::vector<EmittingSide> isothermalSideList(const std::vector<SurfacePiece>& pieces, int closed, const std::vector<Material>& materials);
+std::vector<EmittingSide> frontSideList(const std::vector<SurfacePiece>& pieces);
+
 /// Weighted moments of some sides of a component, in its own frame (articulation angle 0).
 struct EmissionMoments {
   double area_m2 = 0.0;              // sum w A

@@ -346,6 +346,102 @@ TEST(Thermal, TracedEmissionGivesTheViewFactor) {
   EXPECT_LT(rms[3], rms[0] / 3.0);
 }
 
+/// The two plates of the view-factor test: A (z = 0, 0.8 x 1 m, front +z) and B (x = 0, 1 x 0.6 m,
+/// front +x, black), which share the edge along y; B is edge-on to a Sun along +z.
+Spacecraft perpendicularPlates(const Optics& a) {
+  TriangleMesh pa, pb;
+  pa.vertices_m = {{0, 0, 0}, {0.8, 0, 0}, {0.8, 1, 0}, {0, 1, 0}};
+  pa.triangles = {{0, 1, 2}, {0, 2, 3}};
+  pb.vertices_m = {{0, 0, 0}, {0, 1, 0}, {0, 1, 0.6}, {0, 0, 0.6}};
+  pb.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Spacecraft craft = craftOf({pa, pb}, {a, Optics{0.0, 0.0}, a}, {{0, 2}, {1, 1}});
+  setEmissivity(craft, 1, 1.0);
+  return craft;
+}
+
+TEST(Thermal, TracedIsothermalEmissionGivesTheViewFactor) {
+  // A isothermal, front emissivity 0.8 and back 0.2: of its heat Q, 0.8 / (0.8 + 0.2) leaves the
+  // front, which sees B with the view factor F; B absorbs all that reaches it.
+  Spacecraft craft = perpendicularPlates(Optics::fromSpecularDiffuse(0.1, 0.2));
+  setEmissivity(craft, 0, 0.8);
+  setEmissivity(craft, 2, 0.2);
+  craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
+  const SrpModel model(std::move(craft));
+  const double fAB = perpendicularViewFactor(1.0, 0.8, 0.6);
+  TraceSettings s = at(10e-3, false);
+  s.thermalRays = 16;
+  const SrpResult r = model.compute(Vec3::UnitZ(), s);
+  const double rays = 16.0 * 0.8 / (s.pitch_m * s.pitch_m);  // front and back are drawn in proportion to eps x area
+  const double want = 0.8 * fAB, got = r.components[1].absorbedPower_W / r.emittedPower_W;
+  EXPECT_NEAR(got, want, 5.0 * std::sqrt(want * (1 - want) / rays)) << got << " vs " << want;
+  std::puts(fmt::format("[ figures  ] isothermal plate onto black plate, K 16: {:.5f} (0.8 F = {:.5f}, sigma {:.1e})", got, want,
+                        std::sqrt(want * (1 - want) / rays)).c_str());
+  EXPECT_NEAR(r.incidentPower_W + r.emittedPower_W, r.absorbedPower_W + r.escapedPower_W + r.untracedPower_W, 1e-9 * r.incidentPower_W);
+  // B's absorbed infrared pushes it along -x: the thermal part gains that, against K = 0.
+  TraceSettings plain = at(10e-3, false);
+  const SrpResult r0 = model.compute(Vec3::UnitZ(), plain);
+  EXPECT_LT(r.parts.thermal.force_N.x() - r0.parts.thermal.force_N.x(), 0.0);
+}
+
+TEST(Thermal, TracedRadiatorAndBeamStrikeWhatTheyFace) {
+  Spacecraft craft = perpendicularPlates(Optics{0.0, 0.0});
+  setEmissivity(craft, 0, 0.9);
+  setEmissivity(craft, 2, 0.9);
+  Emitter radiator;
+  radiator.name = "radiator";
+  radiator.kind = Emitter::Kind::Lambertian;
+  radiator.power_W = 200.0;
+  radiator.component = 0;
+  Emitter beam;
+  beam.name = "beam";
+  beam.power_W = 30.0;
+  beam.direction = -Vec3::UnitX();  // from in front of B, into it
+  beam.position_m = Vec3(0.5, 0.5, 0.3);
+  craft.emitters = {radiator, beam};
+  const SrpModel model(std::move(craft));
+  TraceSettings s = at(10e-3, false);
+  s.thermalRays = 16;
+  const SrpResult r = model.compute(-Vec3::UnitZ(), s);  // sunlight on A's back only: B has no sunlight
+  const double fAB = perpendicularViewFactor(1.0, 0.8, 0.6);
+  const double rays = 16.0 * 0.8 / (s.pitch_m * s.pitch_m);
+  // B absorbs the beam whole and F of the radiator's power.
+  const double got = (r.components[1].absorbedPower_W - 30.0) / 200.0;
+  EXPECT_NEAR(got, fAB, 5.0 * std::sqrt(fAB * (1 - fAB) / rays)) << got;
+  std::puts(fmt::format("[ figures  ] radiator onto black plate, K 16: {:.5f} (F = {:.5f})", got, fAB).c_str());
+  // The beam's recoil and its absorption on B cancel: its x momentum leaves nothing net; the radiator's
+  // rays that reach B push it along -x.
+  EXPECT_NEAR(r.incidentPower_W + r.emittedPower_W, r.absorbedPower_W + r.escapedPower_W + r.untracedPower_W, 1e-9 * r.incidentPower_W);
+  TraceSettings plain = at(10e-3, false);
+  const SrpResult r0 = model.compute(-Vec3::UnitZ(), plain);
+  const double beamRecoil = 30.0 / kSpeedOfLight_mps;
+  EXPECT_NEAR(r0.parts.emitters.force_N.x(), beamRecoil, 1e-15 * beamRecoil);  // untraced: the recoil alone, along +x
+  EXPECT_LT(r.parts.emitters.force_N.x(), r0.parts.emitters.force_N.x() - 0.99 * beamRecoil);
+}
+
+TEST(Thermal, TracedEmissionOfAConvexBodyChangesNothing) {
+  // Rays from a sphere's surface never strike it again: the traced force is the summed one, bit for bit.
+  Sphere sphere;
+  sphere.center_m = Vec3(0.1, 0.2, -0.1);
+  sphere.radius_m = 0.7;
+  Spacecraft craft = craftOf({sphere}, {Optics::fromSpecularDiffuse(0.1, 0.3)}, {{0, 0}});
+  setEmissivity(craft, 0, 0.85);
+  craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
+  Emitter heat;
+  heat.kind = Emitter::Kind::Lambertian;
+  heat.power_W = 50.0;
+  heat.component = 0;
+  craft.emitters.push_back(heat);
+  const SrpModel model(std::move(craft));
+  TraceSettings traced = at(10e-3, false), plain = at(10e-3, false);
+  traced.thermalRays = 4;
+  const Vec3 sun = Vec3(0.3, 0.4, 0.87).normalized();
+  const SrpResult a = model.compute(sun, traced), b = model.compute(sun, plain);
+  EXPECT_EQ(a.force_N, b.force_N);
+  EXPECT_EQ(a.parts.thermal.torque_Nm, b.parts.thermal.torque_Nm);
+  EXPECT_GT(a.rays, b.rays);
+  EXPECT_NEAR(a.escapedPower_W - b.escapedPower_W, a.emittedPower_W, 1e-9 * a.emittedPower_W);  // all of it leaves
+}
+
 TEST(Thermal, ThreadCountDoesNotChangeTracedEmission) {
   TriangleMesh a = squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0), b = squarePlate(Vec3(-0.5, 0, 0.5), Vec3::UnitX(), 1.0);
   Spacecraft craft = craftOf({a, b}, {Optics::fromSpecularDiffuse(0.1, 0.2), Optics{0.3, 0.5}}, {{0, 0}, {1, 1}});

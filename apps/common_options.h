@@ -53,7 +53,7 @@ struct CommonOptions {
   Spacecraft loadForTracing(const std::string& path) const {
     Spacecraft craft = loadSpacecraft(path);
     requireTraceable(craft, strict);
-    if (thermalRays > 0 && craft.hasThermal()) requireInfrared(craft);
+    if (thermalRays > 0 && craft.hasParts()) requireInfrared(craft);
     return craft;
   }
 

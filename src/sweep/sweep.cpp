@@ -160,7 +160,7 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
 
 TableEffects effectsOf(const SrpModel& model, const TraceSettings& settings) {
   const Spacecraft& craft = model.spacecraft();
-  return {craft.hasThermal(), !craft.emitters.empty(), craft.hasThermal() ? settings.thermalRays : 0};
+  return {craft.hasThermal(), !craft.emitters.empty(), craft.hasParts() ? settings.thermalRays : 0};
 }
 
 void setParts(SweepRow& row, const DirectionValues& v, double mass_kg) {

@@ -154,7 +154,7 @@ std::vector<SrpResult> SrpModel::computeAll(const std::vector<std::pair<Vec3, Ve
 SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, const TraceSettings& settings,
                             const TraceExecution& execution) const {
   detail::validateTrace(sun_B, articulationSun_B, settings);
-  if (settings.thermalRays > 0 && craft_.hasThermal()) requireInfrared(craft_);
+  if (settings.thermalRays > 0 && craft_.hasParts()) requireInfrared(craft_);
   const auto start = std::chrono::steady_clock::now();
   const Impl::Lease lease(*impl_);
   RayScene& scene = lease.scene();

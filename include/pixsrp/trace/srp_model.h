@@ -26,9 +26,10 @@ struct TraceSettings {
   /// Infrared rays sent, cosine-distributed, from each side that re-emits heat at a hit of a
   /// pixel's own path (insulated and two_sided components), sharing its power. Where they strike
   /// they are absorbed with the side's emissivity and reflected with its ir_specular and the rest
-  /// diffusely, and their momentum is booked there. 0 = the heat is counted in its recoil only.
-  /// Isothermal components and emitters are summed over their surfaces either way. See
-  /// docs/thermal.md.
+  /// diffusely, and their momentum is booked there. Isothermal components and Lambertian
+  /// radiators then also send `thermalRays` rays per pixel area of their emitting sides, and a
+  /// beam with a position its one ray. 0 = the heat is counted in its recoil only. Needs an
+  /// emissivity on every material (InputError otherwise). See docs/thermal.md.
   int thermalRays = 0;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E

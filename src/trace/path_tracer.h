@@ -35,6 +35,10 @@ class PathTracer {
 
   const PixelArray& pixelArray() const { return pa_; }
 
+  /// Whether emission from whole surfaces is traced as rays: thermal rays on and a bounce to
+  /// book their hits at (they are secondaries).
+  static bool tracesSurfaces(const TraceSettings& s) { return s.thermalRays > 0 && s.bounces > 0; }
+
   /// An infrared ray of emission from a whole surface (surface_sampler.h) or an emitter.
   struct EmissionRay {
     Vec3 launch_B;      // just off the emitting side
@@ -252,7 +256,7 @@ class PathTracer {
         }
       }
     }
-    if (s.heat.pooled_W > 0.0 && settings_.thermalRays == 0) sink.untraced(s.heat.pooled_W);  // else traced from the surfaces
+    if (s.heat.pooled_W > 0.0 && !tracesSurfaces(settings_)) sink.untraced(s.heat.pooled_W);  // else traced from the surfaces
     if (f.scattered) {
       f.power_W *= s.optics->reflectivity;
       if (f.power_W <= 0.0) return false;

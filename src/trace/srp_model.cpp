@@ -210,7 +210,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
 
   // With thermal rays, the emission of whole surfaces (isothermal components, radiators, beams)
   // is traced too: its rays in chunks over the threads, summed in chunk order.
-  const bool emissionTraced = settings.thermalRays > 0 && craft_.hasParts();
+  const bool emissionTraced = PathTracer::tracesSurfaces(settings) && craft_.hasParts();
   if (emissionTraced) {
     const auto rays = impl_->surfaceEmitters.emissionRays(total, scene.bodyFromComponent(), bodyFromGroup, settings.thermalRays,
                                                           settings.pitch_m, settings.seed, scene.launchOffset_m());

@@ -377,6 +377,12 @@ TEST(Thermal, TracedIsothermalEmissionGivesTheViewFactor) {
   std::puts(fmt::format("[ figures  ] isothermal plate onto black plate, K 16: {:.5f} (0.8 F = {:.5f}, sigma {:.1e})", got, want,
                         std::sqrt(want * (1 - want) / rays)).c_str());
   EXPECT_NEAR(r.incidentPower_W + r.emittedPower_W, r.absorbedPower_W + r.escapedPower_W + r.untracedPower_W, 1e-9 * r.incidentPower_W);
+  // With no bounce to book them at, the surfaces' rays are not traced: their power is untraced.
+  TraceSettings noBounce = s;
+  noBounce.bounces = 0;
+  const SrpResult rb = model.compute(Vec3::UnitZ(), noBounce);
+  EXPECT_EQ(rb.components[1].absorbedPower_W, 0.0);
+  EXPECT_NEAR(rb.incidentPower_W + rb.emittedPower_W, rb.absorbedPower_W + rb.escapedPower_W + rb.untracedPower_W, 1e-9 * rb.incidentPower_W);
   // B's absorbed infrared pushes it along -x: the thermal part gains that, against K = 0.
   TraceSettings plain = at(10e-3, false);
   const SrpResult r0 = model.compute(Vec3::UnitZ(), plain);

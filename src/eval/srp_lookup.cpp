@@ -112,11 +112,13 @@ SrpLookup::Node SrpLookup::nodeOf(const SweepRow& r, double scale) {
 
 namespace {
 
-/// sum_k w[k] x nodes[k], channel by channel.
+/// sum_k w[k] x nodes[k], channel by channel: the first `channels` (2, the total's force and
+/// torque, for a table without parts; 6 with them); the rest are zero.
 template <std::size_t N>
-std::array<Vec3, 6> blend(const std::array<double, N>& w, const std::array<const std::array<Vec3, 6>*, N>& nodes) {
+std::array<Vec3, 6> blend(const std::array<double, N>& w, const std::array<const std::array<Vec3, 6>*, N>& nodes, std::size_t channels) {
   std::array<Vec3, 6> out;
-  for (std::size_t c = 0; c < 6; ++c) {
+  for (Vec3& v : out) v.setZero();
+  for (std::size_t c = 0; c < channels; ++c) {
     out[c] = w[0] * (*nodes[0])[c];
     for (std::size_t k = 1; k < N; ++k) out[c] += w[k] * (*nodes[k])[c];
   }
@@ -171,7 +173,8 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
   const auto node = [this](int ii, int jj) { return static_cast<std::size_t>(ii) * static_cast<std::size_t>(nLat_ + 1) + static_cast<std::size_t>(jj); };
   const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
   const Node values = blend<4>({w00, w10, w01, w11}, {&nodes_[node(i, j)], &nodes_[node(i + 1, j)], &nodes_[node(i, j + 1)],
-                                                     &nodes_[node(i + 1, j + 1)]});
+                                                     &nodes_[node(i + 1, j + 1)]},
+                                 effects_.any() ? 6 : 2);
   return finish(values, hasTorque_, distance_m, mass_kg);
 }
 
@@ -188,7 +191,7 @@ SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) con
   const auto it = std::upper_bound(eps_deg_.begin(), eps_deg_.end(), eps_deg);
   const std::size_t hi = std::min<std::size_t>(static_cast<std::size_t>(it - eps_deg_.begin()), eps_deg_.size() - 1), lo = hi - 1;
   const double f = (eps_deg - eps_deg_[lo]) / (eps_deg_[hi] - eps_deg_[lo]);
-  return finish(blend<2>({1 - f, f}, {&nodes_[lo], &nodes_[hi]}), true, distance_m, mass_kg);
+  return finish(blend<2>({1 - f, f}, {&nodes_[lo], &nodes_[hi]}, effects_.any() ? 6 : 2), true, distance_m, mass_kg);
 }
 
 }  // namespace pixsrp::eval

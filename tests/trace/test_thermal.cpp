@@ -214,7 +214,7 @@ TEST(Thermal, IsothermalPrimitivesMatchTheirTessellation) {
       setEmissivity(craft, 0, 0.8);
       setEmissivity(craft, 1, 0.3);
       craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
-      const SrpResult r = SrpModel(std::move(craft)).compute(sun, at(5e-3));
+      const SrpResult r = SrpModel(std::move(craft)).compute(sun, at(20e-3));  // per watt: the pitch does not matter
       perWatt[tessellated] = r.parts.thermal.force_N / r.emittedPower_W;
       torquePerWatt[tessellated] = r.parts.thermal.torque_Nm / r.emittedPower_W;
     }

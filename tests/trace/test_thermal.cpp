@@ -450,11 +450,20 @@ TEST(Thermal, TracedEmissionOfAConvexBodyChangesNothing) {
 
 TEST(Thermal, ThreadCountDoesNotChangeTracedEmission) {
   TriangleMesh a = squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0), b = squarePlate(Vec3(-0.5, 0, 0.5), Vec3::UnitX(), 1.0);
-  Spacecraft craft = craftOf({a, b}, {Optics::fromSpecularDiffuse(0.1, 0.2), Optics{0.3, 0.5}}, {{0, 0}, {1, 1}});
+  Sphere ball;  // isothermal, with a radiator on it: its emission is traced in chunks over the threads
+  ball.center_m = Vec3(0.2, 0.1, 0.6);
+  ball.radius_m = 0.25;
+  Spacecraft craft = craftOf({a, b, ball}, {Optics::fromSpecularDiffuse(0.1, 0.2), Optics{0.3, 0.5}}, {{0, 0}, {1, 1}, {1, 1}});
   setEmissivity(craft, 0, 0.8, 0.1);
   setEmissivity(craft, 1, 0.6, 0.2);
   craft.components[0].thermal.kind = ThermalModel::Kind::Insulated;
   craft.components[1].thermal = {ThermalModel::Kind::TwoSided, 0.0};
+  craft.components[2].thermal.kind = ThermalModel::Kind::Isothermal;
+  Emitter heat;
+  heat.kind = Emitter::Kind::Lambertian;
+  heat.power_W = 40.0;
+  heat.component = 2;
+  craft.emitters.push_back(heat);
   const SrpModel model(std::move(craft));
   TraceSettings s = at(10e-3);
   s.thermalRays = 8;
@@ -466,6 +475,7 @@ TEST(Thermal, ThreadCountDoesNotChangeTracedEmission) {
   const SrpResult r1 = model.compute(sun, s, one), r2 = model.compute(sun, s, two);
   EXPECT_EQ(r1.force_N, r2.force_N);
   EXPECT_EQ(r1.parts.thermal.torque_Nm, r2.parts.thermal.torque_Nm);
+  EXPECT_EQ(r1.parts.emitters.force_N, r2.parts.emitters.force_N);
   EXPECT_EQ(r1.absorbedPower_W, r2.absorbedPower_W);
 }
 

@@ -187,7 +187,9 @@ class PathTracer {
     }
     sink.hit(step);
     if constexpr (Sink::kRecordsHits)
-      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N + step.thermalForce_N, bounce, static_cast<int>(hit.geomID)});
+      if (recordHits_)
+        sink.hits.push_back({h.point_B, normalLit, step.thermal ? Vec3(step.force_N + step.thermalForce_N) : out.force_N, bounce,
+                             static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat};
   }
 

@@ -479,6 +479,29 @@ TEST(Thermal, ThreadCountDoesNotChangeTracedEmission) {
   EXPECT_EQ(r1.absorbedPower_W, r2.absorbedPower_W);
 }
 
+TEST(Thermal, HitCloudCarriesEachHitsLightAndHeat) {
+  // Insulated and two-sided heat is booked at the hits, infrared included: the cloud sums to the
+  // reflection and thermal parts, with thermal rays or without.
+  TriangleMesh a = squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0), b = squarePlate(Vec3(-0.5, 0, 0.5), Vec3::UnitX(), 1.0);
+  Spacecraft craft = craftOf({a, b}, {Optics::fromSpecularDiffuse(0.1, 0.2), Optics{0.3, 0.5}}, {{0, 0}, {1, 1}});
+  setEmissivity(craft, 0, 0.8, 0.1);
+  setEmissivity(craft, 1, 0.6, 0.2);
+  craft.components[0].thermal.kind = ThermalModel::Kind::Insulated;
+  craft.components[1].thermal = {ThermalModel::Kind::TwoSided, 0.05};
+  const SrpModel model(std::move(craft));
+  TraceExecution cloud;
+  cloud.recordHits = true;
+  for (int k : {0, 4}) {
+    TraceSettings s = at(20e-3);
+    s.thermalRays = k;
+    const SrpResult r = model.compute(Vec3(-0.3, 0.2, 0.9).normalized(), s, cloud);
+    Vec3 sum = Vec3::Zero();
+    for (const HitRecord& h : r.hits) sum += h.force_N;
+    const Vec3 want = r.parts.reflection.force_N + r.parts.thermal.force_N;
+    EXPECT_LT((sum - want).norm(), 1e-6 * want.norm()) << "K " << k;  // the cloud is in float
+  }
+}
+
 TEST(Thermal, ThermalRaysNeedEveryEmissivity) {
   Spacecraft craft = craftOf({squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0)}, {Optics{0.3, 0.5}}, {{0, 0}});
   craft.components[0].thermal.kind = ThermalModel::Kind::Insulated;

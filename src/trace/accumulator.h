@@ -65,9 +65,23 @@ struct alignas(64) Accumulator {
     hits.clear();
   }
 
-  /// One hit, or `count` pixels' worth of the same hit when an adaptive block adds a sample in
-  /// with `weight` (1 x a value is that value, bit for bit).
-  void addHit(const PathStep& s, double weight = 1.0, std::uint64_t count = 1) {
+  /// One hit, summed straight in (the uniform array's hot path: no weights to multiply by).
+  void addHit(const PathStep& s) {
+    force_N += s.force_N;
+    torque_Nm += s.torque_Nm;
+    absorbed_W += s.absorbed_W;
+    ++hitsPerBounce[s.bounce];
+    auto& c = components[s.geomID];
+    c.force_N += s.force_N;
+    c.torque_Nm += s.torque_Nm;
+    c.incident_W += s.incident_W;
+    c.absorbed_W += s.absorbed_W;
+    ++c.hits;
+    if (s.thermal) addThermal(c, s, 1.0);
+  }
+
+  /// `count` pixels' worth of the same hit, when an adaptive block adds a sample in with `weight`.
+  void addHit(const PathStep& s, double weight, std::uint64_t count) {
     force_N += weight * s.force_N;
     torque_Nm += weight * s.torque_Nm;
     absorbed_W += weight * s.absorbed_W;
@@ -78,15 +92,7 @@ struct alignas(64) Accumulator {
     c.incident_W += weight * s.incident_W;
     c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
-    if (s.emitterRay) {
-      c.emitterForce_N += weight * s.thermalForce_N;
-      c.emitterTorque_Nm += weight * s.thermalTorque_Nm;
-    } else if (s.thermal) {
-      c.thermalForce_N += weight * s.thermalForce_N;
-      c.thermalTorque_Nm += weight * s.thermalTorque_Nm;
-      c.emitted_W += weight * s.emitted_W;
-      c.pooled_W += weight * s.pooled_W;
-    }
+    if (s.thermal) addThermal(c, s, weight);
   }
 
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
@@ -105,6 +111,18 @@ struct alignas(64) Accumulator {
     o.hits.clear();
     *this = o;
     hits = std::move(records);
+  }
+
+  static void addThermal(PerComponent& c, const PathStep& s, double weight) {
+    if (s.emitterRay) {
+      c.emitterForce_N += weight * s.thermalForce_N;
+      c.emitterTorque_Nm += weight * s.thermalTorque_Nm;
+      return;
+    }
+    c.thermalForce_N += weight * s.thermalForce_N;
+    c.thermalTorque_Nm += weight * s.thermalTorque_Nm;
+    c.emitted_W += weight * s.emitted_W;
+    c.pooled_W += weight * s.pooled_W;
   }
 
   void add(const Accumulator& o) {

@@ -165,31 +165,35 @@ class PathTracer {
     const auto& facets = outlines_[hit.geomID].facetOf;
     const bool curved = facets.empty();
     const double absorbed_W = power_W * optics.absorbed();
-    PathStep step{hit.instID, hit.geomID, curved ? hit.primID : facets[hit.primID], front, curved, bounce, out.force_N,
-                  arm.cross(out.force_N), power_W, absorbed_W};
+    const unsigned surface = curved ? hit.primID : facets[hit.primID];
+    if (!infrared && !component.thermal.on()) {  // sunlight on a surface that keeps what it absorbs: as ever
+      const Vec3 torque = arm.cross(out.force_N);
+      sink.hit(PathStep{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, torque, power_W, absorbed_W});
+      if constexpr (Sink::kRecordsHits)
+        if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
+      return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}};
+    }
+    PathStep step{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
     Reemission heat;
     if (infrared) {
-      step.thermal = true;
       step.emitterRay = emitter;
       step.thermalForce_N = step.force_N;
       step.thermalTorque_Nm = step.torque_Nm;
       step.force_N.setZero();
       step.torque_Nm.setZero();
-    } else if (component.thermal.on()) {
+    } else {
       const double litShare =
           component.thermal.kind == ThermalModel::Kind::TwoSided ? infrared_.share(material, component.materialOf(hit.primID, !front)) : 1.0;
       heat = reemission(component.thermal, power_W, absorbed_W, litShare);
-      step.thermal = true;
       step.thermalForce_N = heat.recoil_N(normalLit);
       step.thermalTorque_Nm = arm.cross(step.thermalForce_N);
       step.emitted_W = heat.total_W();
       step.pooled_W = heat.pooled_W;
     }
+    step.thermal = true;
     sink.hit(step);
     if constexpr (Sink::kRecordsHits)
-      if (recordHits_)
-        sink.hits.push_back({h.point_B, normalLit, step.thermal ? Vec3(step.force_N + step.thermalForce_N) : out.force_N, bounce,
-                             static_cast<int>(hit.geomID)});
+      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat};
   }
 

@@ -25,8 +25,12 @@ class PathRecorder {
   PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
   void hit(const PathStep& step) {
     slots_[path_->count++] = step;
-    path_->force_N += step.force_N + step.thermalForce_N;
-    path_->torque_Nm += step.torque_Nm + step.thermalTorque_Nm;
+    path_->force_N += step.force_N;
+    path_->torque_Nm += step.torque_Nm;
+    if (step.thermal) {
+      path_->force_N += step.thermalForce_N;
+      path_->torque_Nm += step.thermalTorque_Nm;
+    }
     path_->curved = path_->curved || step.curved;
   }
   void escaped(double w) { path_->escaped_W += w; }

@@ -15,19 +15,19 @@ SurfaceEmitters::SurfaceEmitters(const Spacecraft& craft) : craft_(craft) {
   frontSampler_.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     if (craft.components[c].thermal.kind != ThermalModel::Kind::Isothermal) continue;
-    isothermal_[c] = isothermalSides(craft.components[c], craft.materials);
-    int closed = 0;
+    int closed = 0;  // the pieces once: a mesh's closedness is a CGAL pass
     std::vector<SurfacePiece> pieces = surfacePieces(craft.components[c], closed);
     const auto sides = isothermalSideList(pieces, closed, craft.materials);
+    isothermal_[c] = momentsOf(pieces, sides);
     isothermalSampler_[c] = SurfaceSampler(craft.components[c], std::move(pieces), sides);
   }
   for (const Emitter& e : craft.emitters) {
     if (e.kind != Emitter::Kind::Lambertian) continue;
     const auto c = static_cast<std::size_t>(e.component);
-    front_[c] = frontSides(craft.components[c]);
     int closed = 0;
     std::vector<SurfacePiece> pieces = surfacePieces(craft.components[c], closed);
     const auto sides = frontSideList(pieces);
+    front_[c] = momentsOf(pieces, sides);
     frontSampler_[c] = SurfaceSampler(craft.components[c], std::move(pieces), sides);
   }
 }

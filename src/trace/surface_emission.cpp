@@ -22,13 +22,13 @@ void add(EmissionMoments& m, double weight, const Piece& p, double side) {
   m.moment_m3 += (weight * side) * p.moment_m3;
 }
 
-EmissionMoments momentsOf(const std::vector<Piece>& pieces, const std::vector<EmittingSide>& sides) {
+}  // namespace
+
+EmissionMoments momentsOf(const std::vector<SurfacePiece>& pieces, const std::vector<EmittingSide>& sides) {
   EmissionMoments m;
   for (const EmittingSide& s : sides) add(m, s.weight, pieces[s.piece], s.side);
   return m;
 }
-
-}  // namespace
 
 std::vector<SurfacePiece> surfacePieces(const Component& c, int& closed) {
   std::vector<Piece> out;
@@ -102,18 +102,6 @@ void EmissionMoments::recoil(double power_W, const Rigid3& bodyFromComponent, co
   const Vec3 moment_B = R * moment_m3 + (bodyFromComponent.translation() - centerOfMass_m).cross(vectorArea_B);
   force_N = scale * vectorArea_B;
   torque_Nm = scale * moment_B;
-}
-
-EmissionMoments frontSides(const Component& c) {
-  int closed = 0;
-  const std::vector<Piece> pieces = surfacePieces(c, closed);
-  return momentsOf(pieces, frontSideList(pieces));
-}
-
-EmissionMoments isothermalSides(const Component& c, const std::vector<Material>& materials) {
-  int closed = 0;
-  const std::vector<Piece> pieces = surfacePieces(c, closed);
-  return momentsOf(pieces, isothermalSideList(pieces, closed, materials));
 }
 
 }  // namespace pixsrp::detail

@@ -49,12 +49,10 @@ struct EmissionMoments {
   void recoil(double power_W, const Rigid3& bodyFromComponent, const Vec3& centerOfMass_m, Vec3& force_N, Vec3& torque_Nm) const;
 };
 
-/// The front sides of a component, each of weight 1: where a Lambertian radiator's power leaves.
-EmissionMoments frontSides(const Component& c);
-
-/// The sides an isothermal component radiates from, weighted by their emissivity: both sides of an
-/// open surface, the outer side only of a closed one (a box, a sphere, a capped cylinder or cone, a
-/// closed mesh), whose inner sides see only each other.
-EmissionMoments isothermalSides(const Component& c, const std::vector<Material>& materials);
+/// The moments of `sides` of `pieces`: a Lambertian radiator's front sides (frontSideList), or
+/// the sides an isothermal component radiates from, weighted by emissivity (isothermalSideList:
+/// both sides of an open surface, the outer side only of a closed one, whose inner sides see only
+/// each other).
+EmissionMoments momentsOf(const std::vector<SurfacePiece>& pieces, const std::vector<EmittingSide>& sides);
 
 }  // namespace pixsrp::detail

@@ -19,12 +19,13 @@ namespace {
 
 /// The value columns, in file order: header `STEMx_UNIT`, `STEMy_UNIT`, `STEMz_UNIT`. A new column
 /// of every table is one line here and a member of SweepRow.
+template <class Of>
 struct VectorColumn {
   const char* stem;
   const char* unit;
-  Vec3 SweepRow::*member;
+  Vec3 Of::*member;
 };
-constexpr VectorColumn kValueColumns[] = {
+constexpr VectorColumn<SweepRow> kValueColumns[] = {
     {"f", "N", &SweepRow::force_N},
     {"a", "mps2", &SweepRow::accel_mps2},
     {"t", "Nm", &SweepRow::torque_Nm},
@@ -32,12 +33,7 @@ constexpr VectorColumn kValueColumns[] = {
 
 /// The column groups of the parts, after the totals when the table has them: header
 /// `STEMx_PART_UNIT`, e.g. fx_thermal_N, tz_emitters_Nm.
-struct PartColumn {
-  const char* stem;
-  const char* unit;
-  Vec3 PartValues::*member;
-};
-constexpr PartColumn kPartColumns[] = {
+constexpr VectorColumn<PartValues> kPartColumns[] = {
     {"f", "N", &PartValues::force_N},
     {"a", "mps2", &PartValues::accel_mps2},
     {"t", "Nm", &PartValues::torque_Nm},
@@ -71,11 +67,11 @@ std::vector<std::string> headerOf(SweepKind kind, const TableEffects& effects = 
   const Labels labels = labelsOf(kind);
   std::vector<std::string> h(labels.names.begin(), labels.names.end());
   if (labels.sun) h.insert(h.end(), {"sun_x", "sun_y", "sun_z"});
-  for (const VectorColumn& c : kValueColumns)
+  for (const auto& c : kValueColumns)
     for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}", c.stem, axis, c.unit));
   for (const PartGroup& g : kPartGroups)
     if (effects.*g.present)
-      for (const PartColumn& c : kPartColumns)
+      for (const auto& c : kPartColumns)
         for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}_{}", c.stem, axis, g.name, c.unit));
   return h;
 }
@@ -209,11 +205,11 @@ void writeTableCsv(std::ostream& out, const SrpTable& t) {
     else cell(d.lat_deg), cell(d.lon_deg);
     if (labels.sun)
       for (int k = 0; k < 3; ++k) cell(d.sun_B[k]);
-    for (const VectorColumn& c : kValueColumns)
+    for (const auto& c : kValueColumns)
       for (int k = 0; k < 3; ++k) cell((r.*c.member)[k]);
     for (const PartGroup& g : kPartGroups)
       if (t.effects.*g.present)
-        for (const PartColumn& c : kPartColumns)
+        for (const auto& c : kPartColumns)
           for (int k = 0; k < 3; ++k) cell(((r.*g.values).*c.member)[k]);
     line.push_back('\n');
     out.write(line.data(), static_cast<std::streamsize>(line.size()));
@@ -307,13 +303,13 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
         d.lat_deg = a, d.lon_deg = b;
       }
     }
-    for (const VectorColumn& c : kValueColumns) {
+    for (const auto& c : kValueColumns) {
       r.*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
       next += 3;
     }
     for (const PartGroup& g : kPartGroups)
       if (t.effects.*g.present)
-        for (const PartColumn& c : kPartColumns) {
+        for (const auto& c : kPartColumns) {
           (r.*g.values).*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
           next += 3;
         }

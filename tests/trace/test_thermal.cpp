@@ -37,6 +37,15 @@ void setEmissivity(Spacecraft& craft, int material, double eps, double irSpecula
   craft.materials[static_cast<std::size_t>(material)].infrared.specular = irSpecular;
 }
 
+/// A Lambertian radiator of `power_W` on component `component`'s front surfaces.
+Emitter radiatorOn(int component, double power_W) {
+  Emitter e;
+  e.kind = Emitter::Kind::Lambertian;
+  e.power_W = power_W;
+  e.component = component;
+  return e;
+}
+
 TraceSettings at(double pitch_m, bool adaptive = true) {
   TraceSettings s;
   s.pitch_m = pitch_m;
@@ -281,10 +290,7 @@ TEST(Thermal, LambertianRadiatorLeavesFromItsFrontSurfaces) {
   disc.normal = Vec3(0.0, 0.6, 0.8);
   disc.radius_m = 0.5;
   Spacecraft craft = craftOf({disc}, {Optics{0.2, 0.0}}, {{0, 0}});
-  Emitter heat;
-  heat.kind = Emitter::Kind::Lambertian;
-  heat.power_W = 300.0;
-  heat.component = 0;
+  Emitter heat = radiatorOn(0, 300.0);
   craft.emitters.push_back(heat);
   const SrpResult r = SrpModel(std::move(craft)).compute(-Vec3::UnitZ(), at(5e-3));  // lights the back
   const Vec3 f = -(2.0 / 3.0) * 300.0 / kSpeedOfLight_mps * disc.normal;
@@ -393,11 +399,8 @@ TEST(Thermal, TracedRadiatorAndBeamStrikeWhatTheyFace) {
   Spacecraft craft = perpendicularPlates(Optics{0.0, 0.0});
   setEmissivity(craft, 0, 0.9);
   setEmissivity(craft, 2, 0.9);
-  Emitter radiator;
+  Emitter radiator = radiatorOn(0, 200.0);
   radiator.name = "radiator";
-  radiator.kind = Emitter::Kind::Lambertian;
-  radiator.power_W = 200.0;
-  radiator.component = 0;
   Emitter beam;
   beam.name = "beam";
   beam.power_W = 30.0;
@@ -432,10 +435,7 @@ TEST(Thermal, TracedEmissionOfAConvexBodyChangesNothing) {
   Spacecraft craft = craftOf({sphere}, {Optics::fromSpecularDiffuse(0.1, 0.3)}, {{0, 0}});
   setEmissivity(craft, 0, 0.85);
   craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
-  Emitter heat;
-  heat.kind = Emitter::Kind::Lambertian;
-  heat.power_W = 50.0;
-  heat.component = 0;
+  Emitter heat = radiatorOn(0, 50.0);
   craft.emitters.push_back(heat);
   const SrpModel model(std::move(craft));
   TraceSettings traced = at(10e-3, false), plain = at(10e-3, false);
@@ -459,10 +459,7 @@ TEST(Thermal, ThreadCountDoesNotChangeTracedEmission) {
   craft.components[0].thermal.kind = ThermalModel::Kind::Insulated;
   craft.components[1].thermal = {ThermalModel::Kind::TwoSided, 0.0};
   craft.components[2].thermal.kind = ThermalModel::Kind::Isothermal;
-  Emitter heat;
-  heat.kind = Emitter::Kind::Lambertian;
-  heat.power_W = 40.0;
-  heat.component = 2;
+  Emitter heat = radiatorOn(2, 40.0);
   craft.emitters.push_back(heat);
   const SrpModel model(std::move(craft));
   TraceSettings s = at(10e-3);

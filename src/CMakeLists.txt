@@ -4,6 +4,7 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   geometry/mesh_checks.cpp
   geometry/mesh_import.cpp
   geometry/model_check.cpp
+  geometry/optical_parameters.cpp
   geometry/polygon.cpp
   geometry/shapes/cone.cpp
   geometry/shapes/cylinder.cpp
@@ -115,7 +116,8 @@ endif()
 # uninstrumented (the comparison hooks would slow the sanitized test suite many times over).
 if(PIXSRP_FUZZ)
   set_property(SOURCE geometry/spacecraft_loader.cpp geometry/polygon.cpp geometry/mesh_import.cpp units.cpp
-               geometry/model_check.cpp geometry/mesh_checks.cpp sweep/checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp
+               geometry/model_check.cpp
+  geometry/optical_parameters.cpp geometry/mesh_checks.cpp sweep/checkpoint.cpp eval/spad_file.cpp eval/srp_lookup.cpp eval/table_file.cpp
                tables/table_csv.cpp tables/fourier_json.cpp eval/spin_table.cpp eval/spin_rate.cpp
                APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

@@ -11,6 +11,7 @@ add_executable(pixsrp_tests
   trace/test_optics.cpp
   trace/test_plate.cpp
   trace/test_thermal.cpp
+  trace/test_partials.cpp
   trace/test_cube.cpp
   trace/test_bounces.cpp
   trace/test_torque.cpp

@@ -114,6 +114,19 @@ inline TriangleMesh subdividedOctahedron(int levels) {
   return m;
 }
 
+/// A cube of side 1 m whose face of outward normal `oddFace` has material 1, the rest material 0.
+inline Spacecraft isothermalCube(const Vec3& center, const Vec3& oddFace) {
+  TriangleMesh box = makeBox(center, Vec3::Ones());
+  box.frontMaterialOfTriangle.resize(box.size());
+  for (std::size_t t = 0; t < box.size(); ++t) box.frontMaterialOfTriangle[t] = frontNormal(box, t).dot(oddFace) > 0.99 ? 1 : 0;
+  box.backMaterialOfTriangle = box.frontMaterialOfTriangle;
+  const Optics o = Optics::fromSpecularDiffuse(0.2, 0.3);
+  Spacecraft craft = craftOf({box}, {o, o}, {{0, 0}});
+  craft.components[0].kind = "box";
+  craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
+  return craft;
+}
+
 inline Spacecraft loadTestYaml(const std::string& yaml, const std::string& name = "test.yaml") {
   return parseSpacecraft(yaml, name, PIXSRP_TEST_DATA);
 }

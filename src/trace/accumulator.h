@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pixsrp/trace/srp_result.h"
+#include "trace/path_partials.h"
 
 namespace pixsrp::detail {
 
@@ -52,8 +53,12 @@ struct alignas(64) Accumulator {
   double absorbed_W = 0.0;
   double escaped_W = 0.0;
   double untraced_W = 0.0;
+  // Estimation partials (TraceSettings::partials): per parameter, and the power pooled in each
+  // component [component x parameters + parameter].
+  std::vector<PartialSums> partials;
+  std::vector<double> pooledPartials_W;
 
-  void reset(std::size_t componentCount, int bounces) {
+  void reset(std::size_t componentCount, int bounces, std::size_t parameters = 0) {
     force_N.setZero();
     torque_Nm.setZero();
     rays = 0;
@@ -63,6 +68,23 @@ struct alignas(64) Accumulator {
     hitsPerBounce.assign(static_cast<std::size_t>(bounces) + 1, 0);
     components.assign(componentCount, {});
     hits.clear();
+    partials.assign(parameters, {});
+    pooledPartials_W.assign(parameters > 0 ? componentCount * parameters : 0, 0.0);
+  }
+
+  /// One derivative term, with the weight of the sample it belongs to.
+  void addPartial(const PartialTerm& t, double weight) {
+    switch (t.kind) {
+      case PartialTerm::Kind::Reflection:
+        partials[t.param].reflectionForce_N += weight * t.force_N;
+        partials[t.param].reflectionTorque_Nm += weight * t.torque_Nm;
+        break;
+      case PartialTerm::Kind::Thermal:
+        partials[t.param].thermalForce_N += weight * t.force_N;
+        partials[t.param].thermalTorque_Nm += weight * t.torque_Nm;
+        break;
+      case PartialTerm::Kind::Pooled: pooledPartials_W[t.component * partials.size() + t.param] += weight * t.pooled_W; break;
+    }
   }
 
   /// One hit, summed straight in (the uniform array's hot path: no weights to multiply by).
@@ -98,6 +120,7 @@ struct alignas(64) Accumulator {
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
   static constexpr bool kRecordsHits = true;
   void hit(const PathStep& s) { addHit(s); }
+  void partial(const PartialTerm& t) { addPartial(t, 1.0); }
   void escaped(double w) { escaped_W += w; }
   void untraced(double w) { untraced_W += w; }
   void ray(bool primary) {
@@ -149,6 +172,13 @@ struct alignas(64) Accumulator {
       components[i].emitterTorque_Nm += o.components[i].emitterTorque_Nm;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());
+    for (std::size_t i = 0; i < partials.size(); ++i) {
+      partials[i].reflectionForce_N += o.partials[i].reflectionForce_N;
+      partials[i].reflectionTorque_Nm += o.partials[i].reflectionTorque_Nm;
+      partials[i].thermalForce_N += o.partials[i].thermalForce_N;
+      partials[i].thermalTorque_Nm += o.partials[i].thermalTorque_Nm;
+    }
+    for (std::size_t i = 0; i < pooledPartials_W.size(); ++i) pooledPartials_W[i] += o.pooledPartials_W[i];
   }
 };
 

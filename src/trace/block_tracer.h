@@ -51,6 +51,8 @@ class BlockTracer {
   double torqueScale_m_;
   int bu_ = 0, bv_ = 0;
   std::vector<PathStep> pool_;
+  std::vector<PartialTerm> terms_;                   // the samples' derivative terms (partials on)
+  std::array<std::vector<PartialTerm>, 16> laneTerms_;  // a packet's, lane by lane, while it is traced
   std::vector<SamplePath> samples_;
   std::array<int, kSlots * kSlots> slot_{};
   std::vector<Square> squares_, next_;

@@ -1,6 +1,7 @@
 #include "trace/emitted_parts.h"
 
 #include <cmath>
+#include <map>
 
 #include "pixsrp/constants.h"
 #include "trace/random.h"
@@ -12,6 +13,7 @@ SurfaceEmitters::SurfaceEmitters(const Spacecraft& craft) : craft_(craft) {
   isothermal_.resize(n);
   front_.resize(n);
   isothermalSampler_.resize(n);
+  isothermalByMaterial_.resize(n);
   frontSampler_.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     if (craft.components[c].thermal.kind != ThermalModel::Kind::Isothermal) continue;
@@ -19,6 +21,12 @@ SurfaceEmitters::SurfaceEmitters(const Spacecraft& craft) : craft_(craft) {
     std::vector<SurfacePiece> pieces = surfacePieces(craft.components[c], closed);
     const auto sides = isothermalSideList(pieces, closed, craft.materials);
     isothermal_[c] = momentsOf(pieces, sides);
+    std::map<int, std::vector<EmittingSide>> byMaterial;
+    for (const EmittingSide& s : sides) {
+      const SurfacePiece& p = pieces[s.piece];
+      byMaterial[s.side > 0.0 ? p.frontMaterial : p.backMaterial].push_back({s.piece, s.side, 1.0});
+    }
+    for (const auto& [m, list] : byMaterial) isothermalByMaterial_[c].emplace_back(m, momentsOf(pieces, list));
     isothermalSampler_[c] = SurfaceSampler(craft.components[c], std::move(pieces), sides);
   }
   for (const Emitter& e : craft.emitters) {
@@ -65,6 +73,37 @@ std::vector<PathTracer::EmissionRay> SurfaceEmitters::emissionRays(const Accumul
     }
   }
   return rays;
+}
+
+void SurfaceEmitters::addPartials(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const ParameterIndex& index,
+                                  std::vector<ParameterPartials>& partials) const {
+  const Vec3& cm = craft_.centerOfMass_m;
+  const std::size_t n = partials.size();
+  Vec3 f, t;
+  for (std::size_t c = 0; c < craft_.components.size(); ++c) {
+    if (craft_.components[c].thermal.kind != ThermalModel::Kind::Isothermal) continue;
+    // F = P R(V) / A, V = sum_m eps_m V_m, A = sum_m eps_m A_m: linear in the pooled power P, and
+    // dF/d eps_m = P R(V_m) / A - F A_m / A (the torque likewise).
+    for (std::size_t i = 0; i < n; ++i) {
+      isothermal_[c].recoil(total.pooledPartials_W[c * n + i], bodyFromComponent[c], cm, f, t);
+      partials[i].parts.thermal.force_N += f;
+      partials[i].parts.thermal.torque_Nm += t;
+    }
+    const double pooled_W = total.components[c].pooled_W, area_m2 = isothermal_[c].area_m2;
+    if (pooled_W == 0.0 || !(area_m2 > 0.0)) continue;
+    Vec3 force_N, torque_Nm;
+    isothermal_[c].recoil(pooled_W, bodyFromComponent[c], cm, force_N, torque_Nm);
+    for (const auto& [m, own] : isothermalByMaterial_[c]) {
+      const int param = index.emissivity[static_cast<std::size_t>(m)];
+      if (param < 0) continue;
+      EmissionMoments shared = own;
+      shared.area_m2 = area_m2;  // its moments over all of the component's weighted area
+      shared.recoil(pooled_W, bodyFromComponent[c], cm, f, t);
+      const double areaShare = own.area_m2 / area_m2;
+      partials[static_cast<std::size_t>(param)].parts.thermal.force_N += f - areaShare * force_N;
+      partials[static_cast<std::size_t>(param)].parts.thermal.torque_Nm += t - areaShare * torque_Nm;
+    }
+  }
 }
 
 void SurfaceEmitters::add(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const std::vector<Rigid3>& bodyFromGroup,

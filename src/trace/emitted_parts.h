@@ -24,6 +24,11 @@ class SurfaceEmitters {
   /// The rays of that emission when thermal rays are on: `thermalRays` per pixel area (pitch^2) of
   /// each emitting surface, points drawn over it (surface_sampler.h), and one ray for a beam with a
   /// position. Deterministic in `seed`; launched `launchOffset_m` off the surface.
+  /// Adds to `partials` the derivatives of the isothermal components' emission: through the power
+  /// they pool (`total`'s pooled partials) and through the emissivities that share it out.
+  void addPartials(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const ParameterIndex& index,
+                   std::vector<ParameterPartials>& partials) const;
+
   std::vector<PathTracer::EmissionRay> emissionRays(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent,
                                                     const std::vector<Rigid3>& bodyFromGroup, int thermalRays, double pitch_m,
                                                     std::uint64_t seed, double launchOffset_m) const;
@@ -32,6 +37,8 @@ class SurfaceEmitters {
   const Spacecraft& craft_;
   std::vector<EmissionMoments> isothermal_;  // per component (empty moments unless isothermal)
   std::vector<EmissionMoments> front_;       // per component named by a radiator
+  /// Per isothermal component, each material's sides with weight 1 (the emissivity derivatives).
+  std::vector<std::vector<std::pair<int, EmissionMoments>>> isothermalByMaterial_;
   std::vector<SurfaceSampler> isothermalSampler_, frontSampler_;
 };
 

@@ -12,6 +12,7 @@
 #include "trace/accumulator.h"
 #include "trace/embree_scene.h"
 #include "trace/outline.h"
+#include "trace/path_partials.h"
 #include "trace/primary_packet.h"
 #include "trace/random.h"
 #include "trace/reemission.h"
@@ -26,12 +27,14 @@ class PathTracer {
  public:
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
-  /// (mirror_escape.h).
+  /// (mirror_escape.h); `partials`: the model's parameters when their partials are carried
+  /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes, const PixelArray& pa,
-             const TraceSettings& settings, bool recordHits)
+             const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
-        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()) {}
+        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()), partials_(partials),
+        partialRoom_(static_cast<std::size_t>(std::max(settings.bounces, 1))) {}
 
   const PixelArray& pixelArray() const { return pa_; }
 
@@ -75,6 +78,7 @@ class PathTracer {
     fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     Packet packet;
+    if (partials_) packet.dW.resize(16 * partialRoom_);
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
@@ -83,15 +87,17 @@ class PathTracer {
       Flight& f = packet.lanes[lane];
       f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, false, false, 0,
            PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
-      packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
+      packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int) -> Sink& { return sink; });
   }
 
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
-  /// k is recorded into paths[k], its steps appended to `pool` in lane order. Samples scatter no
-  /// diffuse rays: refinement is used with diffuse rays off.
-  void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths) const {
+  /// k is recorded into paths[k], its steps appended to `pool` in lane order, and its derivative
+  /// terms (partials on) to `termPool`, by way of `laneTerms`. Samples scatter no diffuse rays:
+  /// refinement is used with diffuse rays off.
+  void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths,
+                    std::vector<PartialTerm>& termPool, std::array<std::vector<PartialTerm>, 16>& laneTerms) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -111,14 +117,19 @@ class PathTracer {
     const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1, base = pool.size();
     pool.resize(base + run * static_cast<std::size_t>(n));
     std::array<PathRecorder, 16> recorders;
-    for (int lane = 0; lane < n; ++lane) recorders[static_cast<std::size_t>(lane)] = PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane]);
+    for (int lane = 0; lane < n; ++lane) {
+      laneTerms[static_cast<std::size_t>(lane)].clear();
+      recorders[static_cast<std::size_t>(lane)] =
+          PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane], &laneTerms[static_cast<std::size_t>(lane)]);
+    }
     Packet packet;
+    if (partials_) packet.dW.resize(16 * partialRoom_);
     for (int lane = 0; lane < n; ++lane) {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
-      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources);
+      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
     std::size_t end = base;
@@ -128,6 +139,8 @@ class PathTracer {
                   pool.begin() + static_cast<std::ptrdiff_t>(end));
       p.first = static_cast<std::uint32_t>(end);
       end += p.count;
+      p.termFirst = static_cast<std::uint32_t>(termPool.size());
+      termPool.insert(termPool.end(), laneTerms[static_cast<std::size_t>(lane)].begin(), laneTerms[static_cast<std::size_t>(lane)].end());
     }
     pool.resize(end);
   }
@@ -146,14 +159,18 @@ class PathTracer {
     const Optics* optics;
     Interaction out;
     Reemission heat;   // what the hit re-emits (sunlight only)
+    int material;      // of the lit side
   };
 
   /// Refines the hit in double, applies the force kernel of docs/conventions.md (with the optics of
   /// the infrared for an infrared ray) and the component's thermal model, and books force, torque,
   /// power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
+  ///
+  /// With partials on, `dW` (count `nDW`) is the derivative of power_W, and the hit's derivative
+  /// terms are booked too. A hit of zero power (derivative only) books nothing else.
   template <class Sink>
   Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, bool infrared, bool emitter,
-                Sink& sink) const {
+                const PowerPartial* dW, std::uint32_t nDW, Sink& sink) const {
     const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
     const Component& component = craft_.components[hit.geomID];
     const bool front = dir.dot(h.frontNormal_B) < 0.0;
@@ -166,12 +183,18 @@ class PathTracer {
     const bool curved = facets.empty();
     const double absorbed_W = power_W * optics.absorbed();
     const unsigned surface = curved ? hit.primID : facets[hit.primID];
+    if (partials_) {
+      const HitForPartials hp{power_W, dW, nDW, &optics, material, component.materialOf(hit.primID, !front), hit.geomID, &component.thermal,
+                              dir, normalLit, arm};
+      bookHitPartials(hp, *partials_, craft_.materials, sink);
+      if (power_W == 0.0) return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
+    }
     if (!infrared && !component.thermal.on()) {  // sunlight on a surface that keeps what it absorbs: as ever
       const Vec3 torque = arm.cross(out.force_N);
       sink.hit(PathStep{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, torque, power_W, absorbed_W});
       if constexpr (Sink::kRecordsHits)
         if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
-      return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}};
+      return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
     }
     PathStep step{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
     Reemission heat;
@@ -194,7 +217,7 @@ class PathTracer {
     sink.hit(step);
     if constexpr (Sink::kRecordsHits)
       if (recordHits_) sink.hits.push_back({h.point_B, normalLit, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
-    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat};
+    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat, material};
   }
 
   /// A light path in flight: one lane of the packets the tracer casts. A pixel's own path is its
@@ -209,6 +232,7 @@ class PathTracer {
     bool emitter;   // an emitter's ray (infrared too)
     std::uint16_t sink;  // which sink books the path
     PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
+    std::uint32_t partials = 0;  // entries of its power's derivative (partials on; pixel paths only)
   };
 
   /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it; or
@@ -232,7 +256,12 @@ class PathTracer {
     std::array<bool, 16> live{};  // the lane's next ray is to be cast
     std::vector<ScatterSource> sources;
     std::size_t nextSource = 0;
+    std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
   };
+
+  PowerPartial* laneDW(Packet& packet, int lane) const {
+    return packet.dW.empty() ? nullptr : packet.dW.data() + static_cast<std::size_t>(lane) * partialRoom_;
+  }
 
   static EmbreeHit hitOf(const RTCRayHit16& rh, int lane) {
     return {rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
@@ -244,9 +273,12 @@ class PathTracer {
   /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
   /// linear in the ray count, the expected force and power are exact, and each ray's own power
   /// ledger closes exactly.
+  ///
+  /// With partials on, `dW` holds the path's power derivative (pixel paths only), updated at each
+  /// reflection; a path of zero power goes on while it carries a derivative.
   template <class Sink>
-  bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources) const {
-    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, f.emitter, sink);
+  bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources, PowerPartial* dW) const {
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, f.emitter, dW, f.partials, sink);
     const bool last = f.bounce >= settings_.bounces;
     // Re-emitted heat: traced from the hits of a pixel's own path as thermal rays, otherwise
     // counted in its recoil only; isothermal heat leaves the component afterwards (surface_emission.h).
@@ -285,8 +317,17 @@ class PathTracer {
       else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(),
                               settings_.diffuseRays, false});
     }
-    f.power_W = s.out.reflectedPower_W;
-    if (f.power_W <= 0.0) return false;
+    if (dW && !f.scattered) {
+      f.partials = reflectPowerPartials(dW, f.partials, f.power_W, s.optics->specular(),
+                                        static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(s.material)]));
+      f.power_W = s.out.reflectedPower_W;
+      // Zero power (specular 0) goes on for its derivative; negative power (a finite difference
+      // below 0) goes on as the same polynomial.
+      if (f.power_W == 0.0 && std::none_of(dW, dW + f.partials, [](const PowerPartial& p) { return p.dW != 0.0; })) return false;
+    } else {
+      f.power_W = s.out.reflectedPower_W;
+      if (f.power_W == 0.0) return false;  // (negative only below specular 0: a finite difference's)
+    }
     if (last) {
       sink.untraced(f.power_W);  // its momentum is already counted as leaving
       return false;
@@ -337,13 +378,13 @@ class PathTracer {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];
         auto& sink = sinkOf(f.sink);
-        sink.ray(false);
+        if (f.power_W != 0.0) sink.ray(false);  // a derivative-only ray is not counted
         if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
           sink.escaped(f.power_W);
           packet.live[lane] = false;
           continue;
         }
-        packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources);
+        packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
       }
     }
   }
@@ -365,6 +406,8 @@ class PathTracer {
   const TraceSettings& settings_;
   bool recordHits_;
   double pixelPower_W_;
+  const ParameterIndex* partials_;
+  std::size_t partialRoom_;  // power-derivative entries a path can have: one per reflection
 };
 
 }  // namespace pixsrp::detail

@@ -15,6 +15,7 @@ struct SamplePath {
   std::uint32_t rays = 0;
   Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
   bool curved = false;  // some step struck a curved surface
+  std::uint32_t termFirst = 0, termCount = 0;  // its derivative terms (partials on), in their pool
 };
 
 /// The sink the path tracer writes a sample into: steps go to a run of slots the tracer sets
@@ -22,7 +23,8 @@ struct SamplePath {
 class PathRecorder {
  public:
   PathRecorder() = default;
-  PathRecorder(PathStep* slots, SamplePath& path) : slots_(slots), path_(&path) {}
+  /// `terms`: where the path's derivative terms go (partials on), or null.
+  PathRecorder(PathStep* slots, SamplePath& path, std::vector<PartialTerm>* terms = nullptr) : slots_(slots), path_(&path), terms_(terms) {}
   void hit(const PathStep& step) {
     slots_[path_->count++] = step;
     path_->force_N += step.force_N;
@@ -36,11 +38,16 @@ class PathRecorder {
   void escaped(double w) { path_->escaped_W += w; }
   void untraced(double w) { path_->untraced_W += w; }
   void ray(bool) { ++path_->rays; }
+  void partial(const PartialTerm& t) {
+    terms_->push_back(t);
+    ++path_->termCount;
+  }
   static constexpr bool kRecordsHits = false;
 
  private:
   PathStep* slots_ = nullptr;
   SamplePath* path_ = nullptr;
+  std::vector<PartialTerm>* terms_ = nullptr;
 };
 
 /// Whether two paths strike the same surfaces, on the same sides, in the same order, and end
@@ -57,10 +64,13 @@ inline bool sameSurfaces(const std::vector<PathStep>& pool, const SamplePath& a,
 
 /// Adds a recorded path into the sums, its force, torque and power scaled by `weight` (in pixels)
 /// and its hits counted `count` times.
-inline void addPath(const std::vector<PathStep>& pool, const SamplePath& p, double weight, std::uint64_t count, Accumulator& acc) {
+/// Its derivative terms (partials on) come from `terms`, with the same weight.
+inline void addPath(const std::vector<PathStep>& pool, const std::vector<PartialTerm>& terms, const SamplePath& p, double weight,
+                    std::uint64_t count, Accumulator& acc) {
   for (std::uint32_t k = 0; k < p.count; ++k) {
     acc.addHit(pool[p.first + k], weight, count);
   }
+  for (std::uint32_t k = 0; k < p.termCount; ++k) acc.addPartial(terms[p.termFirst + k], weight);
   acc.escaped_W += weight * p.escaped_W;
   acc.untraced_W += weight * p.untraced_W;
 }

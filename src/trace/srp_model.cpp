@@ -21,6 +21,7 @@
 #include "trace/path_tracer.h"
 #include "trace/reemission.h"
 #include "pixsrp/geometry/articulation.h"
+#include "pixsrp/geometry/optical_parameters.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "cluster/compute_each.h"
 
@@ -33,7 +34,9 @@ using detail::PathTracer;
 using detail::RayScene;
 
 struct SrpModel::Impl {
-  Impl(const Spacecraft& model, int buildThreads) : craft(model), threads(buildThreads), infrared(model.materials), surfaceEmitters(model) {
+  Impl(const Spacecraft& model, int buildThreads)
+      : craft(model), threads(buildThreads), infrared(model.materials), surfaceEmitters(model), parameters(opticalParameters(model)),
+        parameterIndex(parameters, model.materials.size(), model.components.size()) {
     all.push_back(std::make_unique<RayScene>(craft, threads));
     idle.push_back(all.back().get());
     for (const auto& m : craft.materials) optics.push_back(m.optics);
@@ -86,6 +89,8 @@ struct SrpModel::Impl {
   std::vector<Optics> optics;
   detail::InfraredTables infrared;
   detail::SurfaceEmitters surfaceEmitters;
+  std::vector<OpticalParameter> parameters;  // of the partials
+  ParameterIndex parameterIndex;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
 };
@@ -105,6 +110,10 @@ void detail::validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, con
   if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
   if (s.thermalRays < 0) throw std::invalid_argument("the thermal ray count must not be negative");
   if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
+  if (s.partials && (s.diffuseRays > 0 || s.thermalRays > 0))
+    throw std::invalid_argument(
+        "partials are not carried along diffuse or thermal rays (their Monte Carlo estimate would need its own random streams "
+        "differentiated): trace with diffuse_rays 0 and thermal_rays 0 for partials");
 }
 
 SrpModel::SrpModel(Spacecraft craft, int threads) : craft_(std::move(craft)), impl_(std::make_unique<Impl>(craft_, threads)) {}
@@ -169,13 +178,15 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, pa, settings, execution.recordHits);
+  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, pa, settings, execution.recordHits,
+                          settings.partials ? &impl_->parameterIndex : nullptr);
+  const std::size_t nParameters = settings.partials ? impl_->parameters.size() : 0;
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 
   const std::size_t blockCount = footprint.blockCount();
   const std::size_t nComponents = craft_.components.size();
   Accumulator total;
-  total.reset(nComponents, settings.bounces);
+  total.reset(nComponents, settings.bounces, nParameters);
   std::vector<Accumulator> partial(std::min(blockCount, kBlocksPerBatch));
   std::vector<char> used(partial.size());
   const int threads = execution.threads > 0 ? execution.threads : omp_get_max_threads();
@@ -196,7 +207,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
         const int bv = static_cast<int>(block / static_cast<std::size_t>(footprint.blocksU()));
         used[k] = footprint.occupied(bu, bv);  // a block nothing projects onto is never cast
         if (!used[k]) continue;
-        local.reset(nComponents, settings.bounces);
+        local.reset(nComponents, settings.bounces, nParameters);
         if (adaptive) blocks.traceAdaptive(bu, bv, local);
         else blocks.traceUniform(bu, bv, local);
         partial[k].takeFrom(local);
@@ -220,7 +231,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (std::size_t k = 0; k < chunks; ++k) {
       if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;
-      parts[k].reset(nComponents, settings.bounces);
+      parts[k].reset(nComponents, settings.bounces, nParameters);
       tracer.traceEmission(rays.data() + k * kChunk, std::min(kChunk, rays.size() - k * kChunk), parts[k]);
     }
     if (execution.cancel && execution.cancel->load()) throw TraceCancelled();
@@ -270,6 +281,20 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     r.force_N = r.parts.reflection.force_N + r.parts.thermal.force_N + r.parts.emitters.force_N;
     r.torque_Nm = r.parts.reflection.torque_Nm + r.parts.thermal.torque_Nm + r.parts.emitters.torque_Nm;
     r.accel_mps2 = r.force_N / craft_.mass_kg;
+  }
+  if (settings.partials) {
+    r.partials.resize(nParameters);
+    for (std::size_t i = 0; i < nParameters; ++i) {
+      const auto& s = total.partials[i];
+      r.partials[i].parts.reflection = {s.reflectionForce_N, s.reflectionTorque_Nm};
+      r.partials[i].parts.thermal = {s.thermalForce_N, s.thermalTorque_Nm};
+    }
+    impl_->surfaceEmitters.addPartials(total, scene.bodyFromComponent(), impl_->parameterIndex, r.partials);
+    for (ParameterPartials& p : r.partials) {  // emitters radiate what they are given: no optical parameter changes it
+      p.force_N = p.parts.reflection.force_N + p.parts.thermal.force_N + p.parts.emitters.force_N;
+      p.torque_Nm = p.parts.reflection.torque_Nm + p.parts.thermal.torque_Nm + p.parts.emitters.torque_Nm;
+      p.accel_mps2 = p.force_N / craft_.mass_kg;
+    }
   }
   r.pitch_m = settings.pitch_m;
   r.bounces = settings.bounces;

@@ -94,7 +94,7 @@ void EmissionMoments::recoil(double power_W, const Rigid3& bodyFromComponent, co
                              Vec3& torque_Nm) const {
   force_N.setZero();
   torque_Nm.setZero();
-  if (!(power_W > 0.0) || !(area_m2 > 0.0)) return;
+  if (power_W == 0.0 || !(area_m2 > 0.0)) return;  // (negative power: a derivative's)
   const double scale = -(2.0 / 3.0) * power_W / kSpeedOfLight_mps / area_m2;  // [N / m^2]
   const Mat3 R = bodyFromComponent.linear();
   const Vec3 vectorArea_B = R * vectorArea_m2;

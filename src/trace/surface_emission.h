@@ -45,7 +45,8 @@ struct EmissionMoments {
   Vec3 moment_m3 = Vec3::Zero();     // sum w integral r x n dA
 
   /// Recoil of `power_W` leaving these sides, the component posed by `bodyFromComponent`;
-  /// torque about `centerOfMass_m`. Zero power or area give zero.
+  /// torque about `centerOfMass_m`. Zero power or area give zero; linear in the power (a
+  /// derivative's may be negative).
   void recoil(double power_W, const Rigid3& bodyFromComponent, const Vec3& centerOfMass_m, Vec3& force_N, Vec3& torque_Nm) const;
 };
 

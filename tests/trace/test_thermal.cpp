@@ -143,19 +143,6 @@ TEST(Thermal, TwoSidedPlateLitFromFrontAndBack) {
   }
 }
 
-/// A cube of side 1 m whose face of outward normal `oddFace` has material 1, the rest material 0.
-Spacecraft isothermalCube(const Vec3& center, const Vec3& oddFace) {
-  TriangleMesh box = makeBox(center, Vec3::Ones());
-  box.frontMaterialOfTriangle.resize(box.size());
-  for (std::size_t t = 0; t < box.size(); ++t) box.frontMaterialOfTriangle[t] = frontNormal(box, t).dot(oddFace) > 0.99 ? 1 : 0;
-  box.backMaterialOfTriangle = box.frontMaterialOfTriangle;
-  const Optics o = Optics::fromSpecularDiffuse(0.2, 0.3);
-  Spacecraft craft = craftOf({box}, {o, o}, {{0, 0}});
-  craft.components[0].kind = "box";
-  craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
-  return craft;
-}
-
 TEST(Thermal, IsothermalCube) {
   const Vec3 sun = Vec3(0.6, 0.5, 0.62).normalized();  // lights +x, +y, +z
   const Vec3 oddFace = -Vec3::UnitY();                 // in the shade

@@ -31,6 +31,11 @@ struct TraceSettings {
   /// beam with a position its one ray. 0 = the heat is counted in its recoil only. Needs an
   /// emissivity on every material (InputError otherwise). See docs/thermal.md.
   int thermalRays = 0;
+  /// Estimation partials: the exact derivatives of the traced force and torque with respect to
+  /// every optical parameter of the model (opticalParameters), carried along the same paths
+  /// (SrpResult::partials; docs/partials.md). The force itself is unchanged, bit for bit. Not
+  /// with diffuse or thermal rays (std::invalid_argument).
+  bool partials = false;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   /// Adaptive refinement of the pixel array: the uniform array's result where anything changes

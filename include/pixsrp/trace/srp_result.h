@@ -40,6 +40,14 @@ struct ForceParts {
   ForcePart emitters;    // power the spacecraft radiates itself
 };
 
+/// The derivatives of a result with respect to one optical parameter (docs/partials.md).
+struct ParameterPartials {
+  Vec3 force_N = Vec3::Zero();
+  Vec3 accel_mps2 = Vec3::Zero();
+  Vec3 torque_Nm = Vec3::Zero();
+  ForceParts parts;  // of each part; they sum to the totals' derivatives
+};
+
 /// SRP on the spacecraft for one Sun direction, at the irradiance of the settings (1 AU by default).
 struct SrpResult {
   Vec3 sun_B = Vec3::Zero();              // unit vector to the Sun in B
@@ -67,6 +75,9 @@ struct SrpResult {
   double untracedPower_W = 0.0;           // reflected light not traced further: at the bounce limit,
                                           // and diffuse light when diffuse rays are off; emitted
                                           // power not traced as rays
+  /// With TraceSettings::partials: d/dp of everything above, one entry per parameter of
+  /// opticalParameters(spacecraft), in that order.
+  std::vector<ParameterPartials> partials;
   double seconds = 0.0;                   // tracing time
   double pitch_m = 0.0;
   int bounces = 0;

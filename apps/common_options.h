@@ -27,6 +27,7 @@ struct CommonOptions {
   bool quiet = false;
   bool uniform = false;
   bool strict = false;
+  bool partials = false;
 
   void addTo(CLI::App& cmd) {
     cmd.add_option("--pitch", pitch, "Pixel spacing: 2mm, 0.5cm or metres")->capture_default_str();
@@ -46,6 +47,9 @@ struct CommonOptions {
     cmd.add_flag("--uniform", uniform,
                  "Trace every pixel of the array (Ziebart's uniform array) instead of refining adaptively");
     cmd.add_flag("--strict", strict, "Refuse a model with any warning of pixsrp check's fast checks, not only errors");
+    cmd.add_flag("--partials", partials,
+                 "Also the exact derivatives with respect to every material's specular, diffuse (and emissivity, electrical "
+                 "efficiency where a thermal model uses them): docs/partials.md");
   }
 
   /// The spacecraft file, read and passed through the fast model checks (refused with an
@@ -78,6 +82,11 @@ struct CommonOptions {
     s.seed = seed;
     s.flux_Wpm2 = flux;
     s.adaptive = !uniform;
+    s.partials = partials;
+    if (partials && (diffuseRays > 0 || thermalRays > 0))
+      throw InputError("--partials", 0,
+                       "partials are not carried along diffuse or thermal rays (a Monte Carlo estimate's derivative would need "
+                       "its random streams differentiated): use --partials with --diffuse-rays 0 and --thermal-rays 0");
     return s;
   }
 };

@@ -71,7 +71,8 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
   const SrpResult result = model.compute(sun_B, articulationSun_B, settings, execution);
   bar.finish();
   if (!hitsPath.empty()) writeFileAtomically(hitsPath, [&](std::ostream& out) { writeHitCloudPly(out, result.hits); }, true);
-  std::cout << (json ? forceReportJson(result) : forceReportText(result));
+  const std::vector<std::string> parameters = tableParameters(model, settings);
+  std::cout << (json ? forceReportJson(result, parameters) : forceReportText(result, parameters));
   return 0;
 }
 
@@ -155,6 +156,8 @@ int runSweepCommand(app::Cluster& cluster, const std::string& modelPath, const C
   result.metadata.commandLine = commandLine;
   if (!table.exclude.empty()) result = excludeParts(std::move(result), table.excludes("thermal"), table.excludes("emitters"));
   if (format == "csv") writeFileAtomically(table.output, [&](std::ostream& out) { writeTableCsv(out, result); });
+  if (!result.parameters.empty())  // beside the table, whatever its format
+    writeFileAtomically(partialsPathFor(table.output), [&](std::ostream& out) { writePartialsCsv(out, result); });
   if (format == "spad")
     writeFileAtomically(table.output, [&](std::ostream& out) { writeSpad(out, result, p.model->spacecraft().name); });
   if (format == "basilisk") writeFileAtomically(table.output, [&](std::ostream& out) { writeBasiliskXml(out, result); });

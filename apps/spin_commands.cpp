@@ -133,6 +133,8 @@ int SpinCommands::runSpin(Cluster& cluster, const std::string& commandLine) cons
   if (!cluster.isRoot()) return 0;  // rank 0 writes the table
   table.metadata.commandLine = commandLine;
   writeFileAtomically(output_, [&](std::ostream& out) { writeTableCsv(out, table); });
+  if (!table.parameters.empty())
+    writeFileAtomically(partialsPathFor(output_), [&](std::ostream& out) { writePartialsCsv(out, table); });
   if (!common_->quiet)
     std::cerr << fmt::format("pixsrp: wrote {} solar aspect angles ({} phases each) to {}\n", table.rows.size(), table.phases, output_);
   removeFinishedCheckpoint(run_->checkpoint);

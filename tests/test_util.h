@@ -12,6 +12,7 @@
 #include "pixsrp/constants.h"
 #include "pixsrp/geometry/spacecraft.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/tables/table.h"
 #include "pixsrp/trace/srp_model.h"
 
 namespace pixsrp::test {
@@ -125,6 +126,14 @@ inline Spacecraft isothermalCube(const Vec3& center, const Vec3& oddFace) {
   craft.components[0].kind = "box";
   craft.components[0].thermal.kind = ThermalModel::Kind::Isothermal;
   return craft;
+}
+
+/// A table row of the given values.
+inline SweepRow rowOf(const SweepDirection& d, const Vec3& force_N, const Vec3& accel_mps2, const Vec3& torque_Nm) {
+  SweepRow r;
+  r.direction = d;
+  r.force_N = force_N, r.accel_mps2 = accel_mps2, r.torque_Nm = torque_Nm;
+  return r;
 }
 
 inline Spacecraft loadTestYaml(const std::string& yaml, const std::string& name = "test.yaml") {

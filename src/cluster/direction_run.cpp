@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "pixsrp/geometry/optical_parameters.h"
 #include "pixsrp/sweep/sweep.h"
 #include "pixsrp/version.h"
 #include "cluster/run_messages.h"
@@ -54,7 +55,7 @@ RunIdentity runIdentity(const std::string& sweep, const SrpModel& model, const s
   for (const auto& [sun, articulation] : directions)
     for (const Vec3* v : {&sun, &articulation}) bits.append(reinterpret_cast<const char*>(v->data()), 3 * sizeof(double));
   const TableMetadata m = metadataFor(model, settings);
-  return {{"pixsrp_version", kVersion},
+  RunIdentity identity{{"pixsrp_version", kVersion},
           {"sweep", sweep},
           {"model_sha256", m.modelSha256.empty() ? "(none: a model not read from a file)" : m.modelSha256},
           {"pitch_m", fmt::format("{}", settings.pitch_m)},
@@ -66,6 +67,9 @@ RunIdentity runIdentity(const std::string& sweep, const SrpModel& model, const s
           {"array", settings.adaptive ? "adaptive" : "uniform"},
           {"directions", fmt::format("{}", directions.size())},
           {"directions_sha256", sha256OfBytes(bits)}};
+  // Records with partials are longer: their count is in the header (a run without has no line).
+  if (settings.partials) identity.emplace_back("partials", fmt::format("{}", opticalParameters(model.spacecraft()).size()));
+  return identity;
 }
 
 namespace {

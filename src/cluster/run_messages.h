@@ -67,8 +67,10 @@ inline std::vector<std::byte> encodeReport(const ReportMessage& m) {
   MessageWriter w(MessageKind::Report);
   w.put(m.want).put(m.stopping).put(static_cast<std::uint8_t>(m.last)).put(static_cast<std::uint64_t>(m.results.size()));
   for (const auto& [index, v] : m.results) {
-    w.put(static_cast<std::uint64_t>(index)).put(static_cast<std::uint8_t>(v.hasParts));
+    w.put(static_cast<std::uint64_t>(index)).put(static_cast<std::uint8_t>(v.hasParts)).put(static_cast<std::uint64_t>(v.partials.size()));
     for (const Vec3* x : v.vectors()) w.put(*x);
+    for (const DirectionValues& d : v.partials)
+      for (const Vec3* x : d.vectors()) w.put(*x);
   }
   return w.take();
 }
@@ -84,7 +86,12 @@ inline ReportMessage decodeReport(MessageReader& r) {
     const auto index = static_cast<std::size_t>(r.get<std::uint64_t>());
     DirectionValues v;
     v.hasParts = r.get<std::uint8_t>() != 0;
+    v.partials.resize(r.get<std::uint64_t>());
     for (Vec3* x : v.vectors()) *x = r.getVec3();
+    for (DirectionValues& d : v.partials) {
+      d.hasParts = v.hasParts;
+      for (Vec3* x : d.vectors()) *x = r.getVec3();
+    }
     m.results.emplace_back(index, v);
   }
   return m;

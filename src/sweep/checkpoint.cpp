@@ -26,16 +26,21 @@ std::uint32_t crcOf(const char* data, std::size_t size) {
 
 // A record holds the total (9 values), then, for a model with thermal re-radiation or emitters,
 // the parts' force and torque (12 more).
+// With partials, each parameter's derivatives of those follow, in the same order.
 std::string recordLine(std::size_t index, const DirectionValues& v) {
   std::string body = fmt::format("{}", index);
-  const auto vectors = v.vectors();
-  for (std::size_t i = 0; i < (v.hasParts ? vectors.size() : 3); ++i)
-    for (int k = 0; k < 3; ++k) body += fmt::format(" {:a}", (*vectors[i])[k]);
+  const auto put = [&](const DirectionValues& x) {
+    const auto vectors = x.vectors();
+    for (std::size_t i = 0; i < v.vectorCount(); ++i)
+      for (int k = 0; k < 3; ++k) body += fmt::format(" {:a}", (*vectors[i])[k]);
+  };
+  put(v);
+  for (const DirectionValues& d : v.partials) put(d);
   return body + fmt::format(" {:08x}\n", crcOf(body.data(), body.size()));
 }
 
 /// One record line (without its newline), or nothing when it is not a whole, intact record.
-std::optional<std::pair<std::size_t, DirectionValues>> parseRecord(const std::string& line) {
+std::optional<std::pair<std::size_t, DirectionValues>> parseRecord(const std::string& line, std::size_t partials) {
   const auto lastSpace = line.rfind(' ');
   if (lastSpace == std::string::npos || line.size() - lastSpace - 1 != 8) return std::nullopt;
   char* end = nullptr;
@@ -45,24 +50,36 @@ std::optional<std::pair<std::size_t, DirectionValues>> parseRecord(const std::st
   const unsigned long long index = std::strtoull(p, &end, 10);
   if (end == p || *end != ' ') return std::nullopt;
   std::vector<double> x;
-  while (end != line.c_str() + lastSpace && x.size() < 21) {
+  const std::size_t blocks = 1 + partials;
+  while (end != line.c_str() + lastSpace && x.size() < 21 * blocks) {
     p = end;
     x.push_back(std::strtod(p, &end));
     if (end == p || !std::isfinite(x.back())) return std::nullopt;
   }
-  if (end != line.c_str() + lastSpace || (x.size() != 9 && x.size() != 21)) return std::nullopt;
-  DirectionValues v;
-  v.hasParts = x.size() == 21;
-  const auto vectors = v.vectors();
-  for (std::size_t i = 0; 3 * i < x.size(); ++i) *vectors[i] = Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  if (end != line.c_str() + lastSpace || (x.size() != 9 * blocks && x.size() != 21 * blocks)) return std::nullopt;
+  const std::size_t per = x.size() / blocks;
+  const auto read = [&](std::size_t block) {
+    DirectionValues v;
+    v.hasParts = per == 21;
+    const auto vectors = v.vectors();
+    for (std::size_t i = 0; 3 * i < per; ++i) {
+      const double* a = &x[block * per + 3 * i];
+      *vectors[i] = Vec3(a[0], a[1], a[2]);
+    }
+    return v;
+  };
+  DirectionValues v = read(0);
+  for (std::size_t b = 1; b < blocks; ++b) v.partials.push_back(read(b));
   return std::make_pair(static_cast<std::size_t>(index), v);
 }
 
 bool sameBits(const DirectionValues& a, const DirectionValues& b) {
-  if (a.hasParts != b.hasParts) return false;
+  if (a.hasParts != b.hasParts || a.partials.size() != b.partials.size()) return false;
   const auto va = a.vectors(), vb = b.vectors();
   for (std::size_t i = 0; i < va.size(); ++i)
     if (std::memcmp(va[i]->data(), vb[i]->data(), sizeof(double) * 3) != 0) return false;
+  for (std::size_t i = 0; i < a.partials.size(); ++i)
+    if (!sameBits(a.partials[i], b.partials[i])) return false;
   return true;
 }
 
@@ -105,6 +122,7 @@ CheckpointContents parseCheckpoint(const std::string& text, const std::string& f
   std::size_t pos = 0;
   int lineNo = 0;
   bool magic = false, inRecords = false;
+  std::size_t partials = 0;  // of each record: the `partials` header line
   while (pos < text.size()) {
     const std::size_t newline = text.find('\n', pos);
     ++lineNo;
@@ -128,8 +146,11 @@ CheckpointContents parseCheckpoint(const std::string& text, const std::string& f
       continue;
     }
     if (!magic) throw InputError(fileName, lineNo, fmt::format("not a pixsrp checkpoint (the first line must be '{}')", kMagic));
+    if (!inRecords)
+      for (const auto& [key, value] : c.identity)
+        if (key == "partials") partials = static_cast<std::size_t>(std::strtoull(value.c_str(), nullptr, 10));
     inRecords = true;
-    const auto record = parseRecord(line);
+    const auto record = parseRecord(line, partials);
     if (!record) {  // where a killed run or a lost write stopped: it and what follows are left out
       for (std::size_t p = pos; p < text.size(); p = text.find('\n', p), p = p == std::string::npos ? text.size() : p + 1)
         ++c.discardedLines;

@@ -47,6 +47,7 @@ SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tra
   table.step_deg = spin.gammaStep_deg;
   table.metadata = metadataFor(model, settings);
   table.effects = effectsOf(model, settings);
+  table.parameters = tableParameters(model, settings);
   const int gammas = static_cast<int>(std::round(steps)) + 1;
 
   // Every (gamma, phase) direction; along the axis (gamma 0 and 180) every phase sees the same
@@ -78,27 +79,37 @@ SrpTable runSpinSweep(const SrpModel& model, const SpinSettings& spin, const Tra
   for (int g = 0; g < gammas; ++g) {
     SweepRow row;
     row.gamma_deg = g == gammas - 1 ? 180.0 : g * spin.gammaStep_deg;
+    row.partials.resize(table.parameters.size());
+    // The average over the phases in the sun-spin-axis frame, of the values and of each partial.
+    const auto add = [&](RowValues& out, const DirectionValues& r, const SpinPhase& p) {
+      const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.spinAxes.axis_B)); };
+      out.force_N += inSpinFrame(r.force_N);
+      out.torque_Nm += inSpinFrame(r.torque_Nm);
+      if (table.effects.any()) {
+        out.thermal.force_N += inSpinFrame(r.thermalForce_N);
+        out.thermal.torque_Nm += inSpinFrame(r.thermalTorque_Nm);
+        out.emitters.force_N += inSpinFrame(r.emitterForce_N);
+        out.emitters.torque_Nm += inSpinFrame(r.emitterTorque_Nm);
+      }
+    };
+    const auto finish = [&](RowValues& out) {
+      out.force_N /= spin.phases;
+      out.torque_Nm /= spin.phases;
+      out.accel_mps2 = out.force_N / mass_kg;
+      for (PartValues* part : {&out.thermal, &out.emitters}) {
+        part->force_N /= spin.phases;
+        part->torque_Nm /= spin.phases;
+        part->accel_mps2 = part->force_N / mass_kg;
+      }
+    };
     for (int k = 0; k < spin.phases; ++k) {
       const SpinPhase& p = phasesOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)];
       const DirectionValues& r = results[traceOf[static_cast<std::size_t>(g)][static_cast<std::size_t>(k)]];
-      const auto inSpinFrame = [&](const Vec3& v) { return Vec3(v.dot(p.xs_B), v.dot(p.ys_B), v.dot(table.spinAxes.axis_B)); };
-      row.force_N += inSpinFrame(r.force_N);
-      row.torque_Nm += inSpinFrame(r.torque_Nm);
-      if (table.effects.any()) {
-        row.thermal.force_N += inSpinFrame(r.thermalForce_N);
-        row.thermal.torque_Nm += inSpinFrame(r.thermalTorque_Nm);
-        row.emitters.force_N += inSpinFrame(r.emitterForce_N);
-        row.emitters.torque_Nm += inSpinFrame(r.emitterTorque_Nm);
-      }
+      add(row, r, p);
+      for (std::size_t i = 0; i < row.partials.size(); ++i) add(row.partials[i], r.partials[i], p);
     }
-    row.force_N /= spin.phases;
-    row.torque_Nm /= spin.phases;
-    row.accel_mps2 = row.force_N / mass_kg;
-    for (PartValues* part : {&row.thermal, &row.emitters}) {
-      part->force_N /= spin.phases;
-      part->torque_Nm /= spin.phases;
-      part->accel_mps2 = part->force_N / mass_kg;
-    }
+    finish(row);
+    for (RowValues& d : row.partials) finish(d);
     table.rows.push_back(row);
   }
   return table;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "pixsrp/error.h"
+#include "pixsrp/geometry/optical_parameters.h"
 #include "pixsrp/sun.h"
 #include "pixsrp/tables/table_csv.h"
 #include "pixsrp/version.h"
@@ -130,6 +131,7 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
   table.step_deg = step_deg;
   table.metadata = metadataFor(model, settings);
   table.effects = effectsOf(model, settings);
+  table.parameters = tableParameters(model, settings);
   // Exact repeats (the grid's pole rows) are traced once: keyed by both Sun vectors' bits.
   std::map<std::array<double, 6>, std::size_t> traced;
   std::vector<std::size_t> source(directions.size());
@@ -150,9 +152,7 @@ SrpTable runSweep(const SrpModel& model, SweepKind kind, double step_deg, const 
   for (std::size_t i = 0; i < directions.size(); ++i) {
     SweepRow row;
     row.direction = directions[i];
-    const DirectionValues& r = results[source[i]];
-    row.force_N = r.force_N, row.accel_mps2 = r.accel_mps2, row.torque_Nm = r.torque_Nm;
-    if (table.effects.any()) setParts(row, r, model.spacecraft().mass_kg);
+    setRow(row, results[source[i]], model.spacecraft().mass_kg, table.effects.any());
     table.rows.push_back(row);
   }
   return table;
@@ -163,9 +163,27 @@ TableEffects effectsOf(const SrpModel& model, const TraceSettings& settings) {
   return {craft.hasThermal(), !craft.emitters.empty(), craft.hasParts() ? settings.thermalRays : 0};
 }
 
-void setParts(SweepRow& row, const DirectionValues& v, double mass_kg) {
-  row.thermal = {v.thermalForce_N, v.thermalForce_N / mass_kg, v.thermalTorque_Nm};
-  row.emitters = {v.emitterForce_N, v.emitterForce_N / mass_kg, v.emitterTorque_Nm};
+RowValues rowValues(const DirectionValues& v, double mass_kg, bool parts) {
+  RowValues out;
+  out.force_N = v.force_N, out.accel_mps2 = v.accel_mps2, out.torque_Nm = v.torque_Nm;
+  if (parts) {
+    out.thermal = {v.thermalForce_N, v.thermalForce_N / mass_kg, v.thermalTorque_Nm};
+    out.emitters = {v.emitterForce_N, v.emitterForce_N / mass_kg, v.emitterTorque_Nm};
+  }
+  return out;
+}
+
+void setRow(SweepRow& row, const DirectionValues& v, double mass_kg, bool parts) {
+  static_cast<RowValues&>(row) = rowValues(v, mass_kg, parts);
+  row.partials.clear();
+  for (const DirectionValues& d : v.partials) row.partials.push_back(rowValues(d, mass_kg, parts));
+}
+
+std::vector<std::string> tableParameters(const SrpModel& model, const TraceSettings& settings) {
+  std::vector<std::string> names;
+  if (settings.partials)
+    for (const OpticalParameter& p : opticalParameters(model.spacecraft())) names.push_back(p.name);
+  return names;
 }
 
 TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings) {

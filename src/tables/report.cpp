@@ -21,7 +21,7 @@ std::vector<std::string> effectsOf(const SrpResult& r) {
 
 }  // namespace
 
-std::string forceReportJson(const SrpResult& r) {
+std::string forceReportJson(const SrpResult& r, const std::vector<std::string>& parameters) {
   nlohmann::json j;
   j["sun_B"] = array3(r.sun_B);
   j["force_N"] = array3(r.force_N);
@@ -47,6 +47,15 @@ std::string forceReportJson(const SrpResult& r) {
     j["effects"] = effectsOf(r);
     j["parts"] = {{"reflection", part(r.parts.reflection)}, {"thermal", part(r.parts.thermal)}, {"emitters", part(r.parts.emitters)}};
   }
+  if (!r.partials.empty()) {
+    j["partials"] = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.partials.size(); ++i) {
+      const ParameterPartials& p = r.partials[i];
+      nlohmann::json entry = {{"force_N", array3(p.force_N)}, {"accel_mps2", array3(p.accel_mps2)}, {"torque_Nm", array3(p.torque_Nm)}};
+      if (parts) entry["parts"] = {{"reflection", part(p.parts.reflection)}, {"thermal", part(p.parts.thermal)}, {"emitters", part(p.parts.emitters)}};
+      j["partials"][i < parameters.size() ? parameters[i] : fmt::format("parameter{}", i)] = entry;
+    }
+  }
   j["components"] = nlohmann::json::array();
   for (const auto& c : r.components) {
     nlohmann::json entry = {{"name", c.name},
@@ -61,7 +70,7 @@ std::string forceReportJson(const SrpResult& r) {
   return j.dump(2) + "\n";
 }
 
-std::string forceReportText(const SrpResult& r) {
+std::string forceReportText(const SrpResult& r, const std::vector<std::string>& parameters) {
   double lat = 0, lon = 0;
   latLonFromSun(r.sun_B, lat, lon);
   std::string out;
@@ -85,6 +94,12 @@ std::string forceReportText(const SrpResult& r) {
   } else {
     out += fmt::format("power_W: {{incident: {:.9e}, absorbed: {:.9e}, escaped: {:.9e}, untraced: {:.9e}}}\n", r.incidentPower_W,
                        r.absorbedPower_W, r.escapedPower_W, r.untracedPower_W);
+  }
+  if (!r.partials.empty()) {
+    out += "partials (d/dp):\n";
+    for (std::size_t i = 0; i < r.partials.size(); ++i)
+      out += fmt::format("  {:<32} force_N: {}  torque_Nm: {}\n", i < parameters.size() ? parameters[i] : fmt::format("parameter{}", i),
+                         text3(r.partials[i].force_N), text3(r.partials[i].torque_Nm));
   }
   out += "components:\n";
   out += fmt::format("  {:<24} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>12}\n", "name", "fx_N", "fy_N", "fz_N", "tx_Nm",

@@ -4,7 +4,9 @@
 #include <fmt/ostream.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iterator>
+#include <stdexcept>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -25,10 +27,10 @@ struct VectorColumn {
   const char* unit;
   Vec3 Of::*member;
 };
-constexpr VectorColumn<SweepRow> kValueColumns[] = {
-    {"f", "N", &SweepRow::force_N},
-    {"a", "mps2", &SweepRow::accel_mps2},
-    {"t", "Nm", &SweepRow::torque_Nm},
+constexpr VectorColumn<RowValues> kValueColumns[] = {
+    {"f", "N", &RowValues::force_N},
+    {"a", "mps2", &RowValues::accel_mps2},
+    {"t", "Nm", &RowValues::torque_Nm},
 };
 
 /// The column groups of the parts, after the totals when the table has them: header
@@ -41,11 +43,11 @@ constexpr VectorColumn<PartValues> kPartColumns[] = {
 struct PartGroup {
   const char* name;
   bool TableEffects::*present;
-  PartValues SweepRow::*values;
+  PartValues RowValues::*values;
 };
 constexpr PartGroup kPartGroups[] = {
-    {"thermal", &TableEffects::thermal, &SweepRow::thermal},
-    {"emitters", &TableEffects::emitters, &SweepRow::emitters},
+    {"thermal", &TableEffects::thermal, &RowValues::thermal},
+    {"emitters", &TableEffects::emitters, &RowValues::emitters},
 };
 
 /// The label columns of each kind, and whether its rows carry the Sun vector.
@@ -63,10 +65,9 @@ Labels labelsOf(SweepKind kind) {
   return {{"lat_deg", "lon_deg"}, true};
 }
 
-std::vector<std::string> headerOf(SweepKind kind, const TableEffects& effects = {}) {
-  const Labels labels = labelsOf(kind);
-  std::vector<std::string> h(labels.names.begin(), labels.names.end());
-  if (labels.sun) h.insert(h.end(), {"sun_x", "sun_y", "sun_z"});
+/// The value columns' names: the totals, then the parts the table has.
+std::vector<std::string> valueHeaderOf(const TableEffects& effects) {
+  std::vector<std::string> h;
   for (const auto& c : kValueColumns)
     for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}", c.stem, axis, c.unit));
   for (const PartGroup& g : kPartGroups)
@@ -74,6 +75,56 @@ std::vector<std::string> headerOf(SweepKind kind, const TableEffects& effects = 
       for (const auto& c : kPartColumns)
         for (const char* axis : {"x", "y", "z"}) h.push_back(fmt::format("{}{}_{}_{}", c.stem, axis, g.name, c.unit));
   return h;
+}
+
+/// The label columns' names: the direction (or gamma) and the Sun vector.
+std::vector<std::string> labelHeaderOf(SweepKind kind) {
+  const Labels labels = labelsOf(kind);
+  std::vector<std::string> h(labels.names.begin(), labels.names.end());
+  if (labels.sun) h.insert(h.end(), {"sun_x", "sun_y", "sun_z"});
+  return h;
+}
+
+std::vector<std::string> headerOf(SweepKind kind, const TableEffects& effects = {}) {
+  std::vector<std::string> h = labelHeaderOf(kind);
+  for (std::string& v : valueHeaderOf(effects)) h.push_back(std::move(v));
+  return h;
+}
+
+/// A row's values in column order (valueHeaderOf).
+template <class Cell>
+void valueCells(const RowValues& r, const TableEffects& effects, Cell&& cell) {
+  for (const auto& c : kValueColumns)
+    for (int k = 0; k < 3; ++k) cell((r.*c.member)[k]);
+  for (const PartGroup& g : kPartGroups)
+    if (effects.*g.present)
+      for (const auto& c : kPartColumns)
+        for (int k = 0; k < 3; ++k) cell(((r.*g.values).*c.member)[k]);
+}
+
+/// A row's values read from `v` at `next` onwards, in column order.
+void readValues(RowValues& r, const TableEffects& effects, const std::vector<double>& v, std::size_t& next) {
+  for (const auto& c : kValueColumns) {
+    r.*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
+    next += 3;
+  }
+  for (const PartGroup& g : kPartGroups)
+    if (effects.*g.present)
+      for (const auto& c : kPartColumns) {
+        (r.*g.values).*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
+        next += 3;
+      }
+}
+
+/// A row's label cells (labelHeaderOf).
+template <class Cell>
+void labelCells(const SweepRow& r, SweepKind kind, Cell&& cell) {
+  const SweepDirection& d = r.direction;
+  if (kind == SweepKind::Spin) cell(r.gamma_deg);
+  else if (kind == SweepKind::Eps) cell(d.eps_deg), cell(d.perturb_deg);
+  else cell(d.lat_deg), cell(d.lon_deg);
+  if (labelsOf(kind).sun)
+    for (int k = 0; k < 3; ++k) cell(d.sun_B[k]);
 }
 
 /// "reflection, thermal, emitters": what the totals include.
@@ -194,26 +245,92 @@ void writeTableCsv(std::ostream& out, const SrpTable& t) {
   const std::vector<std::string> header = headerOf(t.kind, t.effects);
   fmt::print(out, "{}\n", fmt::join(header, ","));
 
-  const Labels labels = labelsOf(t.kind);
   fmt::memory_buffer line;
   for (const SweepRow& r : t.rows) {
     line.clear();
-    const SweepDirection& d = r.direction;
     const auto cell = [&](double v) { fmt::format_to(std::back_inserter(line), "{}{}", line.size() ? "," : "", plusZero(v)); };
-    if (t.kind == SweepKind::Spin) cell(r.gamma_deg);
-    else if (t.kind == SweepKind::Eps) cell(d.eps_deg), cell(d.perturb_deg);
-    else cell(d.lat_deg), cell(d.lon_deg);
-    if (labels.sun)
-      for (int k = 0; k < 3; ++k) cell(d.sun_B[k]);
-    for (const auto& c : kValueColumns)
-      for (int k = 0; k < 3; ++k) cell((r.*c.member)[k]);
-    for (const PartGroup& g : kPartGroups)
-      if (t.effects.*g.present)
-        for (const auto& c : kPartColumns)
-          for (int k = 0; k < 3; ++k) cell(((r.*g.values).*c.member)[k]);
+    labelCells(r, t.kind, cell);
+    valueCells(r, t.effects, cell);
     line.push_back('\n');
     out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
+}
+
+std::string partialsPathFor(const std::string& tablePath) {
+  const std::filesystem::path p(tablePath);
+  return (p.parent_path() / (p.stem().string() + ".partials.csv")).string();
+}
+
+void writePartialsCsv(std::ostream& out, const SrpTable& t) {
+  if (t.parameters.empty()) throw std::invalid_argument("the table has no partials");
+  for (const auto& [key, value] : tableMetadataLines(t)) fmt::print(out, "# {}: {}\n", key, value);
+  fmt::print(out, "# partials: {}\n", fmt::join(t.parameters, ", "));
+  std::vector<std::string> header = labelHeaderOf(t.kind);
+  const std::vector<std::string> values = valueHeaderOf(t.effects);
+  for (const std::string& p : t.parameters)
+    for (const std::string& v : values) header.push_back(fmt::format("d{}/d{}", v, p));
+  fmt::print(out, "{}\n", fmt::join(header, ","));
+  fmt::memory_buffer line;
+  for (const SweepRow& r : t.rows) {
+    if (r.partials.size() != t.parameters.size()) throw std::invalid_argument("a row of the table lacks its partials");
+    line.clear();
+    const auto cell = [&](double v) { fmt::format_to(std::back_inserter(line), "{}{}", line.size() ? "," : "", plusZero(v)); };
+    labelCells(r, t.kind, cell);
+    for (const RowValues& d : r.partials) valueCells(d, t.effects, cell);
+    line.push_back('\n');
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+  }
+}
+
+void readPartialsCsv(const std::string& text, const std::string& fileName, SrpTable& t) {
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  std::vector<std::string> parameters, header;
+  int partialsLine = 0;
+  std::size_t row = 0;
+  const std::vector<std::string> labels = labelHeaderOf(t.kind);
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (detail::trim(line).empty()) continue;
+    if (line[0] == '#') {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos && detail::trim(line.substr(1, colon - 1)) == "partials") {
+        partialsLine = lineNo;
+        for (const std::string& p : detail::csvCells(line.substr(colon + 1))) parameters.push_back(detail::trim(p));
+      }
+      continue;
+    }
+    const std::vector<std::string> cells = detail::csvCells(line);
+    if (header.empty()) {
+      if (parameters.empty()) throw InputError(fileName, lineNo, "not a pixsrp partials table: no '# partials: ...' line before the header");
+      header = labels;
+      for (const std::string& p : parameters)
+        for (const std::string& v : valueHeaderOf(t.effects)) header.push_back(fmt::format("d{}/d{}", v, p));
+      if (cells != header)
+        throw InputError(fileName, lineNo,
+                         fmt::format("the header does not match the table: expected {}, then d<column>/d<parameter> for each of the {} "
+                                     "parameters of line {} and the table's columns",
+                                     fmt::join(labels, ","), parameters.size(), partialsLine));
+      continue;
+    }
+    if (cells.size() != header.size())
+      throw InputError(fileName, lineNo, fmt::format("expected {} values, found {}", header.size(), cells.size()));
+    if (row >= t.rows.size()) throw InputError(fileName, lineNo, fmt::format("more rows than the table's {}", t.rows.size()));
+    std::vector<double> v(header.size());
+    for (std::size_t i = 0; i < header.size(); ++i) v[i] = detail::parseNumber(cells[i], fileName, lineNo, header[i]);
+    SweepRow& r = t.rows[row++];
+    // The same rows in the same order: the labels must be the table's, bit for bit.
+    std::size_t next = 0;
+    bool same = true;
+    labelCells(r, t.kind, [&](double x) { same = same && plusZero(x) == v[next++]; });
+    if (!same) throw InputError(fileName, lineNo, fmt::format("row {} is not the table's row {} (its direction differs)", row, row));
+    r.partials.assign(parameters.size(), {});
+    for (RowValues& d : r.partials) readValues(d, t.effects, v, next);
+  }
+  if (header.empty()) throw InputError(fileName, lineNo, "not a pixsrp partials table: no header row");
+  if (row != t.rows.size()) throw InputError(fileName, lineNo, fmt::format("{} rows, but the table has {}", row, t.rows.size()));
+  t.parameters = std::move(parameters);
 }
 
 SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
@@ -303,16 +420,7 @@ SrpTable readTableCsv(const std::string& text, const std::string& fileName) {
         d.lat_deg = a, d.lon_deg = b;
       }
     }
-    for (const auto& c : kValueColumns) {
-      r.*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
-      next += 3;
-    }
-    for (const PartGroup& g : kPartGroups)
-      if (t.effects.*g.present)
-        for (const auto& c : kPartColumns) {
-          (r.*g.values).*c.member = Vec3(v[next], v[next + 1], v[next + 2]);
-          next += 3;
-        }
+    readValues(r, t.effects, v, next);
     t.rows.push_back(r);
   }
   if (t.kind == SweepKind::Spin && (t.rows.size() < 2 || t.rows.back().gamma_deg != 180.0))

@@ -68,7 +68,7 @@ TEST(Eval, EveryKindOfTableRoundTrips) {
   e.kind = SweepKind::Eps;
   e.step_deg = 30.0;
   e.metadata.mass_kg = 5.0;
-  for (const SweepDirection& d : epsSweep(30.0, 2.0)) e.rows.push_back({d, 0.0, field(d.sun_B), field(d.sun_B) / 5.0, field(d.sun_B) * 0.1, {}, {}});
+  for (const SweepDirection& d : epsSweep(30.0, 2.0)) e.rows.push_back(rowOf(d, field(d.sun_B), field(d.sun_B) / 5.0, field(d.sun_B) * 0.1));
   const SrpTable eBack = readTableCsv(csvOf(e), "e.csv");
   EXPECT_EQ(eBack.kind, SweepKind::Eps);
   EXPECT_EQ(csvOf(eBack), csvOf(e));
@@ -96,7 +96,7 @@ TEST(Eval, EveryKindOfTableRoundTrips) {
   EXPECT_EQ(sBack.spinAxes.axis_B, spin.spinAxes.axis_B);
   EXPECT_EQ(csvOf(sBack), csvOf(spin));
   SrpTable list;
-  for (const Vec3& s : {Vec3(1, 0, 0), Vec3(0.6, 0, -0.8)}) list.rows.push_back({listDirection(s), 0.0, field(s), field(s), field(s), {}, {}});
+  for (const Vec3& s : {Vec3(1, 0, 0), Vec3(0.6, 0, -0.8)}) list.rows.push_back(rowOf(listDirection(s), field(s), field(s), field(s)));
   EXPECT_EQ(csvOf(readTableCsv(csvOf(list), "l.csv")), csvOf(list));
   // A table kind that contradicts the header, and a metadata number that is not one, name the line.
   std::string wrong = csvOf(e);
@@ -243,7 +243,7 @@ TEST(Eval, BadArgumentsAreInputErrors) {
   e.kind = SweepKind::Eps;
   e.step_deg = 90.0;
   e.metadata.mass_kg = 10.0;
-  for (const SweepDirection& d : epsSweep(90.0)) e.rows.push_back({d, 0.0, field(d.sun_B), field(d.sun_B) / 10.0, Vec3::Zero(), {}, {}});
+  for (const SweepDirection& d : epsSweep(90.0)) e.rows.push_back(rowOf(d, field(d.sun_B), field(d.sun_B) / 10.0, Vec3::Zero()));
   const eval::SrpLookup eps = eval::SrpLookup::fromCsv(csvOf(e), "e.csv");
   for (const double bad : {kNaN, kInf, -0.5, 180.5}) EXPECT_THROW(eps.atEps(bad), InputError) << bad;
   EXPECT_NO_THROW(eps.atEps(180.0));

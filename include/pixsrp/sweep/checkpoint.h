@@ -13,7 +13,9 @@
 // then one line per traced direction, appended with a single write as it finishes:
 //   INDEX FX FY FZ AX AY AZ TX TY TZ CRC
 // force [N], acceleration [m/s^2] and torque [N m] as C99 hexadecimal floats (exact), and the
-// CRC-32 of the line before it in hex. A run killed mid-write leaves at most one torn last line,
+// CRC-32 of the line before it in hex. A model with thermal models or emitters adds its parts'
+// force and torque (12 more values); a run with partials (header `partials: N`) adds, for each of
+// its N parameters, the derivatives of all of those, in the same order. A run killed mid-write leaves at most one torn last line,
 // which the reader recognises by its CRC and leaves out.
 #include <cstddef>
 #include <optional>
@@ -35,14 +37,26 @@ struct DirectionValues {
   bool hasParts = false;
   Vec3 thermalForce_N = Vec3::Zero(), thermalTorque_Nm = Vec3::Zero();
   Vec3 emitterForce_N = Vec3::Zero(), emitterTorque_Nm = Vec3::Zero();
+  /// With partials: d/dp of all of the above (hasParts as here), one per parameter
+  /// (opticalParameters), no deeper.
+  std::vector<DirectionValues> partials;
 
   static DirectionValues of(const SrpResult& r) {
     DirectionValues v{r.force_N, r.accel_mps2, r.torque_Nm};
     v.hasParts = r.thermal || r.emitters;
     v.thermalForce_N = r.parts.thermal.force_N, v.thermalTorque_Nm = r.parts.thermal.torque_Nm;
     v.emitterForce_N = r.parts.emitters.force_N, v.emitterTorque_Nm = r.parts.emitters.torque_Nm;
+    for (const ParameterPartials& p : r.partials) {
+      DirectionValues d{p.force_N, p.accel_mps2, p.torque_Nm};
+      d.hasParts = v.hasParts;
+      d.thermalForce_N = p.parts.thermal.force_N, d.thermalTorque_Nm = p.parts.thermal.torque_Nm;
+      d.emitterForce_N = p.parts.emitters.force_N, d.emitterTorque_Nm = p.parts.emitters.torque_Nm;
+      v.partials.push_back(d);
+    }
     return v;
   }
+  /// How many of vectors() a record holds: the total's 3, and the parts' 4 more when there are parts.
+  std::size_t vectorCount() const { return hasParts ? 7 : 3; }
   /// The vectors in record order: total force, acceleration, torque, then the parts' force and torque.
   std::array<const Vec3*, 7> vectors() const {
     return {&force_N, &accel_mps2, &torque_Nm, &thermalForce_N, &thermalTorque_Nm, &emitterForce_N, &emitterTorque_Nm};
@@ -64,7 +78,7 @@ struct CheckpointContents {
   std::size_t discardedLines = 0;  // lines after validBytes
 };
 
-/// Parses a checkpoint's text. Throws InputError naming `fileName` and the line for a header that
+/// Parses a checkpoint's text (its records hold the partials its `partials` header line counts). Throws InputError naming `fileName` and the line for a header that
 /// is not one, or for records that contradict each other. A record whose CRC fails, and all that
 /// follows it, is counted in `discardedLines`, not refused: that is where a killed run stopped.
 CheckpointContents parseCheckpoint(const std::string& text, const std::string& fileName);

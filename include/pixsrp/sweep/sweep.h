@@ -46,8 +46,15 @@ TableMetadata metadataFor(const SrpModel& model, const TraceSettings& settings);
 /// Which effects a table of `model` includes (its thermal models, its emitters, the thermal rays).
 TableEffects effectsOf(const SrpModel& model, const TraceSettings& settings);
 
-/// A table row's parts from a direction's values, accelerations for `mass_kg`.
-void setParts(SweepRow& row, const DirectionValues& values, double mass_kg);
+/// A table row's values from a direction's: the total, and the parts when `parts`, accelerations
+/// for `mass_kg`.
+RowValues rowValues(const DirectionValues& values, double mass_kg, bool parts);
+
+/// A row of `values` with their partials (rowValues of each).
+void setRow(SweepRow& row, const DirectionValues& values, double mass_kg, bool parts);
+
+/// The names of a table's parameters when the settings ask for partials (else none).
+std::vector<std::string> tableParameters(const SrpModel& model, const TraceSettings& settings);
 
 
 }  // namespace pixsrp

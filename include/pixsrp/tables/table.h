@@ -54,16 +54,22 @@ struct PartValues {
   Vec3 torque_Nm = Vec3::Zero();
 };
 
-/// One row: its direction (or, in a spin table, its solar aspect angle) and the values there.
-/// A new column is a member here and one line of the column list in table_csv.cpp.
-struct SweepRow {
-  SweepDirection direction;
-  double gamma_deg = 0.0;         // spin tables: the solar aspect angle
+/// The values of a row. A new column is a member here and one line of the column list in
+/// table_csv.cpp.
+struct RowValues {
   Vec3 force_N = Vec3::Zero();    // the total, at 1 AU; spin tables in the sun-spin-axis frame x_s, y_s, z_s
   Vec3 accel_mps2 = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();  // about the centre of mass
-  PartValues thermal;             // of the total, thermal re-radiation (SrpTable::hasThermal)
-  PartValues emitters;            // of the total, the emitters (SrpTable::hasEmitters)
+  PartValues thermal;             // of the total, thermal re-radiation (TableEffects::thermal)
+  PartValues emitters;            // of the total, the emitters (TableEffects::emitters)
+};
+
+/// One row: its direction (or, in a spin table, its solar aspect angle) and the values there.
+struct SweepRow : RowValues {
+  SweepDirection direction;
+  double gamma_deg = 0.0;            // spin tables: the solar aspect angle
+  /// With partials (SrpTable::parameters): d/dp of the values, one per parameter, in that order.
+  std::vector<RowValues> partials;
 };
 
 /// Which effects a table's totals include, besides reflected and absorbed sunlight.
@@ -86,6 +92,9 @@ struct SrpTable {
   int phases = 0;                 // spin tables: spin phases averaged per gamma
   bool hasTorque = true;          // false for a SPAD file without torque columns
   TableEffects effects;           // the `effects` metadata and the part columns
+  /// The optical parameters of the rows' partials ("MATERIAL.PARAM", docs/partials.md), in their
+  /// order; empty for a table without partials (every row's `partials` is then empty).
+  std::vector<std::string> parameters;
   std::vector<SweepRow> rows;
 
   double lonStep() const { return lonStep_deg > 0.0 ? lonStep_deg : step_deg; }

@@ -30,4 +30,18 @@ std::vector<std::pair<std::string, std::string>> tableMetadataLines(const SrpTab
 /// a row of the wrong length, no rows, a spin table whose gamma does not ascend from 0 to 180.
 SrpTable readTableCsv(const std::string& text, const std::string& fileName);
 
+/// Where a table's partials go: beside it, `TABLE.partials.csv` for a table at `TABLE.EXT`.
+std::string partialsPathFor(const std::string& tablePath);
+
+/// The partials of a table with them (SrpTable::parameters): its metadata, a `# partials:` line
+/// listing the parameters, the label columns of the table (direction, Sun), then for each
+/// parameter in turn the columns `d<column>/d<PARAMETER>` of every value column of the table, one
+/// row per row of the table in its order (docs/partials.md). std::invalid_argument without partials.
+void writePartialsCsv(std::ostream& out, const SrpTable& table);
+
+/// Reads what writePartialsCsv writes into `table`'s rows (SweepRow::partials) and parameters.
+/// Throws InputError naming `fileName` and the line: no `# partials:` line, a header that does not
+/// match the table's columns, rows other than the table's (their count, or a direction that differs).
+void readPartialsCsv(const std::string& text, const std::string& fileName, SrpTable& table);
+
 }  // namespace pixsrp

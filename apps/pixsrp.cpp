@@ -188,22 +188,26 @@ int runFit(const std::string& tablePath, int order, const std::string& output, b
 
 /// `pixsrp eval`: a table evaluated as an orbit-determination code would.
 int runEval(const std::string& tablePath, const std::optional<std::string>& sunText, const std::optional<double>& eps,
-            double distance_au, const std::optional<double>& mass, const std::optional<double>& flux, bool json) {
+            double distance_au, const std::optional<double>& mass, const std::optional<double>& flux, bool json, bool withPartials) {
   if ((sunText ? 1 : 0) + (eps ? 1 : 0) != 1) throw InputError("eval", 0, "give exactly one of --sun and --eps");
   if (!(distance_au > 0.0) || !std::isfinite(distance_au)) throw InputError("--distance-au", 0, "the Sun distance must be positive");
   if (mass && !(*mass > 0.0)) throw InputError("--mass", 0, "the mass must be positive");
   if (flux && (!(*flux > 0.0) || !std::isfinite(*flux))) throw InputError("--flux", 0, "the irradiance must be a positive number");
   const eval::SrpLookup lookup = eval::SrpLookup::load(tablePath, flux.value_or(0.0));
   const double r_m = distance_au * kAstronomicalUnit_m, m = mass.value_or(0.0);
+  if (withPartials && !lookup.hasPartials())
+    throw InputError(tablePath, 0, fmt::format("no partials beside the table ({}): trace it with --partials", partialsPathFor(tablePath)));
   eval::SrpValue v;
+  eval::SrpPartials jacobian = lookup.partialsStorage();
   if (sunText) {
     const auto s = parseNumberList(*sunText, 3, "--sun");
     const Vec3 sun(s[0], s[1], s[2]);
     if (sun.norm() < 1e-12) throw InputError("--sun", 0, "the Sun vector must not be zero");
-    v = lookup.atSun(sun, r_m, m);
+    v = withPartials ? lookup.atSun(sun, r_m, m, jacobian) : lookup.atSun(sun, r_m, m);
   } else {
-    v = lookup.atEps(*eps, r_m, m);
+    v = withPartials ? lookup.atEps(*eps, r_m, m, jacobian) : lookup.atEps(*eps, r_m, m);
   }
+  const auto column = [&](const Eigen::Matrix3Xd& j, std::size_t i) { return Vec3(j.col(static_cast<Eigen::Index>(i))); };
   auto three = [](const Vec3& x) { return fmt::format("[{:.9e}, {:.9e}, {:.9e}]", x.x(), x.y(), x.z()); };
   // The parts, when the table has them: the same keys for each.
   std::vector<std::pair<const char*, const eval::SrpPart*>> parts;
@@ -219,6 +223,14 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
                   << ", \"force_N\": " << three(parts[k].second->force_N) << ", \"torque_Nm\": " << three(parts[k].second->torque_Nm) << "}";
       std::cout << "}";
     }
+    if (withPartials) {
+      std::cout << ", \"partials\": {";
+      for (std::size_t i = 0; i < lookup.parameters().size(); ++i)
+        std::cout << (i ? ", " : "") << "\"" << lookup.parameters()[i] << "\": {\"accel_mps2\": " << three(column(jacobian.accel_mps2, i))
+                  << ", \"force_N\": " << three(column(jacobian.force_N, i)) << ", \"torque_Nm\": " << three(column(jacobian.torque_Nm, i))
+                  << "}";
+      std::cout << "}";
+    }
     std::cout << "}\n";
   } else {
     std::cout << "accel_mps2: " << three(v.accel_mps2) << "\nforce_N: " << three(v.force_N) << "\n";
@@ -226,6 +238,9 @@ int runEval(const std::string& tablePath, const std::optional<std::string>& sunT
     for (const auto& [name, part] : parts)
       std::cout << name << "_accel_mps2: " << three(part->accel_mps2) << "\n" << name << "_force_N: " << three(part->force_N) << "\n"
                 << name << "_torque_Nm: " << three(part->torque_Nm) << "\n";
+    if (withPartials)
+      for (std::size_t i = 0; i < lookup.parameters().size(); ++i)
+        std::cout << "d_accel_mps2/d" << lookup.parameters()[i] << ": " << three(column(jacobian.accel_mps2, i)) << "\n";
   }
   return 0;
 }
@@ -327,6 +342,8 @@ int run(app::Cluster& cluster, int argc, char** argv) {
                       "Solar irradiance at 1 AU [W/m^2] of your force model (default: a SPAD file's area vectors at 1361, a pixsrp "
                       "table's forces as traced)");
   evalCmd->add_flag("--json", evalJson, "Print one JSON object");
+  bool evalPartials = false;
+  evalCmd->add_flag("--partials", evalPartials, "Also the partials (TABLE.partials.csv beside the table): the Jacobian of the value");
 
   CLI::App* check = app.add_subcommand("check", "Validate a spacecraft file and print its summary");
   check->add_option("MODEL", modelPath, "Spacecraft file (YAML)")->required();
@@ -364,7 +381,7 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   if (!cluster.isRoot()) return 0;
   if (force->parsed()) return runForce(modelPath, common, sunText, latlonText, eps, perturb, json, hitsPath);
   if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
-  if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalFlux, evalJson);
+  if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalFlux, evalJson, evalPartials);
   if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
   return 1;
 }

@@ -30,6 +30,7 @@ add_executable(pixsrp_tests
   sweep/test_fourier.cpp
   sweep/test_spin.cpp
   sweep/test_checkpoint.cpp
+  sweep/test_partials_tables.cpp
   sweep/test_units_sun.cpp
   cluster/test_direction_run.cpp
   tables/test_table_formats.cpp

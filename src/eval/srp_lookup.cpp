@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "pixsrp/error.h"
@@ -37,7 +38,10 @@ SrpLookup SrpLookup::load(const std::string& path, double flux_Wpm2) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') return fromFourierJson(text, path, flux_Wpm2);
   if (text.find("Analysis Type") != std::string::npos && text.find("Motion") != std::string::npos) return fromSpad(text, path, flux_Wpm2);
-  return fromCsv(text, path, flux_Wpm2);
+  SrpTable table = readTableCsv(text, path);
+  const std::string partials = partialsPathFor(path);
+  if (std::filesystem::is_regular_file(partials)) readPartialsCsv(readFile(partials), partials, table);
+  return fromTable(table, path, flux_Wpm2);
 }
 
 SrpLookup SrpLookup::fromCsv(const std::string& text, const std::string& fileName, double flux_Wpm2) {
@@ -58,6 +62,12 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
   l.effects_ = t.effects;
   const double scale = fluxScale(flux_Wpm2, t.metadata.flux_Wpm2, fileName);
   l.flux_Wpm2_ = flux_Wpm2 > 0.0 ? flux_Wpm2 : t.metadata.flux_Wpm2;
+  l.parameters_ = t.parameters;
+  const auto addPartials = [&](const SweepRow& r) {
+    if (r.partials.size() != l.parameters_.size())
+      throw InputError(fileName, 0, fmt::format("a row has {} partials, the table names {} parameters", r.partials.size(), l.parameters_.size()));
+    for (const RowValues& d : r.partials) l.partialNodes_.push_back({scale * d.force_N, scale * d.torque_Nm});
+  };
   if (t.kind == SweepKind::LatLonGrid) {
     l.kind_ = Kind::LatLonGrid;
     l.latStep_deg_ = t.step_deg;
@@ -76,6 +86,7 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
                          fmt::format("row {} is at lat {} lon {}: a grid runs lon-major from -180 with lat ascending from -90", k + 1,
                                      d.lat_deg, d.lon_deg));
       l.nodes_.push_back(nodeOf(t.rows[k], scale));
+      addPartials(t.rows[k]);
     }
   } else if (t.kind == SweepKind::Eps) {
     l.kind_ = Kind::Eps;
@@ -84,6 +95,7 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
         throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");
       l.eps_deg_.push_back(r.direction.eps_deg);
       l.nodes_.push_back(nodeOf(r, scale));
+      addPartials(r);
     }
   } else {
     throw InputError(fileName, 0, fmt::format("a '{}' table cannot be interpolated: use a grid or an eps table", tableKindName(t.kind)));
@@ -105,7 +117,7 @@ SrpLookup SrpLookup::fromFourierJson(const std::string& text, const std::string&
   return l;
 }
 
-SrpLookup::Node SrpLookup::nodeOf(const SweepRow& r, double scale) {
+SrpLookup::Node SrpLookup::nodeOf(const RowValues& r, double scale) {
   return {scale * r.force_N,          scale * r.torque_Nm,          scale * r.thermal.force_N,
           scale * r.thermal.torque_Nm, scale * r.emitters.force_N, scale * r.emitters.torque_Nm};
 }
@@ -127,10 +139,15 @@ std::array<Vec3, 6> blend(const std::array<double, N>& w, const std::array<const
 
 }  // namespace
 
-SrpValue SrpLookup::finish(const Node& values, bool hasTorque, double distance_m, double mass_kg) const {
+double SrpLookup::massFor(double mass_kg) const {
   if (!(mass_kg >= 0.0) || !std::isfinite(mass_kg)) throw InputError(source_, 0, fmt::format("the mass must be positive, not {}", mass_kg));
   const double mass = mass_kg > 0.0 ? mass_kg : mass_kg_;
   if (!(mass > 0.0)) throw InputError(source_, 0, "the table holds no mass: give one (--mass)");
+  return mass;
+}
+
+SrpValue SrpLookup::finish(const Node& values, bool hasTorque, double distance_m, double mass_kg) const {
+  const double mass = massFor(mass_kg);
   if (!(distance_m > 0.0) || !std::isfinite(distance_m))
     throw InputError(source_, 0, fmt::format("the Sun distance must be positive and finite, not {} m", distance_m));
   const double scale = (kAstronomicalUnit_m / distance_m) * (kAstronomicalUnit_m / distance_m);
@@ -148,17 +165,80 @@ SrpValue SrpLookup::finish(const Node& values, bool hasTorque, double distance_m
   return v;
 }
 
-SrpValue SrpLookup::atSun(const Vec3& sun_B, double distance_m, double mass_kg) const {
+namespace {
+
+/// The latitude and longitude [deg] of a Sun vector, refused when it has no direction.
+std::pair<double, double> latLonOf(const Vec3& sun_B, const std::string& source) {
   // Scaled by its largest component first, so that a vector too long or too short for its norm
   // to be a double still has a direction.
   const double largest = sun_B.cwiseAbs().maxCoeff();
   if (!std::isfinite(largest) || !(largest > 0.0))
-    throw InputError(source_, 0, fmt::format("the Sun vector must be finite and not zero, not [{}, {}, {}]", sun_B.x(), sun_B.y(), sun_B.z()));
+    throw InputError(source, 0, fmt::format("the Sun vector must be finite and not zero, not [{}, {}, {}]", sun_B.x(), sun_B.y(), sun_B.z()));
   const Vec3 s = (sun_B / largest).normalized();
-  return atLatLon(std::asin(std::clamp(s.z(), -1.0, 1.0)) / kDeg, std::atan2(s.y(), s.x()) / kDeg, distance_m, mass_kg);
+  return {std::asin(std::clamp(s.z(), -1.0, 1.0)) / kDeg, std::atan2(s.y(), s.x()) / kDeg};
+}
+
+}  // namespace
+
+SrpPartials SrpLookup::partialsStorage() const {
+  const auto n = static_cast<Eigen::Index>(parameters_.size());
+  return {Eigen::Matrix3Xd::Zero(3, n), Eigen::Matrix3Xd::Zero(3, n), Eigen::Matrix3Xd::Zero(3, n)};
+}
+
+SrpValue SrpLookup::atSun(const Vec3& sun_B, double distance_m, double mass_kg) const {
+  const auto [lat, lon] = latLonOf(sun_B, source_);
+  return atLatLon(lat, lon, distance_m, mass_kg);
+}
+
+SrpValue SrpLookup::atSun(const Vec3& sun_B, double distance_m, double mass_kg, SrpPartials& partials) const {
+  const auto [lat, lon] = latLonOf(sun_B, source_);
+  return atLatLon(lat, lon, distance_m, mass_kg, partials);
 }
 
 SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, double mass_kg) const {
+  return valueAt(gridStencil(lat_deg, lon_deg), distance_m, mass_kg, nullptr);
+}
+
+SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, double mass_kg, SrpPartials& partials) const {
+  return valueAt(gridStencil(lat_deg, lon_deg), distance_m, mass_kg, &partials);
+}
+
+SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg, SrpPartials& partials) const {
+  if (kind_ == Kind::Fourier) throw InputError(source_, 0, "a Fourier model has no partials: evaluate the eps table they were written with");
+  return valueAt(epsStencil(eps_deg), distance_m, mass_kg, &partials);
+}
+
+SrpValue SrpLookup::valueAt(const Stencil& s, double distance_m, double mass_kg, SrpPartials* partials) const {
+  const std::size_t channels = effects_.any() ? 6 : 2;
+  const SrpValue v = s.count == 4 ? finish(blend<4>({s.weight[0], s.weight[1], s.weight[2], s.weight[3]},
+                                                    {&nodes_[s.node[0]], &nodes_[s.node[1]], &nodes_[s.node[2]], &nodes_[s.node[3]]}, channels),
+                                           hasTorque_, distance_m, mass_kg)
+                                  : finish(blend<2>({s.weight[0], s.weight[1]}, {&nodes_[s.node[0]], &nodes_[s.node[1]]}, channels), true,
+                                           distance_m, mass_kg);
+  if (!partials) return v;
+  const std::size_t n = parameters_.size();
+  if (n == 0) throw InputError(source_, 0, "the table has no partials (no TABLE.partials.csv beside it; trace with --partials)");
+  for (const Eigen::Matrix3Xd* m : {&partials->accel_mps2, &partials->force_N, &partials->torque_Nm})
+    if (m->cols() != static_cast<Eigen::Index>(n))
+      throw InputError(source_, 0, fmt::format("the partials' storage has {} columns, the table {} parameters (use partialsStorage)", m->cols(), n));
+  // The same weights in the same order as the value, then the same distance and mass scaling.
+  const double scale = (kAstronomicalUnit_m / distance_m) * (kAstronomicalUnit_m / distance_m), mass = massFor(mass_kg);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = s.weight[0] * partialNodes_[s.node[0] * n + i][0], t = s.weight[0] * partialNodes_[s.node[0] * n + i][1];
+    for (int k = 1; k < s.count; ++k) {
+      const auto& node = partialNodes_[s.node[static_cast<std::size_t>(k)] * n + i];
+      f += s.weight[static_cast<std::size_t>(k)] * node[0];
+      t += s.weight[static_cast<std::size_t>(k)] * node[1];
+    }
+    const auto col = static_cast<Eigen::Index>(i);
+    partials->force_N.col(col) = scale * f;
+    partials->torque_Nm.col(col) = scale * t;
+    partials->accel_mps2.col(col) = scale * f / mass;
+  }
+  return v;
+}
+
+SrpLookup::Stencil SrpLookup::gridStencil(double lat_deg, double lon_deg) const {
   if (kind_ != Kind::LatLonGrid) throw InputError(source_, 0, "an EPS table or Fourier model is evaluated at an EPS angle (--eps)");
   if (!(std::abs(lat_deg) <= 90.0)) throw InputError(source_, 0, fmt::format("the latitude must lie in [-90, 90] deg, not {}", lat_deg));
   if (!std::isfinite(lon_deg)) throw InputError(source_, 0, fmt::format("the longitude must be finite, not {}", lon_deg));
@@ -172,26 +252,28 @@ SrpValue SrpLookup::atLatLon(double lat_deg, double lon_deg, double distance_m, 
   const double fu = u - i, fv = v - j;
   const auto node = [this](int ii, int jj) { return static_cast<std::size_t>(ii) * static_cast<std::size_t>(nLat_ + 1) + static_cast<std::size_t>(jj); };
   const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
-  const Node values = blend<4>({w00, w10, w01, w11}, {&nodes_[node(i, j)], &nodes_[node(i + 1, j)], &nodes_[node(i, j + 1)],
-                                                     &nodes_[node(i + 1, j + 1)]},
-                                 effects_.any() ? 6 : 2);
-  return finish(values, hasTorque_, distance_m, mass_kg);
+  return {{node(i, j), node(i + 1, j), node(i, j + 1), node(i + 1, j + 1)}, {w00, w10, w01, w11}, 4};
 }
 
 SrpValue SrpLookup::atEps(double eps_deg, double distance_m, double mass_kg) const {
-  if (kind_ == Kind::LatLonGrid) throw InputError(source_, 0, "a lat/lon grid is evaluated for a Sun direction (--sun)");
-  if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
   if (kind_ == Kind::Fourier) {
+    if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
     if (!(mass_kg_ > 0.0)) throw InputError(source_, 0, "the Fourier model holds no mass in its metadata");
     return finish({fourier_(eps_deg * kDeg) * mass_kg_, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}, false, distance_m,
                   mass_kg);
   }
+  return valueAt(epsStencil(eps_deg), distance_m, mass_kg, nullptr);
+}
+
+SrpLookup::Stencil SrpLookup::epsStencil(double eps_deg) const {
+  if (kind_ == Kind::LatLonGrid) throw InputError(source_, 0, "a lat/lon grid is evaluated for a Sun direction (--sun)");
+  if (!std::isfinite(eps_deg)) throw InputError(source_, 0, fmt::format("the EPS angle must be finite, not {}", eps_deg));
   if (eps_deg < eps_deg_.front() || eps_deg > eps_deg_.back())
     throw InputError(source_, 0, fmt::format("EPS {} deg is outside the table's {} .. {} deg", eps_deg, eps_deg_.front(), eps_deg_.back()));
   const auto it = std::upper_bound(eps_deg_.begin(), eps_deg_.end(), eps_deg);
   const std::size_t hi = std::min<std::size_t>(static_cast<std::size_t>(it - eps_deg_.begin()), eps_deg_.size() - 1), lo = hi - 1;
   const double f = (eps_deg - eps_deg_[lo]) / (eps_deg_[hi] - eps_deg_[lo]);
-  return finish(blend<2>({1 - f, f}, {&nodes_[lo], &nodes_[hi]}, effects_.any() ? 6 : 2), true, distance_m, mass_kg);
+  return {{lo, hi, 0, 0}, {1 - f, f, 0, 0}, 2};
 }
 
 }  // namespace pixsrp::eval

@@ -98,6 +98,7 @@ struct DirectionRun : ::testing::Test {
     for (const SweepDirection& d : latLonGrid(20.0))
       if (std::abs(d.lat_deg) < 90.0) directions.emplace_back(d.sun_B, d.articulationSun_B);
     settings.pitch_m = 0.04;
+    settings.partials = true;  // they travel with the values: across ranks, into the checkpoint, back on resume
   }
   ~DirectionRun() override { fs::remove(checkpoint); }
 
@@ -149,6 +150,13 @@ void expectSameBits(const std::vector<DirectionValues>& got, const std::vector<S
     EXPECT_EQ(std::memcmp(got[i].force_N.data(), want[i].force_N.data(), 3 * sizeof(double)), 0) << "direction " << i;
     EXPECT_EQ(std::memcmp(got[i].accel_mps2.data(), want[i].accel_mps2.data(), 3 * sizeof(double)), 0) << "direction " << i;
     EXPECT_EQ(std::memcmp(got[i].torque_Nm.data(), want[i].torque_Nm.data(), 3 * sizeof(double)), 0) << "direction " << i;
+    ASSERT_EQ(got[i].partials.size(), want[i].partials.size());
+    ASSERT_FALSE(got[i].partials.empty());
+    for (std::size_t k = 0; k < got[i].partials.size(); ++k) {
+      EXPECT_EQ(std::memcmp(got[i].partials[k].force_N.data(), want[i].partials[k].force_N.data(), 3 * sizeof(double)), 0) << i << " " << k;
+      EXPECT_EQ(std::memcmp(got[i].partials[k].torque_Nm.data(), want[i].partials[k].torque_Nm.data(), 3 * sizeof(double)), 0) << i << " " << k;
+      EXPECT_EQ(std::memcmp(got[i].partials[k].thermalForce_N.data(), want[i].partials[k].parts.thermal.force_N.data(), 3 * sizeof(double)), 0);
+    }
   }
 }
 

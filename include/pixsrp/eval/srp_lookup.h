@@ -32,6 +32,13 @@ struct SrpValue {
   bool hasThermal = false, hasEmitters = false;
 };
 
+/// The derivatives of an evaluated value with respect to the table's optical parameters
+/// (SrpLookup::parameters): column i is d/d parameter i. Sized once by SrpLookup::partialsStorage;
+/// an evaluation writes into it without allocating.
+struct SrpPartials {
+  Eigen::Matrix3Xd accel_mps2, force_N, torque_Nm;
+};
+
 class SrpLookup {
  public:
   enum class Kind { LatLonGrid, Eps, Fourier };
@@ -42,6 +49,8 @@ class SrpLookup {
   /// table or fit holds forces traced at its own `flux_Wpm2`, scaled by flux / that (0: as
   /// traced). Throws pixsrp::InputError on a file it cannot use, or a flux that is negative or not
   /// finite.
+  /// A CSV table's partials (TABLE.partials.csv beside it, docs/partials.md) are loaded with it
+  /// when the file is there.
   static SrpLookup load(const std::string& path, double flux_Wpm2 = 0.0);
   static SrpLookup fromCsv(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
   static SrpLookup fromFourierJson(const std::string& text, const std::string& fileName, double flux_Wpm2 = 0.0);
@@ -58,6 +67,11 @@ class SrpLookup {
   double flux_Wpm2() const { return flux_Wpm2_; }
   /// Which effects the values include and give as parts (a Fourier model: its total only).
   const TableEffects& effects() const { return effects_; }
+  /// The optical parameters of the table's partials, in order; empty without partials.
+  const std::vector<std::string>& parameters() const { return parameters_; }
+  bool hasPartials() const { return !parameters_.empty(); }
+  /// Storage for the partials of one evaluation: 3 x parameters().size() each.
+  SrpPartials partialsStorage() const;
 
   /// Grids: bilinear in (lon, lat) between the four nodes around the Sun's direction, continuous
   /// across lon +-180 and at the poles (a pole row is one direction). Equal to the node value at a
@@ -71,11 +85,28 @@ class SrpLookup {
   /// EPS tables (linear in eps between rows, refused outside them) and Fourier models.
   SrpValue atEps(double eps_deg, double distance_m = kAstronomicalUnit_m, double mass_kg = 0.0) const;
 
+  /// The same, and the value's partials into `partials` (partialsStorage), interpolated exactly
+  /// as the value is: the Jacobian of the total's acceleration, force and torque. Throws
+  /// InputError for a table without partials, or storage of another size.
+  SrpValue atSun(const Vec3& sun_B, double distance_m, double mass_kg, SrpPartials& partials) const;
+  SrpValue atLatLon(double lat_deg, double lon_deg, double distance_m, double mass_kg, SrpPartials& partials) const;
+  SrpValue atEps(double eps_deg, double distance_m, double mass_kg, SrpPartials& partials) const;
+
  private:
   /// A node's values: total force and torque, then the thermal and the emitters' force and torque.
   using Node = std::array<Vec3, 6>;
-  static Node nodeOf(const SweepRow& row, double scale);
+  static Node nodeOf(const RowValues& row, double scale);
+  /// The nodes an evaluation blends, and their weights.
+  struct Stencil {
+    std::array<std::size_t, 4> node{};
+    std::array<double, 4> weight{};
+    int count = 0;
+  };
+  Stencil gridStencil(double lat_deg, double lon_deg) const;
+  Stencil epsStencil(double eps_deg) const;
+  SrpValue valueAt(const Stencil& s, double distance_m, double mass_kg, SrpPartials* partials) const;
   SrpValue finish(const Node& values, bool hasTorque, double distance_m, double mass_kg) const;
+  double massFor(double mass_kg) const;
   Kind kind_ = Kind::LatLonGrid;
   double mass_kg_ = 0.0;
   double flux_Wpm2_ = kDefaultFlux_Wpm2;
@@ -84,6 +115,9 @@ class SrpLookup {
   bool hasTorque_ = true;
   TableEffects effects_;
   std::vector<Node> nodes_;              // grid nodes lon-major, or EPS rows
+  std::vector<std::string> parameters_;  // of the partials
+  /// Per node, per parameter: d(force, torque) of the total [node x parameters + parameter].
+  std::vector<std::array<Vec3, 2>> partialNodes_;
   std::vector<double> eps_deg_;
   FourierModel fourier_;  // accelerations at 1 AU, scaled to the flux; force = accel x table mass
   std::string source_;

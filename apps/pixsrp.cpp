@@ -71,8 +71,7 @@ int runForce(const std::string& modelPath, const CommonOptions& common, const st
   const SrpResult result = model.compute(sun_B, articulationSun_B, settings, execution);
   bar.finish();
   if (!hitsPath.empty()) writeFileAtomically(hitsPath, [&](std::ostream& out) { writeHitCloudPly(out, result.hits); }, true);
-  const std::vector<std::string> parameters = tableParameters(model, settings);
-  std::cout << (json ? forceReportJson(result, parameters) : forceReportText(result, parameters));
+  std::cout << (json ? forceReportJson(result) : forceReportText(result));
   return 0;
 }
 

@@ -65,14 +65,19 @@ def settings(
     flux_Wpm2: float = DEFAULT_FLUX_Wpm2,
     threads: int = 0,
     uniform: bool = False,
+    partials: bool = False,
 ) -> TraceSettings:
     """The tracing options of every command (``--pitch``, ``--bounces``, ...), with their defaults.
 
-    ``threads`` is how the trace runs, not what it computes: the library takes it apart from the rest."""
+    ``threads`` is how the trace runs, not what it computes: the library takes it apart from the rest.
+    ``partials=True`` carries the exact derivatives with respect to every optical parameter (``--partials``,
+    docs/partials.md): not with diffuse or thermal rays."""
     if bounces < 0 or diffuse_rays < 0 or thermal_rays < 0 or threads < 0:
         raise ValueError("bounces, diffuse_rays, thermal_rays and threads must not be negative")
     if not (flux_Wpm2 > 0.0 and math.isfinite(flux_Wpm2)):
         raise ValueError("the flux must be a positive number")
+    if partials and (diffuse_rays > 0 or thermal_rays > 0):
+        raise ValueError("partials are not carried along diffuse or thermal rays: use diffuse_rays=0 and thermal_rays=0")
     s = TraceSettings()
     s.pitch_m = length_m(pitch)
     s.bounces = int(bounces)
@@ -82,6 +87,7 @@ def settings(
     s.flux_Wpm2 = float(flux_Wpm2)
     s.threads = int(threads)
     s.adaptive = not uniform
+    s.partials = bool(partials)
     return s
 
 
@@ -124,6 +130,14 @@ class Model:
     mass_kg = property(lambda self: self._m.mass_kg)
     center_of_mass_m = property(lambda self: self._m.center_of_mass_m)
     component_names = property(lambda self: self._m.component_names)
+    parameters = property(lambda self: self._m.parameters,
+                          doc="The optical parameters partials are taken with respect to: {'MATERIAL.PARAM': value}, in order")
+
+    def with_parameters(self, values: dict, threads: int = 0) -> "Model":
+        """The same model with optical parameters set ({'MATERIAL.PARAM': value}, as :attr:`parameters` names them): a
+        material's specular or diffuse changed with the other held fixed. For fitting and finite differences; the values
+        are not range-checked (a fit may step outside [0, 1])."""
+        return Model(None, _core_model=self._m.with_parameters({str(k): float(v) for k, v in values.items()}, threads))
 
     def force(
         self,
@@ -251,6 +265,8 @@ class Lookup:
     kind = property(lambda self: self._l.kind)
     flux_Wpm2 = property(lambda self: self._l.flux_Wpm2, doc="The irradiance at 1 AU the forces are for [W/m^2]")
     mass_kg = property(lambda self: self._l.mass_kg, doc="The table's own mass [kg], 0 if it has none (SPAD)")
+    parameters = property(lambda self: self._l.parameters,
+                          doc="The optical parameters of the table's partials (TABLE.partials.csv beside it), [] without")
 
     @staticmethod
     def _distance(distance_m, distance_au):
@@ -261,17 +277,19 @@ class Lookup:
             raise ValueError("the Sun distance must be positive")
         return np.ascontiguousarray(d.reshape(-1))
 
-    def at_sun(self, sun_B, distance_m=None, distance_au=None, mass_kg: float = 0.0) -> dict:
+    def at_sun(self, sun_B, distance_m=None, distance_au=None, mass_kg: float = 0.0, partials: bool = False) -> dict:
         """Sun direction(s) in B (3 or n x 3, any length): ``{"accel_mps2", "force_N", "torque_Nm"}`` arrays, n x 3, and
-        for a table with thermal or emitters parts ``"parts": {"thermal": {...}, "emitters": {...}}`` of the same arrays."""
+        for a table with thermal or emitters parts ``"parts": {"thermal": {...}, "emitters": {...}}`` of the same arrays.
+        ``partials=True`` (a table traced with partials) adds ``"partials": {"MATERIAL.PARAM": {...}}`` of the same
+        arrays, ``"jacobian_mps2"`` (n x 3 x parameters) and ``"parameters"``, interpolated as the value is."""
         if mass_kg < 0.0:
             raise ValueError("the mass must be positive")
-        return self._l.at_sun(_vectors(sun_B, "sun_B"), self._distance(distance_m, distance_au), float(mass_kg))
+        return self._l.at_sun(_vectors(sun_B, "sun_B"), self._distance(distance_m, distance_au), float(mass_kg), bool(partials))
 
-    def at_eps(self, eps_deg, distance_m=None, distance_au=None, mass_kg: float = 0.0) -> dict:
+    def at_eps(self, eps_deg, distance_m=None, distance_au=None, mass_kg: float = 0.0, partials: bool = False) -> dict:
         """EPS angle(s) [deg] of an EPS table or Fourier model: the same arrays as :meth:`at_sun`."""
         e = np.ascontiguousarray(np.asarray(eps_deg, float).reshape(-1))
-        return self._l.at_eps(e, self._distance(distance_m, distance_au), float(mass_kg))
+        return self._l.at_eps(e, self._distance(distance_m, distance_au), float(mass_kg), bool(partials))
 
 
 def drift(spin_table, inertia_kgm2: float, spin_rpm: float, axis_radec=None, ecliptic_pole_north: Optional[bool] = None,

@@ -52,6 +52,33 @@ nb::dict valuesDict(const std::vector<SrpValue>& values) {
   return d;
 }
 
+/// The partials of n evaluations: d["partials"] = {"MATERIAL.PARAM": {"accel_mps2", "force_N",
+/// "torque_Nm"}} of n x 3 arrays, and d["jacobian_mps2"] (n x 3 x parameters), d["parameters"].
+void addPartials(nb::dict& d, const SrpLookup& l, const std::vector<eval::SrpPartials>& partials) {
+  const std::size_t n = partials.size(), p = l.parameters().size();
+  nb::dict named;
+  for (std::size_t i = 0; i < p; ++i) {
+    std::vector<Vec3> a, f, t;
+    for (const auto& j : partials) {
+      const auto c = static_cast<Eigen::Index>(i);
+      a.push_back(j.accel_mps2.col(c)), f.push_back(j.force_N.col(c)), t.push_back(j.torque_Nm.col(c));
+    }
+    nb::dict entry;
+    entry["accel_mps2"] = toNumpy(a);
+    entry["force_N"] = toNumpy(f);
+    entry["torque_Nm"] = toNumpy(t);
+    named[l.parameters()[i].c_str()] = entry;
+  }
+  std::vector<double> jac;
+  jac.reserve(n * 3 * p);
+  for (const auto& j : partials)
+    for (int row = 0; row < 3; ++row)
+      for (std::size_t i = 0; i < p; ++i) jac.push_back(j.accel_mps2(row, static_cast<Eigen::Index>(i)));
+  d["partials"] = named;
+  d["jacobian_mps2"] = toNumpy(std::move(jac), {n, 3, p});
+  d["parameters"] = l.parameters();
+}
+
 std::vector<double> scalarsOf(const Vectors& a, std::size_t n, const char* what) {
   if (a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1)) return std::vector<double>(n, a.data()[0]);
   if (a.ndim() != 1 || a.shape(0) != n) throw std::invalid_argument(fmt::format("{} must be one number or one per direction", what));
@@ -71,30 +98,37 @@ void bindEval(nb::module_& m) {
       .def_prop_ro("mass_kg", &SrpLookup::mass_kg)
       .def(
           "at_sun",
-          [](const SrpLookup& l, const Vectors& suns, const Vectors& distance_m, double mass_kg) {
+          [](const SrpLookup& l, const Vectors& suns, const Vectors& distance_m, double mass_kg, bool partials) {
             const std::vector<Vec3> s = vectorsOf(suns, "sun");
             const std::vector<double> r = scalarsOf(distance_m, s.size(), "distance_m");
             std::vector<SrpValue> out(s.size());
+            std::vector<eval::SrpPartials> jac(partials ? s.size() : 0, l.partialsStorage());
             {
               nb::gil_scoped_release release;
-              for (std::size_t i = 0; i < s.size(); ++i) out[i] = l.atSun(s[i], r[i], mass_kg);
+              for (std::size_t i = 0; i < s.size(); ++i) out[i] = partials ? l.atSun(s[i], r[i], mass_kg, jac[i]) : l.atSun(s[i], r[i], mass_kg);
             }
-            return valuesDict(out);
+            nb::dict d = valuesDict(out);
+            if (partials) addPartials(d, l, jac);
+            return d;
           },
-          nb::arg("sun_B"), nb::arg("distance_m"), nb::arg("mass_kg"))
+          nb::arg("sun_B"), nb::arg("distance_m"), nb::arg("mass_kg"), nb::arg("partials") = false)
       .def(
           "at_eps",
-          [](const SrpLookup& l, const Vectors& eps_deg, const Vectors& distance_m, double mass_kg) {
+          [](const SrpLookup& l, const Vectors& eps_deg, const Vectors& distance_m, double mass_kg, bool partials) {
             const std::size_t n = eps_deg.ndim() == 0 ? 1 : eps_deg.shape(0);
             const std::vector<double> e = scalarsOf(eps_deg, n, "eps_deg"), r = scalarsOf(distance_m, n, "distance_m");
             std::vector<SrpValue> out(n);
+            std::vector<eval::SrpPartials> jac(partials ? n : 0, l.partialsStorage());
             {
               nb::gil_scoped_release release;
-              for (std::size_t i = 0; i < n; ++i) out[i] = l.atEps(e[i], r[i], mass_kg);
+              for (std::size_t i = 0; i < n; ++i) out[i] = partials ? l.atEps(e[i], r[i], mass_kg, jac[i]) : l.atEps(e[i], r[i], mass_kg);
             }
-            return valuesDict(out);
+            nb::dict d = valuesDict(out);
+            if (partials) addPartials(d, l, jac);
+            return d;
           },
-          nb::arg("eps_deg"), nb::arg("distance_m"), nb::arg("mass_kg"));
+          nb::arg("eps_deg"), nb::arg("distance_m"), nb::arg("mass_kg"), nb::arg("partials") = false)
+      .def_prop_ro("parameters", &SrpLookup::parameters, "The optical parameters of the table's partials (empty without)");
 
   m.def(
       "read_spin_table",

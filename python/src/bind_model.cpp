@@ -1,9 +1,12 @@
 // A spacecraft made ready to trace: one direction, and the sweeps (grid, eps, dirs, spin).
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <memory>
 #include <mutex>
@@ -16,6 +19,7 @@
 #include "support/atomic_file.h"
 #include "pixsrp/tables/hit_cloud.h"
 #include "pixsrp/geometry/model_check.h"
+#include "pixsrp/geometry/optical_parameters.h"
 #include "pixsrp/tables/report.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sweep/spin.h"
@@ -114,7 +118,8 @@ void bindModel(nb::module_& m) {
       .def_rw("seed", &PyTraceSettings::seed)
       .def_rw("flux_Wpm2", &PyTraceSettings::flux_Wpm2)
       .def_rw("threads", &PyTraceSettings::threads)
-      .def_rw("adaptive", &PyTraceSettings::adaptive);
+      .def_rw("adaptive", &PyTraceSettings::adaptive)
+      .def_rw("partials", &PyTraceSettings::partials);
 
   nb::class_<SrpResult>(m, "ForceResult", "Force, acceleration and torque of one direction, with the trace's figures")
       .def_prop_ro("sun_B", [](const SrpResult& r) { return toNumpy(r.sun_B); })
@@ -155,6 +160,20 @@ void bindModel(nb::module_& m) {
             return d;
           },
           "{'reflection' | 'thermal' | 'emitters': {'force_N', 'torque_Nm'}}, summing to the totals")
+      .def_prop_ro(
+          "partials",
+          [](const SrpResult& r) {
+            nb::dict d;
+            for (const ParameterPartials& p : r.partials) {
+              nb::dict entry;
+              entry["force_N"] = toNumpy(p.force_N);
+              entry["accel_mps2"] = toNumpy(p.accel_mps2);
+              entry["torque_Nm"] = toNumpy(p.torque_Nm);
+              d[p.parameter.c_str()] = entry;
+            }
+            return d;
+          },
+          "With partials: {'MATERIAL.PARAM': {'force_N', 'accel_mps2', 'torque_Nm'}}, the derivatives (docs/partials.md); else {}")
       .def_ro("seconds", &SrpResult::seconds)
       .def_ro("pitch_m", &SrpResult::pitch_m)
       .def_ro("bounces", &SrpResult::bounces)
@@ -214,6 +233,26 @@ void bindModel(nb::module_& m) {
                      for (const auto& c : s.model->spacecraft().components) names.push_back(c.name);
                      return names;
                    })
+      .def_prop_ro("parameters",
+                   [](const Model& s) {
+                     nb::dict d;  // in order (Python dicts keep it)
+                     for (const OpticalParameter& p : opticalParameters(s.model->spacecraft())) d[p.name.c_str()] = p.value;
+                     return d;
+                   })
+      .def(
+          "with_parameters",
+          [](const Model& s, const std::map<std::string, double>& values, int threads) {
+            Spacecraft craft = s.model->spacecraft();
+            const auto parameters = opticalParameters(craft);
+            for (const auto& [name, value] : values) {
+              const auto it = std::find_if(parameters.begin(), parameters.end(), [&](const OpticalParameter& p) { return p.name == name; });
+              if (it == parameters.end()) throw std::invalid_argument("the model has no optical parameter '" + name + "'");
+              if (!std::isfinite(value)) throw std::invalid_argument("'" + name + "' must be finite");
+              craft = withParameter(std::move(craft), *it, value);
+            }
+            return Model{std::make_unique<SrpModel>(std::move(craft), threads)};
+          },
+          nb::arg("values"), nb::arg("threads") = 0)
       .def(
           "force",
           [](const Model& s, const Vectors& sun, const Vectors& articulationSun, const PyTraceSettings& settings, bool hits) {

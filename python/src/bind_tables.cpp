@@ -34,7 +34,13 @@ std::map<std::string, std::string> metadataMap(const SrpTable& t) {
 }
 
 /// A table read back from the CSV `pixsrp grid`, `eps`, `dirs` or `spin` (or a table's write_csv) wrote.
-SrpTable readTable(const std::filesystem::path& path) { return readTableCsv(eval::readFile(path), path); }
+/// A CSV table, with its partials when TABLE.partials.csv is beside it.
+SrpTable readTable(const std::filesystem::path& path) {
+  SrpTable t = readTableCsv(eval::readFile(path), path);
+  const std::string partials = partialsPathFor(path);
+  if (std::filesystem::is_regular_file(partials)) readPartialsCsv(eval::readFile(partials), partials, t);
+  return t;
+}
 
 void requireGrid(const SrpTable& t, const char* format) {
   if (t.kind != SweepKind::LatLonGrid) throw std::invalid_argument(fmt::format("{} files hold lat/lon grids", format));
@@ -83,6 +89,21 @@ void bindTables(nb::module_& m) {
             return d;
           },
           nb::arg("name"), "One part's force_N, accel_mps2 and torque_Nm columns: 'thermal' or 'emitters'")
+      .def_ro("parameters", &SrpTable::parameters, "The optical parameters of the table's partials (empty without)")
+      .def(
+          "partials",
+          [](const SrpTable& t) {
+            nb::dict d;
+            for (std::size_t i = 0; i < t.parameters.size(); ++i) {
+              nb::dict entry;
+              entry["force_N"] = vectorColumn(t.rows, [&](const SweepRow& r) { return r.partials.at(i).force_N; });
+              entry["accel_mps2"] = vectorColumn(t.rows, [&](const SweepRow& r) { return r.partials.at(i).accel_mps2; });
+              entry["torque_Nm"] = vectorColumn(t.rows, [&](const SweepRow& r) { return r.partials.at(i).torque_Nm; });
+              d[t.parameters[i].c_str()] = entry;
+            }
+            return d;
+          },
+          "{'MATERIAL.PARAM': {'force_N', 'accel_mps2', 'torque_Nm'}}: each parameter's derivative columns, rows x 3")
       .def(
           "exclude",
           [](const SrpTable& t, bool thermal, bool emitters) { return excludeParts(t, thermal, emitters); },
@@ -92,8 +113,10 @@ void bindTables(nb::module_& m) {
           "write_csv",
           [](const SrpTable& t, const std::filesystem::path& path) {
             writeFileAtomically(path, [&](std::ostream& out) { writeTableCsv(out, t); });
+            if (!t.parameters.empty())
+              writeFileAtomically(partialsPathFor(path), [&](std::ostream& out) { writePartialsCsv(out, t); });
           },
-          nb::arg("path"))
+          nb::arg("path"), "The table as CSV, and its partials beside it (TABLE.partials.csv) when it has them")
       .def(
           "write_spad",
           [](const SrpTable& t, const std::filesystem::path& path, const std::string& systemName) {

@@ -37,3 +37,12 @@ def test_native_vs_tessellated(tmp_path):
     assert [int(l[0]) for l in lines] == [8, 32]
     coarse, fine = (max(float(x) for x in l[1:]) for l in lines)
     assert fine < coarse  # more segments, closer to the native surfaces
+
+
+def test_estimate_optics(tmp_path):
+    out = run_example("estimate_optics.py", cwd=tmp_path)
+    recovered = {l.split()[0]: (float(l.split()[1]), float(l.split()[3])) for l in out.split("recovered:")[1].splitlines() if l.strip()}
+    assert set(recovered) == {"cells.specular", "radiator.specular", "radiator.diffuse", "mli.specular"}
+    assert "mli.diffuse                    0.000e+00" in out  # insulated MLI: diffuse and absorbed recoil alike
+    for name, (value, truth) in recovered.items():
+        assert abs(value - truth) < 1e-10, name  # the same pixel array as the observations: recovered to rounding

@@ -21,7 +21,7 @@ std::vector<std::string> effectsOf(const SrpResult& r) {
 
 }  // namespace
 
-std::string forceReportJson(const SrpResult& r, const std::vector<std::string>& parameters) {
+std::string forceReportJson(const SrpResult& r) {
   nlohmann::json j;
   j["sun_B"] = array3(r.sun_B);
   j["force_N"] = array3(r.force_N);
@@ -53,7 +53,7 @@ std::string forceReportJson(const SrpResult& r, const std::vector<std::string>& 
       const ParameterPartials& p = r.partials[i];
       nlohmann::json entry = {{"force_N", array3(p.force_N)}, {"accel_mps2", array3(p.accel_mps2)}, {"torque_Nm", array3(p.torque_Nm)}};
       if (parts) entry["parts"] = {{"reflection", part(p.parts.reflection)}, {"thermal", part(p.parts.thermal)}, {"emitters", part(p.parts.emitters)}};
-      j["partials"][i < parameters.size() ? parameters[i] : fmt::format("parameter{}", i)] = entry;
+      j["partials"][p.parameter] = entry;
     }
   }
   j["components"] = nlohmann::json::array();
@@ -70,7 +70,7 @@ std::string forceReportJson(const SrpResult& r, const std::vector<std::string>& 
   return j.dump(2) + "\n";
 }
 
-std::string forceReportText(const SrpResult& r, const std::vector<std::string>& parameters) {
+std::string forceReportText(const SrpResult& r) {
   double lat = 0, lon = 0;
   latLonFromSun(r.sun_B, lat, lon);
   std::string out;
@@ -98,8 +98,8 @@ std::string forceReportText(const SrpResult& r, const std::vector<std::string>& 
   if (!r.partials.empty()) {
     out += "partials (d/dp):\n";
     for (std::size_t i = 0; i < r.partials.size(); ++i)
-      out += fmt::format("  {:<32} force_N: {}  torque_Nm: {}\n", i < parameters.size() ? parameters[i] : fmt::format("parameter{}", i),
-                         text3(r.partials[i].force_N), text3(r.partials[i].torque_Nm));
+      out += fmt::format("  {:<32} force_N: {}  torque_Nm: {}\n", r.partials[i].parameter, text3(r.partials[i].force_N),
+                         text3(r.partials[i].torque_Nm));
   }
   out += "components:\n";
   out += fmt::format("  {:<24} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>12}\n", "name", "fx_N", "fy_N", "fz_N", "tx_Nm",

@@ -286,6 +286,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     r.partials.resize(nParameters);
     for (std::size_t i = 0; i < nParameters; ++i) {
       const auto& s = total.partials[i];
+      r.partials[i].parameter = impl_->parameters[i].name;
       r.partials[i].parts.reflection = {s.reflectionForce_N, s.reflectionTorque_Nm};
       r.partials[i].parts.thermal = {s.thermalForce_N, s.thermalTorque_Nm};
     }

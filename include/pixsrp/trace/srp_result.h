@@ -42,6 +42,7 @@ struct ForceParts {
 
 /// The derivatives of a result with respect to one optical parameter (docs/partials.md).
 struct ParameterPartials {
+  std::string parameter;  // "MATERIAL.PARAM" (opticalParameters)
   Vec3 force_N = Vec3::Zero();
   Vec3 accel_mps2 = Vec3::Zero();
   Vec3 torque_Nm = Vec3::Zero();

@@ -22,3 +22,8 @@ target_compile_definitions(pixsrp_bench_adaptive PRIVATE PIXSRP_MODELS="${PROJEC
 # A two-million-triangle mesh: load and trace time, memory.
 add_executable(pixsrp_bench_mesh large_mesh.cpp)
 target_link_libraries(pixsrp_bench_mesh PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_warnings)
+
+# What --partials costs a sweep (docs/partials.md).
+add_executable(pixsrp_bench_partials partials_cost.cpp)
+target_link_libraries(pixsrp_bench_partials PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_compile_definitions(pixsrp_bench_partials PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

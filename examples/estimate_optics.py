@@ -52,11 +52,16 @@ for iteration in range(10):
     residual = observed - table.accel_mps2.reshape(-1)
     columns = table.partials()
     jacobian = np.column_stack([columns[name]["accel_mps2"].reshape(-1) for name in estimated])
-    print(f"{iteration:>4} {np.sqrt(np.mean(residual ** 2)):>22.3e}  " + "  ".join(f"{v:>17.10f}" for v in p))
+    rms = np.sqrt(np.mean(residual ** 2))
+    print(f"{iteration:>4} {rms:>22.3e}  " + "  ".join(f"{v:>17.10f}" for v in p))
+    # Converged when the residual is down to what the adaptive array resolves: on curved surfaces a square stands
+    # or splits by how smoothly the force varies, so the traced force is piecewise in the coefficients at ~1e-8 of it.
+    if iteration == 0:
+        rms0 = rms
+    elif rms < 1e-6 * rms0:
+        break
     step, *_ = np.linalg.lstsq(jacobian, residual, rcond=None)
     p = p + step
-    if np.max(np.abs(step)) < 1e-12:
-        break
 
 print("recovered:")
 for name, value in zip(estimated, p):

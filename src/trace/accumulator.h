@@ -74,17 +74,25 @@ struct alignas(64) Accumulator {
 
   /// One derivative term, with the weight of the sample it belongs to.
   void addPartial(const PartialTerm& t, double weight) {
-    switch (t.kind) {
-      case PartialTerm::Kind::Reflection:
-        partials[t.param].reflectionForce_N += weight * t.force_N;
-        partials[t.param].reflectionTorque_Nm += weight * t.torque_Nm;
-        break;
-      case PartialTerm::Kind::Thermal:
-        partials[t.param].thermalForce_N += weight * t.force_N;
-        partials[t.param].thermalTorque_Nm += weight * t.torque_Nm;
-        break;
-      case PartialTerm::Kind::Pooled: pooledPartials_W[t.component * partials.size() + t.param] += weight * t.pooled_W; break;
+    PartialSums& p = partials[t.param];
+    p.reflectionForce_N += weight * t.reflectionForce_N;
+    p.reflectionTorque_Nm += weight * t.reflectionTorque_Nm;
+    if (t.thermal) {
+      p.thermalForce_N += weight * t.thermalForce_N;
+      p.thermalTorque_Nm += weight * t.thermalTorque_Nm;
     }
+    if (t.pooled_W != 0.0) pooledPartials_W[t.component * partials.size() + t.param] += weight * t.pooled_W;
+  }
+  /// The same, unweighted (the uniform array).
+  void partial(const PartialTerm& t) {
+    PartialSums& p = partials[t.param];
+    p.reflectionForce_N += t.reflectionForce_N;
+    p.reflectionTorque_Nm += t.reflectionTorque_Nm;
+    if (t.thermal) {
+      p.thermalForce_N += t.thermalForce_N;
+      p.thermalTorque_Nm += t.thermalTorque_Nm;
+    }
+    if (t.pooled_W != 0.0) pooledPartials_W[t.component * partials.size() + t.param] += t.pooled_W;
   }
 
   /// One hit, summed straight in (the uniform array's hot path: no weights to multiply by).
@@ -120,7 +128,6 @@ struct alignas(64) Accumulator {
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
   static constexpr bool kRecordsHits = true;
   void hit(const PathStep& s) { addHit(s); }
-  void partial(const PartialTerm& t) { addPartial(t, 1.0); }
   void escaped(double w) { escaped_W += w; }
   void untraced(double w) { untraced_W += w; }
   void ray(bool primary) {

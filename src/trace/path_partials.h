@@ -21,15 +21,15 @@ struct PowerPartial {
 };
 
 /// One term of a hit's derivative as a sink books it: with respect to parameter `param`, the
-/// force and torque of the reflection or thermal part, or the power pooled in an isothermal
-/// component (its emission is summed over its surfaces afterwards).
+/// force and torque of the reflection and of the thermal part, and the power pooled in an
+/// isothermal component (its emission is summed over its surfaces afterwards).
 struct PartialTerm {
-  enum class Kind : std::uint8_t { Reflection, Thermal, Pooled };
   std::uint32_t param;
-  Kind kind;
-  std::uint32_t component;  // Pooled
-  Vec3 force_N, torque_Nm;  // Reflection, Thermal
-  double pooled_W;          // Pooled
+  std::uint32_t component;
+  Vec3 reflectionForce_N, reflectionTorque_Nm;
+  Vec3 thermalForce_N, thermalTorque_Nm;  // set when `thermal`
+  double pooled_W;                        // isothermal components
+  bool thermal;
 };
 
 /// The derivative sums of one parameter.
@@ -50,69 +50,77 @@ struct HitForPartials {
   Vec3 dir, normalLit, arm;       // ray direction, lit normal, hit point less the centre of mass
 };
 
-/// Books every derivative term of one hit into `sink` (sink.partial(term)).
+/// Books every derivative term of one hit into `sink` (sink.partial(term)), one term per
+/// parameter. Every force here is a combination of the ray's direction d and the lit normal n:
+///   reflection (Ziebart Eqs. 5-6): F = W g, g = [(1 - rho_s) d - (2 rho_s cos + (2/3) rho_d) n] / c,
+///     dF/d rho_s = (W / c)(-d - 2 cos n), dF/d rho_d = -(2/3)(W / c) n;
+///   thermal (reemission.h), alpha = 1 - rho_s - rho_d, kL = -(2/3) / c:
+///     insulated  R = kL W alpha n: dR/d rho_s = dR/d rho_d = -kL W n;
+///     two_sided  R = kL W (alpha - eta)(2 s - 1) n, s = eps_lit / (eps_lit + eps_other):
+///                dR/d rho = dR/d eta = -kL W (2 s - 1) n, d(2 s - 1)/d eps_lit = 2 eps_other / sum^2,
+///                d(2 s - 1)/d eps_other = -2 eps_lit / sum^2;
+///     isothermal the pooled power P = W alpha: dP/d rho_s = dP/d rho_d = -W;
+/// and through W, dF = dW (F / W) for each entry of the path's dW.
 template <class Sink>
 void bookHitPartials(const HitForPartials& h, const ParameterIndex& index, const std::vector<Material>& materials, Sink& sink) {
   const double cosTheta = -h.dir.dot(h.normalLit);
-  const double rhoS = h.optics->specular(), rhoD = h.optics->diffuse();
-  const double perC = 1.0 / kSpeedOfLight_mps;
+  const double rhoS = h.optics->specular(), rhoD = h.optics->diffuse(), alpha = h.optics->absorbed();
+  const double perC = 1.0 / kSpeedOfLight_mps, W = h.power_W;
   const auto m = static_cast<std::size_t>(h.material);
   const auto sIndex = static_cast<std::uint32_t>(index.specular[m]), dIndex = static_cast<std::uint32_t>(index.diffuse[m]);
-  const auto term = [&](std::uint32_t param, PartialTerm::Kind kind, const Vec3& force_N) {
-    sink.partial(PartialTerm{param, kind, h.component, force_N, h.arm.cross(force_N), 0.0});
-  };
-  // Reflection (Ziebart Eqs. 5-6): F = W g, g = [(1 - rho_s) d - (2 rho_s cos + (2/3) rho_d) n] / c.
+  const ThermalModel::Kind kind = h.thermal->kind;
+  const bool thermal = kind == ThermalModel::Kind::Insulated || kind == ThermalModel::Kind::TwoSided;
+  // Per watt arriving: the reflection's force, the thermal recoil (along n), the power pooled.
   const Vec3 g = perC * ((1.0 - rhoS) * h.dir - (2.0 * rhoS * cosTheta + (2.0 / 3.0) * rhoD) * h.normalLit);
-  for (std::uint32_t k = 0; k < h.count; ++k) term(h.dW[k].param, PartialTerm::Kind::Reflection, h.dW[k].dW * g);
-  if (h.power_W != 0.0) {
-    term(sIndex, PartialTerm::Kind::Reflection, (h.power_W * perC) * (-h.dir - 2.0 * cosTheta * h.normalLit));
-    term(dIndex, PartialTerm::Kind::Reflection, (-(2.0 / 3.0) * h.power_W * perC) * h.normalLit);
+  double recoilPerWatt = 0.0, pooledPerWatt = kind == ThermalModel::Kind::Isothermal ? alpha : 0.0;
+  double twoSidedShare = 0.0, epsLit = 0.0, epsOther = 0.0, sum = 0.0;
+  if (kind == ThermalModel::Kind::Insulated) recoilPerWatt = kLambertRecoil_NpW * alpha;
+  if (kind == ThermalModel::Kind::TwoSided) {
+    epsLit = materials[m].infrared.emissivity.value_or(0.0);
+    epsOther = materials[static_cast<std::size_t>(h.otherMaterial)].infrared.emissivity.value_or(0.0);
+    sum = epsLit + epsOther;
+    twoSidedShare = sum > 0.0 ? 2.0 * epsLit / sum - 1.0 : 0.0;  // sum 0 is refused by the loader
+    recoilPerWatt = kLambertRecoil_NpW * (alpha - h.thermal->electricalEfficiency) * twoSidedShare;
   }
-  // Thermal re-radiation (reemission.h): the absorptance alpha = 1 - rho_s - rho_d.
-  const double alpha = h.optics->absorbed();
-  switch (h.thermal->kind) {
-    case ThermalModel::Kind::None: return;
-    case ThermalModel::Kind::Insulated: {  // R = kL W alpha n
-      const Vec3 perWatt = (kLambertRecoil_NpW * alpha) * h.normalLit;
-      for (std::uint32_t k = 0; k < h.count; ++k) term(h.dW[k].param, PartialTerm::Kind::Thermal, h.dW[k].dW * perWatt);
-      if (h.power_W != 0.0) {
-        const Vec3 dAlpha = (-kLambertRecoil_NpW * h.power_W) * h.normalLit;
-        term(sIndex, PartialTerm::Kind::Thermal, dAlpha);
-        term(dIndex, PartialTerm::Kind::Thermal, dAlpha);
-      }
-      return;
+  const auto emit = [&](std::uint32_t param, const Vec3& reflection_N, double recoil_N, double pooled_W) {
+    PartialTerm t{param, h.component, reflection_N, h.arm.cross(reflection_N), Vec3::Zero(), Vec3::Zero(), pooled_W, thermal};
+    if (thermal) {
+      t.thermalForce_N = recoil_N * h.normalLit;
+      t.thermalTorque_Nm = h.arm.cross(t.thermalForce_N);
     }
-    case ThermalModel::Kind::TwoSided: {  // R = kL W (alpha - eta) (2 s - 1) n, s = eps_lit / (eps_lit + eps_other)
-      const double epsLit = materials[m].infrared.emissivity.value_or(0.0);
-      const double epsOther = materials[static_cast<std::size_t>(h.otherMaterial)].infrared.emissivity.value_or(0.0);
-      const double sum = epsLit + epsOther;
-      if (!(sum > 0.0)) return;  // refused by the loader
-      const double share = epsLit / sum, q = alpha - h.thermal->electricalEfficiency;
-      const Vec3 perWatt = (kLambertRecoil_NpW * q * (2.0 * share - 1.0)) * h.normalLit;
-      for (std::uint32_t k = 0; k < h.count; ++k) term(h.dW[k].param, PartialTerm::Kind::Thermal, h.dW[k].dW * perWatt);
-      if (h.power_W == 0.0) return;
-      const Vec3 dQ = (-kLambertRecoil_NpW * h.power_W * (2.0 * share - 1.0)) * h.normalLit;  // d/d alpha = -d/d rho, -d/d eta
-      term(sIndex, PartialTerm::Kind::Thermal, dQ);
-      term(dIndex, PartialTerm::Kind::Thermal, dQ);
-      term(static_cast<std::uint32_t>(index.efficiency[h.component]), PartialTerm::Kind::Thermal, dQ);
-      // d(2 s - 1)/d eps_lit = 2 eps_other / sum^2, d/d eps_other = -2 eps_lit / sum^2 (the same
-      // material on both sides: the two cancel).
-      const Vec3 dShare = (kLambertRecoil_NpW * h.power_W * q * 2.0 / (sum * sum)) * h.normalLit;
-      term(static_cast<std::uint32_t>(index.emissivity[m]), PartialTerm::Kind::Thermal, epsOther * dShare);
-      term(static_cast<std::uint32_t>(index.emissivity[static_cast<std::size_t>(h.otherMaterial)]), PartialTerm::Kind::Thermal,
-           -epsLit * dShare);
-      return;
-    }
-    case ThermalModel::Kind::Isothermal: {  // pooled P = W alpha
-      const auto pooled = [&](std::uint32_t param, double dP) { sink.partial(PartialTerm{param, PartialTerm::Kind::Pooled, h.component, Vec3::Zero(), Vec3::Zero(), dP}); };
-      for (std::uint32_t k = 0; k < h.count; ++k) pooled(h.dW[k].param, h.dW[k].dW * alpha);
-      if (h.power_W != 0.0) {
-        pooled(sIndex, -h.power_W);
-        pooled(dIndex, -h.power_W);
+    sink.partial(t);
+  };
+  // The hit's own parameters' terms (zero when no power arrives); the path's specular
+  // reflectances after, the lit side's own specular merged into its term.
+  double sRecoil = 0.0, sPooled = 0.0;
+  Vec3 sReflection = Vec3::Zero();
+  if (W != 0.0) {
+    sReflection = (W * perC) * (-h.dir - 2.0 * cosTheta * h.normalLit);
+    const double dRecoil = kind == ThermalModel::Kind::Insulated  ? -kLambertRecoil_NpW * W
+                           : kind == ThermalModel::Kind::TwoSided ? -kLambertRecoil_NpW * W * twoSidedShare
+                                                                  : 0.0;
+    sRecoil = dRecoil, sPooled = -W * (kind == ThermalModel::Kind::Isothermal ? 1.0 : 0.0);
+    emit(dIndex, (-(2.0 / 3.0) * W * perC) * h.normalLit, dRecoil, sPooled);
+    if (kind == ThermalModel::Kind::TwoSided) {
+      emit(static_cast<std::uint32_t>(index.efficiency[h.component]), Vec3::Zero(), dRecoil, 0.0);
+      if (sum > 0.0) {
+        const double dShare = kLambertRecoil_NpW * W * (alpha - h.thermal->electricalEfficiency) * 2.0 / (sum * sum);
+        const auto lit = static_cast<std::uint32_t>(index.emissivity[m]);
+        const auto other = static_cast<std::uint32_t>(index.emissivity[static_cast<std::size_t>(h.otherMaterial)]);
+        if (lit == other) emit(lit, Vec3::Zero(), 0.0, 0.0);  // the same material on both sides: the two cancel
+        else emit(lit, Vec3::Zero(), epsOther * dShare, 0.0), emit(other, Vec3::Zero(), -epsLit * dShare, 0.0);
       }
-      return;
     }
   }
+  for (std::uint32_t k = 0; k < h.count; ++k) {
+    const double dW = h.dW[k].dW;
+    if (h.dW[k].param == sIndex && W != 0.0) {
+      sReflection += dW * g, sRecoil += dW * recoilPerWatt, sPooled += dW * pooledPerWatt;
+      continue;
+    }
+    emit(h.dW[k].param, dW * g, dW * recoilPerWatt, dW * pooledPerWatt);
+  }
+  if (W != 0.0) emit(sIndex, sReflection, sRecoil, sPooled);
 }
 
 /// A path's power derivative after a specular reflection off the hit's side: d(W rho_s) =

@@ -124,7 +124,7 @@ void bookHitPartials(const HitForPartials& h, const ParameterIndex& index, const
 }
 
 /// A path's power derivative after a specular reflection off the hit's side: d(W rho_s) =
-/// rho_s dW + W e_s. `dW` has room for the path's reflections (the bounce limit); returns the new count.
+/// rho_s dW + W e_s. `dW` has room for one entry per hit of the path (bounces + 1); returns the new count.
 inline std::uint32_t reflectPowerPartials(PowerPartial* dW, std::uint32_t count, double power_W, double rhoS, std::uint32_t specularParam) {
   bool found = false;
   for (std::uint32_t k = 0; k < count; ++k) {

@@ -34,7 +34,7 @@ class PathTracer {
              const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
         settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()), partials_(partials),
-        partialRoom_(static_cast<std::size_t>(std::max(settings.bounces, 1))) {}
+        partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {}
 
   const PixelArray& pixelArray() const { return pa_; }
 
@@ -407,7 +407,7 @@ class PathTracer {
   bool recordHits_;
   double pixelPower_W_;
   const ParameterIndex* partials_;
-  std::size_t partialRoom_;  // power-derivative entries a path can have: one per reflection
+  std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
 };
 
 }  // namespace pixsrp::detail

@@ -150,6 +150,24 @@ TEST(Partials, ConcaveDishMatchesFiniteDifferences) {
   std::puts(fmt::format("[ figures  ] concave dish, central differences h 1e-3 / 1e-4: {:.1e} {:.1e}", coarse, fine).c_str());
 }
 
+TEST(Partials, OpenBoxOfFiveMaterialsMatchesFiniteDifferences) {
+  // An open-topped box of mirrors, each face its own material, lit steeply from above: paths of
+  // four hits on four materials, each adding a specular reflectance to dW.
+  const std::vector<Shape> faces = {squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0),
+                                    squarePlate(Vec3(0.5, 0, 0.5), -Vec3::UnitX(), 1.0, Vec3::UnitY()),
+                                    squarePlate(Vec3(-0.5, 0, 0.5), Vec3::UnitX(), 1.0, Vec3::UnitY()),
+                                    squarePlate(Vec3(0, 0.5, 0.5), -Vec3::UnitY(), 1.0, Vec3::UnitX()),
+                                    squarePlate(Vec3(0, -0.5, 0.5), Vec3::UnitY(), 1.0, Vec3::UnitX())};
+  std::vector<Optics> optics;
+  for (int k = 0; k < 5; ++k) optics.push_back(Optics::fromSpecularDiffuse(0.55 + 0.08 * k, 0.05 + 0.02 * k));
+  const Spacecraft craft = craftOf(faces, optics, {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}});
+  const Vec3 sun = Vec3(1.0, 0.7, 0.5).normalized();
+  const SrpResult r = SrpModel(craft).compute(sun, settingsAt(2e-2, 3));
+  EXPECT_GT(r.hitsPerBounce[3], 0u);  // some paths make all four hits
+  const auto [coarse, fine] = finiteDifferenceErrors(craft, sun, settingsAt(2e-2, 3, false), 1e-3);
+  std::puts(fmt::format("[ figures  ] open box of five mirrors, central differences h 1e-3 / 1e-4: {:.1e} {:.1e}", coarse, fine).c_str());
+}
+
 Spacecraft boxWing() { return loadSpacecraft(std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml"); }
 
 TEST(Partials, BoxWingMatchesFiniteDifferences) {

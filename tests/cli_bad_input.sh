@@ -92,5 +92,15 @@ expect_bad "exclude what" "exclude" "$work/grid.csv" grid "$work/warm.yaml" --st
 "$pixsrp" check "$work/warm.yaml" >"$work/out" 2>&1
 grep -q "warning: component 'polygon#1': thermal insulated: material 'm' has no emissivity" "$work/out" || { echo "FAIL: check warns of the missing emissivity"; cat "$work/out"; fail=1; }
 
+# Partials: refused with diffuse or thermal rays; eval --partials needs the partials file; a
+# partials file of another table is refused naming it.
+expect_bad "partials with diffuse rays" "^--partials: error: partials are not carried along diffuse or thermal rays" "$work/eps.csv" eps "$work/warm.yaml" --step 90 --diffuse-rays 2 --partials -o "$work/eps.csv"
+expect_bad "partials with thermal rays" "^--partials: error:" "$work/hits.ply" force "$work/warm.yaml" --sun 0,0,1 --thermal-rays 2 --partials --hits "$work/hits.ply"
+"$pixsrp" eps "$work/warm.yaml" --step 90 --pitch 5cm --quiet -o "$work/plain.csv" >/dev/null 2>&1
+expect_bad "eval partials without the file" "no partials beside the table" "" eval "$work/plain.csv" --eps 45 --partials
+"$pixsrp" eps "$work/warm.yaml" --step 45 --pitch 5cm --quiet --partials -o "$work/other.csv" >/dev/null 2>&1
+cp "$work/other.partials.csv" "$work/plain.partials.csv"
+expect_bad "partials of another table" "^$work/plain.partials.csv:[0-9]+: error: " "" eval "$work/plain.csv" --eps 45 --partials
+
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi
 exit $fail

@@ -23,6 +23,14 @@
 
 namespace pixsrp::detail {
 
+/// With partials: which first reflections of each flat facet leave the spacecraft, every facet
+/// taken as a mirror (mirror_escape.h). A reflection of zero power that only carries a derivative
+/// is not cast where it would leave at once: it could book nothing.
+struct DerivativeEscapes {
+  const std::vector<OutlineMesh>* outlines;
+  std::vector<std::vector<char>> escapes;  // [component][mirror of `outlines`]
+};
+
 class PathTracer {
  public:
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
@@ -31,9 +39,11 @@ class PathTracer {
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes, const PixelArray& pa,
-             const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr)
+             const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr,
+             const DerivativeEscapes* derivativeEscapes = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
         settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()), partials_(partials),
+        derivativeEscapes_(derivativeEscapes),
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {}
 
   const PixelArray& pixelArray() const { return pa_; }
@@ -323,7 +333,10 @@ class PathTracer {
       f.power_W = s.out.reflectedPower_W;
       // Zero power (specular 0) goes on for its derivative; negative power (a finite difference
       // below 0) goes on as the same polynomial.
-      if (f.power_W == 0.0 && std::none_of(dW, dW + f.partials, [](const PowerPartial& p) { return p.dW != 0.0; })) return false;
+      if (f.power_W == 0.0) {
+        if (std::none_of(dW, dW + f.partials, [](const PowerPartial& p) { return p.dW != 0.0; })) return false;
+        if (f.bounce == 0 && !last && derivativeReflectionEscapes(hit)) return false;
+      }
     } else {
       f.power_W = s.out.reflectedPower_W;
       if (f.power_W == 0.0) return false;  // (negative only below specular 0: a finite difference's)
@@ -389,6 +402,14 @@ class PathTracer {
     }
   }
 
+  bool derivativeReflectionEscapes(const EmbreeHit& hit) const {
+    if (!derivativeEscapes_) return false;
+    const auto& mirrors = (*derivativeEscapes_->outlines)[hit.geomID].mirrorOf;
+    if (mirrors.empty()) return false;
+    const std::int32_t m = mirrors[hit.primID];
+    return m >= 0 && derivativeEscapes_->escapes[hit.geomID][static_cast<std::size_t>(m)] != 0;
+  }
+
   bool firstReflectionEscapes(const EmbreeHit& hit) const {
     const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
@@ -407,6 +428,7 @@ class PathTracer {
   bool recordHits_;
   double pixelPower_W_;
   const ParameterIndex* partials_;
+  const DerivativeEscapes* derivativeEscapes_;
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
 };
 

@@ -93,6 +93,19 @@ struct SrpModel::Impl {
   ParameterIndex parameterIndex;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
+
+  /// With partials: the outlines with every flat facet taken as a mirror, for the first
+  /// reflections of zero power that carry only a derivative (their escape test); built once, when
+  /// first asked for.
+  const std::vector<detail::OutlineMesh>& derivativeOutlines() {
+    std::call_once(derivativeOnce, [this] {
+      const std::vector<Optics> mirrors(craft.materials.size(), Optics{1.0, 1.0});
+      for (const auto& c : craft.components) derivativeOutlinesOf.push_back(detail::outlineOf(c, mirrors));
+    });
+    return derivativeOutlinesOf;
+  }
+  std::once_flag derivativeOnce;
+  std::vector<detail::OutlineMesh> derivativeOutlinesOf;
 };
 
 namespace {
@@ -178,8 +191,14 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  std::optional<detail::DerivativeEscapes> derivativeEscapes;
+  if (settings.partials) {
+    const auto& outlines = impl_->derivativeOutlines();
+    derivativeEscapes = detail::DerivativeEscapes{
+        &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), detail::posedVertices(outlines, scene.bodyFromComponent()), sun_B)};
+  }
   const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, pa, settings, execution.recordHits,
-                          settings.partials ? &impl_->parameterIndex : nullptr);
+                          settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);
   const std::size_t nParameters = settings.partials ? impl_->parameters.size() : 0;
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 

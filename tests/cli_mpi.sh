@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Distributed sweeps under mpirun: tables of 2 and 3 ranks byte-identical to the single
-# process's (metadata lines of time and command line aside) for grid, eps, dirs and spin; a job
+# process's (metadata lines of time and command line aside) for grid, eps, dirs and spin, and
+# an EPS sweep's partials; a job
 # killed with SIGKILL mid-way, and one stopped by SIGTERM, resumed into the identical table; bad
 # input that every rank sees reported once, with every rank exiting non-zero.
 set -u
@@ -40,6 +41,10 @@ printf 'lat_deg,lon_deg\n10,20\n-45,170\n0,0\n89,-3\n' >"$work/dirs.csv"
 run "$pixsrp" dirs "$model" --input "$work/dirs.csv" --pitch 1cm --quiet -o "$work/dirs1.csv"
 run "${mpi[@]}" -n 3 "$pixsrp" dirs "$model" --input "$work/dirs.csv" --pitch 1cm --quiet -o "$work/dirs3.csv"
 same "$work/dirs1.csv" "$work/dirs3.csv" "dirs, 3 ranks (fewer directions than threads in all)"
+# Partials travel with the values in the ranks' messages: the partials file is the same too.
+run "$pixsrp" eps "$model" --step 15 --pitch 2cm --quiet --partials -o "$work/peps1.csv"
+run "${mpi[@]}" -n 3 "$pixsrp" eps "$model" --step 15 --pitch 2cm --quiet --partials -o "$work/peps3.csv"
+same "$work/peps1.partials.csv" "$work/peps3.partials.csv" "eps partials, 3 ranks"
 spin=(spin "$models/minisat_box.yaml" --gamma-step 15 --phases 12 --pitch 1cm --quiet)
 run "$pixsrp" "${spin[@]}" -o "$work/spin1.csv"
 run "${mpi[@]}" -n 2 "$pixsrp" "${spin[@]}" -o "$work/spin2.csv"

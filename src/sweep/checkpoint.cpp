@@ -140,15 +140,20 @@ CheckpointContents parseCheckpoint(const std::string& text, const std::string& f
         if (line.size() < 3 || line[1] != ' ' || colon == std::string::npos)
           throw InputError(fileName, lineNo, "a header line must read '# key: value'");
         c.identity.emplace_back(line.substr(2, colon - 2), line.substr(colon + 2));
+        if (c.identity.back().first == "partials") {  // how many each record holds: a count, not anything
+          const std::string& n = c.identity.back().second;
+          char* end = nullptr;
+          const unsigned long long count = std::strtoull(n.c_str(), &end, 10);
+          if (n.empty() || *end != '\0' || n[0] == '-' || count < 1 || count > 100000)
+            throw InputError(fileName, lineNo, fmt::format("'partials: {}' must be the number of parameters (1 to 100000)", n));
+          partials = static_cast<std::size_t>(count);
+        }
       }
       pos = newline + 1;
       c.validBytes = pos;
       continue;
     }
     if (!magic) throw InputError(fileName, lineNo, fmt::format("not a pixsrp checkpoint (the first line must be '{}')", kMagic));
-    if (!inRecords)
-      for (const auto& [key, value] : c.identity)
-        if (key == "partials") partials = static_cast<std::size_t>(std::strtoull(value.c_str(), nullptr, 10));
     inRecords = true;
     const auto record = parseRecord(line, partials);
     if (!record) {  // where a killed run or a lost write stopped: it and what follows are left out

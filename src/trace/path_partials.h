@@ -105,10 +105,12 @@ void bookHitPartials(const HitForPartials& h, const ParameterIndex& index, const
       emit(static_cast<std::uint32_t>(index.efficiency[h.component]), Vec3::Zero(), dRecoil, 0.0);
       if (sum > 0.0) {
         const double dShare = kLambertRecoil_NpW * W * (alpha - h.thermal->electricalEfficiency) * 2.0 / (sum * sum);
-        const auto lit = static_cast<std::uint32_t>(index.emissivity[m]);
-        const auto other = static_cast<std::uint32_t>(index.emissivity[static_cast<std::size_t>(h.otherMaterial)]);
-        if (lit == other) emit(lit, Vec3::Zero(), 0.0, 0.0);  // the same material on both sides: the two cancel
-        else emit(lit, Vec3::Zero(), epsOther * dShare, 0.0), emit(other, Vec3::Zero(), -epsLit * dShare, 0.0);
+        // (A side without emissivity, in a model built in code past the loader, has no parameter.)
+        const int lit = index.emissivity[m], other = index.emissivity[static_cast<std::size_t>(h.otherMaterial)];
+        if (lit != other) {  // the same material on both sides: the two cancel
+          if (lit >= 0) emit(static_cast<std::uint32_t>(lit), Vec3::Zero(), epsOther * dShare, 0.0);
+          if (other >= 0) emit(static_cast<std::uint32_t>(other), Vec3::Zero(), -epsLit * dShare, 0.0);
+        }
       }
     }
   }

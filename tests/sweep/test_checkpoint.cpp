@@ -161,5 +161,48 @@ TEST(Checkpoint, RecordsOutsideTheRunOrContradictingEachOtherAreRefused) {
   EXPECT_THROW(Checkpoint::resume(path, kIdentity, 5), InputError);
 }
 
+TEST(Checkpoint, RecordsWithPartialsComeBackBitForBit) {
+  TempDir dir;
+  const std::string path = dir.file("run.ckpt");
+  RunIdentity identity = kIdentity;
+  identity.emplace_back("partials", "2");
+  const auto withPartials = [](std::size_t i) {
+    DirectionValues v = valuesFor(i);
+    v.hasParts = true;
+    v.emitterTorque_Nm = Vec3(1.0 / 7.0, 0.0, -2.5);
+    for (int k = 0; k < 2; ++k) {
+      DirectionValues d = valuesFor(i + 10 * static_cast<std::size_t>(k + 1));
+      d.hasParts = true;
+      d.thermalForce_N = Vec3(std::nextafter(0.1, 1.0), -1e-200, 3.0);
+      v.partials.push_back(d);
+    }
+    return v;
+  };
+  {
+    Checkpoint c = Checkpoint::create(path, identity);
+    for (std::size_t i : {2u, 0u}) c.append(i, withPartials(i));
+  }
+  const Checkpoint c = Checkpoint::resume(path, identity, 3);
+  ASSERT_EQ(c.savedCount(), 2u);
+  for (std::size_t i : {0u, 2u}) {
+    const DirectionValues want = withPartials(i), got = *c.saved()[i];
+    ASSERT_EQ(got.partials.size(), 2u);
+    EXPECT_TRUE(sameBits(got.emitterTorque_Nm, want.emitterTorque_Nm));
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_TRUE(sameBits(got.partials[k].force_N, want.partials[k].force_N));
+      EXPECT_TRUE(sameBits(got.partials[k].thermalForce_N, want.partials[k].thermalForce_N));
+    }
+  }
+  // A header whose partials count is not a count is refused, naming its line.
+  std::string text = readAll(path);
+  const auto at = text.find("# partials: 2");
+  ASSERT_NE(at, std::string::npos);
+  for (const char* bad : {"# partials: 18446744073709551615", "# partials: -1", "# partials: two"}) {
+    std::string damaged = text;
+    damaged.replace(at, std::strlen("# partials: 2"), bad);
+    EXPECT_THROW(parseCheckpoint(damaged, "run.ckpt"), InputError) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace pixsrp::test

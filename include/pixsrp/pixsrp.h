@@ -7,6 +7,7 @@
 // Geometry: the spacecraft file, its shapes and materials, the model checks.
 #include "pixsrp/error.h"
 #include "pixsrp/geometry/model_check.h"
+#include "pixsrp/geometry/optical_parameters.h"
 #include "pixsrp/geometry/spacecraft.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 

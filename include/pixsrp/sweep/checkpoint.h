@@ -39,7 +39,7 @@ struct DirectionValues {
   Vec3 emitterForce_N = Vec3::Zero(), emitterTorque_Nm = Vec3::Zero();
   /// With partials: d/dp of all of the above (hasParts as here), one per parameter
   /// (opticalParameters), no deeper.
-  std::vector<DirectionValues> partials;
+  std::vector<DirectionValues> partials{};
 
   static DirectionValues of(const SrpResult& r) {
     DirectionValues v{r.force_N, r.accel_mps2, r.torque_Nm};

@@ -101,6 +101,11 @@ expect_bad "eval partials without the file" "no partials beside the table" "" ev
 "$pixsrp" eps "$work/warm.yaml" --step 45 --pitch 5cm --quiet --partials -o "$work/other.csv" >/dev/null 2>&1
 cp "$work/other.partials.csv" "$work/plain.partials.csv"
 expect_bad "partials of another table" "^$work/plain.partials.csv:[0-9]+: error: " "" eval "$work/plain.csv" --eps 45 --partials
+"$pixsrp" eps "$work/warm.yaml" --step 90 --pitch 5cm --quiet --partials -o "$work/again.csv" >/dev/null 2>&1
+cp "$work/again.partials.csv" "$work/kept.partials.csv"
+"$pixsrp" eps "$work/warm.yaml" --step 90 --pitch 4cm --quiet -o "$work/again.csv" >/dev/null 2>&1  # traced again, without
+cp "$work/kept.partials.csv" "$work/again.partials.csv"
+expect_bad "partials of another run" "partials are of another run: their pitch_m is '0.05', the table's '0.04'" "" eval "$work/again.csv" --eps 45 --partials
 
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi
 exit $fail

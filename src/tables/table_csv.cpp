@@ -290,14 +290,23 @@ void readPartialsCsv(const std::string& text, const std::string& fileName, SrpTa
   int partialsLine = 0;
   std::size_t row = 0;
   const std::vector<std::string> labels = labelHeaderOf(t.kind);
+  // Written with the table, the file repeats its metadata: a partials file left from another run
+  // (another time, pitch or model) is refused, never read as this table's.
+  std::map<std::string, std::string> tableMetadata;
+  for (auto& [key, value] : tableMetadataLines(t)) tableMetadata[key] = value;
   while (std::getline(in, line)) {
     ++lineNo;
     if (detail::trim(line).empty()) continue;
     if (line[0] == '#') {
       const auto colon = line.find(':');
-      if (colon != std::string::npos && detail::trim(line.substr(1, colon - 1)) == "partials") {
+      if (colon == std::string::npos) continue;
+      const std::string key = detail::trim(line.substr(1, colon - 1)), value = detail::trim(line.substr(colon + 1));
+      if (key == "partials") {
         partialsLine = lineNo;
-        for (const std::string& p : detail::csvCells(line.substr(colon + 1))) parameters.push_back(detail::trim(p));
+        for (const std::string& p : detail::csvCells(value)) parameters.push_back(detail::trim(p));
+      } else if (const auto it = tableMetadata.find(key); it != tableMetadata.end() && it->second != value) {
+        throw InputError(fileName, lineNo,
+                         fmt::format("the partials are of another run: their {} is '{}', the table's '{}'", key, value, it->second));
       }
       continue;
     }

@@ -76,9 +76,19 @@ TEST_F(PartialsTable, PartialsFileRoundTripsAndRefusesAnotherTable) {
       EXPECT_TRUE(sameBits(back.rows[k].partials[i].force_N, t.rows[k].partials[i].force_N));
       EXPECT_TRUE(sameBits(back.rows[k].partials[i].emitters.torque_Nm, t.rows[k].partials[i].emitters.torque_Nm));
     }
-  // The partials of another table (other rows) are refused, naming the file.
+  // The partials of another table (other rows) are refused, naming the file; so are those of
+  // another run of the same directions (a file left beside a table traced again).
   SrpTable other = runSweep(model, SweepKind::LatLonGrid, 90.0, latLonGrid(90.0), settings);
   EXPECT_THROW(readPartialsCsv(text.str(), "grid.partials.csv", other), InputError);
+  SrpTable again = back;
+  again.metadata.pitch_m = 0.02;
+  again.rows = t.rows;
+  try {
+    readPartialsCsv(text.str(), "grid.partials.csv", again);
+    ADD_FAILURE() << "the partials of another run were read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("partials are of another run: their pitch_m is '0.05', the table's '0.02'"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(PartialsTable, ExcludingAPartTakesItOutOfThePartials) {

@@ -40,8 +40,9 @@ std::string partialsPathFor(const std::string& tablePath);
 void writePartialsCsv(std::ostream& out, const SrpTable& table);
 
 /// Reads what writePartialsCsv writes into `table`'s rows (SweepRow::partials) and parameters.
-/// Throws InputError naming `fileName` and the line: no `# partials:` line, a header that does not
-/// match the table's columns, rows other than the table's (their count, or a direction that differs).
+/// Throws InputError naming `fileName` and the line: metadata other than the table's (a partials
+/// file left from another run), no `# partials:` line, a header that does not match the table's
+/// columns, rows other than the table's (their count, or a direction that differs).
 void readPartialsCsv(const std::string& text, const std::string& fileName, SrpTable& table);
 
 }  // namespace pixsrp

@@ -260,4 +260,11 @@ OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& opt
   return out;
 }
 
+OutlineMesh withMirrorsFor(OutlineMesh outline, const Component& component, const std::vector<Optics>& optics) {
+  if (outline.curved) return outline;  // a curved shape's outline has no mirrors
+  outline.mirrors.clear();
+  findMirrors(component, optics, outline);
+  return outline;
+}
+
 }  // namespace pixsrp::detail

@@ -62,4 +62,8 @@ std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& out
 /// `optics`: of the spacecraft's materials, by index, to find the mirrors.
 OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& optics);
 
+/// `outline` (of `component`) with its mirrors found again for other optics; its geometry is
+/// kept, so its posed vertices are those of the original.
+OutlineMesh withMirrorsFor(OutlineMesh outline, const Component& component, const std::vector<Optics>& optics);
+
 }  // namespace pixsrp::detail

@@ -95,12 +95,13 @@ struct SrpModel::Impl {
   std::size_t outlineEdges = 0;
 
   /// With partials: the outlines with every flat facet taken as a mirror, for the first
-  /// reflections of zero power that carry only a derivative (their escape test); built once, when
-  /// first asked for.
+  /// reflections of zero power that carry only a derivative (their escape test); their geometry
+  /// is the outlines', so they pose to the same vertices. Made once, when first asked for.
   const std::vector<detail::OutlineMesh>& derivativeOutlines() {
     std::call_once(derivativeOnce, [this] {
       const std::vector<Optics> mirrors(craft.materials.size(), Optics{1.0, 1.0});
-      for (const auto& c : craft.components) derivativeOutlinesOf.push_back(detail::outlineOf(c, mirrors));
+      for (std::size_t c = 0; c < craft.components.size(); ++c)
+        derivativeOutlinesOf.push_back(detail::withMirrorsFor(outlines[c], craft.components[c], mirrors));
     });
     return derivativeOutlinesOf;
   }
@@ -195,7 +196,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   if (settings.partials) {
     const auto& outlines = impl_->derivativeOutlines();
     derivativeEscapes = detail::DerivativeEscapes{
-        &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), detail::posedVertices(outlines, scene.bodyFromComponent()), sun_B)};
+        &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B)};
   }
   const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, pa, settings, execution.recordHits,
                           settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);

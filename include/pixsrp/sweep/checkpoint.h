@@ -42,17 +42,16 @@ struct DirectionValues {
   std::vector<DirectionValues> partials{};
 
   static DirectionValues of(const SrpResult& r) {
-    DirectionValues v{r.force_N, r.accel_mps2, r.torque_Nm};
-    v.hasParts = r.thermal || r.emitters;
-    v.thermalForce_N = r.parts.thermal.force_N, v.thermalTorque_Nm = r.parts.thermal.torque_Nm;
-    v.emitterForce_N = r.parts.emitters.force_N, v.emitterTorque_Nm = r.parts.emitters.torque_Nm;
-    for (const ParameterPartials& p : r.partials) {
-      DirectionValues d{p.force_N, p.accel_mps2, p.torque_Nm};
-      d.hasParts = v.hasParts;
-      d.thermalForce_N = p.parts.thermal.force_N, d.thermalTorque_Nm = p.parts.thermal.torque_Nm;
-      d.emitterForce_N = p.parts.emitters.force_N, d.emitterTorque_Nm = p.parts.emitters.torque_Nm;
-      v.partials.push_back(d);
-    }
+    const bool parts = r.thermal || r.emitters;
+    DirectionValues v = of(r.force_N, r.accel_mps2, r.torque_Nm, r.parts, parts);
+    for (const ParameterPartials& p : r.partials) v.partials.push_back(of(p.force_N, p.accel_mps2, p.torque_Nm, p.parts, parts));
+    return v;
+  }
+  static DirectionValues of(const Vec3& force_N, const Vec3& accel_mps2, const Vec3& torque_Nm, const ForceParts& parts, bool hasParts) {
+    DirectionValues v{force_N, accel_mps2, torque_Nm};
+    v.hasParts = hasParts;
+    v.thermalForce_N = parts.thermal.force_N, v.thermalTorque_Nm = parts.thermal.torque_Nm;
+    v.emitterForce_N = parts.emitters.force_N, v.emitterTorque_Nm = parts.emitters.torque_Nm;
     return v;
   }
   /// How many of vectors() a record holds: the total's 3, and the parts' 4 more when there are parts.

@@ -23,6 +23,7 @@ add_executable(pixsrp_tests
   trace/test_cone_dish.cpp
   trace/test_energy.cpp
   trace/test_tessellation.cpp
+  trace/test_smooth_mesh.cpp
   trace/test_diffuse.cpp
   trace/test_curved_scene.cpp
   trace/test_edge_cases.cpp

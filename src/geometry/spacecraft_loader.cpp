@@ -214,7 +214,8 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
   for (const auto& other : craft.components)
     if (other.name == c.name) fail(node, fmt::format("two components are named '{}'", c.name));
   const std::string what = fmt::format("component '{}'", c.name);
-  allowKeys(node, {"name", "material", "back_material", "materials_by_name", "tessellate", "thermal", c.kind.c_str()}, what);
+  allowKeys(node, {"name", "material", "back_material", "materials_by_name", "tessellate", "smooth_angle_deg", "thermal", c.kind.c_str()},
+            what);
   const YAML::Node shape = node[c.kind];
 
   if (node["materials_by_name"] && c.kind != "mesh") fail(node["materials_by_name"], what + ": materials_by_name is for meshes");
@@ -246,6 +247,14 @@ void Reader::readComponent(const YAML::Node& node, std::size_t position, Spacecr
                              kMaxSegments, tess.Scalar()));
     c.tessellation = static_cast<int>(n);
     c.shape = tessellate(c.shape, c.tessellation);
+  }
+  if (const YAML::Node smooth = node["smooth_angle_deg"]) {
+    if (c.kind != "mesh" && c.tessellation == 0)
+      fail(smooth, fmt::format("{}: smooth_angle_deg is for meshes and tessellated primitives (a {} has no smooth creases)", what, c.kind));
+    const double deg = number(smooth, what + " smooth_angle_deg");
+    if (!(deg >= 0.0 && deg < 90.0))
+      fail(smooth, fmt::format("{}: smooth_angle_deg must be at least 0 and less than 90, not {}", what, smooth.Scalar()));
+    c.smoothAngle_deg = deg;
   }
   if (node["thermal"]) c.thermal = readThermal(node["thermal"], what);
   craft.components.push_back(std::move(c));

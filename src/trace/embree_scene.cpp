@@ -125,8 +125,8 @@ std::vector<TrianglePlane> planesOf(const Shape& shape) {
   return planes;
 }
 
-void commit(RTCScene scene) {
-  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+void commit(RTCScene scene, bool robust) {
+  rtcSetSceneFlags(scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   rtcCommitScene(scene);
 }
@@ -143,7 +143,8 @@ void RayScene::addGeometry(RTCScene scene, int c) {
   rtcReleaseGeometry(geom);
 }
 
-RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device_(threads), top_(device_.get()) {
+RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<OutlineMesh>* outlines, bool robust)
+    : craft_(craft), outlines_(outlines), device_(threads), top_(device_.get()), robust_(robust) {
   const int nComponents = static_cast<int>(craft.components.size());
   // Embree traverses in float in a frame centred on the model (B shifted by sceneOrigin_B_), so
   // that a model written far from its frame's origin keeps float precision at its own scale.
@@ -166,7 +167,7 @@ RayScene::RayScene(const Spacecraft& craft, int threads) : craft_(craft), device
       addGeometry(group.get(), c);
       b.extend(bounds(craft.components[c].shape));
     }
-    commit(group.get());
+    commit(group.get(), robust_);
     RTCGeometry inst = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, group.get());
     rtcAttachGeometryByID(top_.get(), inst, static_cast<unsigned>(nComponents + k));
@@ -204,7 +205,7 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
     rtcCommitGeometry(instances_[k]);
     posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
   }
-  commit(top_.get());
+  commit(top_.get(), robust_);
   device_.check("committing the scene");
   bodyFromComponent_.clear();
   for (const auto& c : craft_.components)
@@ -213,11 +214,29 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
 
 SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {
   const Shape& shape = craft_.components[geomID].shape;
-  if (std::holds_alternative<TriangleMesh>(shape)) {  // the common case: one dot product and a division
+  if (const auto* mesh = std::get_if<TriangleMesh>(&shape)) {  // the common case: one dot product and a division
     const TrianglePlane& p = planes_[geomID][primID];
     SurfaceHit h;
     h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
     h.frontNormal_B = p.normal;
+    h.shadingNormal_B = p.normal;
+    if (outlines_) {
+      const OutlineMesh& o = (*outlines_)[geomID];
+      if (!o.smoothOf.empty() && o.smoothOf[primID] >= 0) {
+        // Barycentric weights of the hit point in the triangle, then its corners' normals.
+        const Vec3 a = mesh->vertex(primID, 0), e1 = mesh->vertex(primID, 1) - a, e2 = mesh->vertex(primID, 2) - a;
+        const Vec3 q = origin + h.t * dir - a;
+        const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2), q1 = q.dot(e1), q2 = q.dot(e2);
+        const double det = d11 * d22 - d12 * d12;
+        const double w1 = std::clamp((d22 * q1 - d12 * q2) / det, 0.0, 1.0), w2 = std::clamp((d11 * q2 - d12 * q1) / det, 0.0, 1.0 - w1);
+        const auto& corner = o.cornerNormalOf[primID];
+        const Vec3 n = (1.0 - w1 - w2) * o.shadingNormals[corner[0]] + w1 * o.shadingNormals[corner[1]] + w2 * o.shadingNormals[corner[2]];
+        if (n.squaredNorm() > 0.0) {
+          h.shadingNormal_B = n.normalized();
+          h.smooth = true;
+        }
+      }
+    }
     return h;
   }
   const SurfacePart& part = parts_[geomID][primID];
@@ -230,6 +249,7 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
     h.t = refineHit(disc, 0, origin, dir, tHint);
     h.frontNormal_B = disc.normal;
   }
+  h.shadingNormal_B = h.frontNormal_B;
   return h;
 }
 
@@ -247,6 +267,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, d
   SurfaceHit h = refineLocal(geomID, primID, tHint, origin, dir);
   h.point_B = origin_B + h.t * dir_B;
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
+  h.shadingNormal_B = xf.linear() * h.shadingNormal_B;
   return h;
 }
 

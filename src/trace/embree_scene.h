@@ -9,6 +9,7 @@
 
 #include "pixsrp/geometry/spacecraft.h"
 #include "geometry/shapes/surface_part.h"
+#include "trace/outline.h"
 
 namespace pixsrp::detail {
 
@@ -53,7 +54,11 @@ class EmbreeScene {
 struct SurfaceHit {
   double t = 0.0;
   Vec3 point_B;
-  Vec3 frontNormal_B;  // unit
+  Vec3 frontNormal_B;  // unit: the surface's own (a triangle's plane)
+  /// On a smooth surface of a mesh (OutlineMesh::smoothOf): the normal interpolated from its
+  /// corners, unit, on the front side; else frontNormal_B.
+  Vec3 shadingNormal_B;
+  bool smooth = false;
 };
 
 struct TrianglePlane {
@@ -73,7 +78,11 @@ struct UserGeometry {
 /// k is instance `components.size() + k` of the top scene.
 class RayScene {
  public:
-  RayScene(const Spacecraft& craft, int threads);
+  /// `outlines` (one per component, outlineOf), when given, supply the smooth surfaces' corner
+  /// normals: refine() then interpolates them. Without, every triangle is struck flat.
+  /// `robust` = false leaves out Embree's robust mode (for the bench's plain-loop yardstick only:
+  /// without it rays slip through shared edges).
+  RayScene(const Spacecraft& craft, int threads, const std::vector<OutlineMesh>* outlines = nullptr, bool robust = true);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
@@ -105,6 +114,7 @@ class RayScene {
   SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
 
   const Spacecraft& craft_;
+  const std::vector<OutlineMesh>* outlines_;
   EmbreeDevice device_;
   EmbreeScene top_;
   std::vector<EmbreeScene> groups_;
@@ -116,6 +126,7 @@ class RayScene {
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
   std::vector<std::vector<SurfacePart>> parts_;    // per component, per part of an analytic shape
   std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
+  bool robust_ = true;
   Vec3 sceneOrigin_B_ = Vec3::Zero();
   Bounds3 staticBounds_;
   Bounds3 posedBounds_;

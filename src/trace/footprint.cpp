@@ -38,10 +38,10 @@ void Footprint::markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vec
   const Vec3 towardLocal = xf.linear().transpose() * toward;
   for (const auto& e : o.edges) {
     bool mark = e.always;
-    if (e.t1 >= 0 && (o.curved || o.closed)) {
+    if (e.t1 >= 0 && (o.curved || o.closed || e.smooth)) {
       const double f0 = o.outwardSign * o.normals[static_cast<std::size_t>(e.t0)].dot(towardLocal);
       const double f1 = o.outwardSign * o.normals[static_cast<std::size_t>(e.t1)].dot(towardLocal);
-      if (o.curved && f0 * f1 <= 0.0) mark = true;  // on the contour: the sides face opposite ways
+      if ((o.curved || e.smooth) && f0 * f1 <= 0.0) mark = true;  // on the contour: the sides face opposite ways
       // An edge of a closed surface between two sides facing away is behind the surface itself.
       if (o.closed && f0 < 0.0 && f1 < 0.0) mark = false;
     }

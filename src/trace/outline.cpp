@@ -64,6 +64,104 @@ void buildEdges(OutlineMesh& out) {
   }
 }
 
+bool sameMaterials(const Component& component, std::size_t t0, std::size_t t1) {
+  return component.materialOf(t0, true) == component.materialOf(t1, true) && component.materialOf(t0, false) == component.materialOf(t1, false);
+}
+
+/// Smooth creases of a mesh: an edge between two triangles of one material, front sides the same
+/// way, whose normals differ by more than the flat test's 1e-12 and at most the component's
+/// smooth angle.
+void findSmoothCreases(const Component& component, OutlineMesh& out) {
+  if (!(component.smoothAngle_deg > 0.0)) return;
+  const double cosLimit = std::cos(component.smoothAngle_deg * 3.14159265358979323846 / 180.0);
+  for (auto& e : out.edges) {
+    if (e.always) continue;
+    const auto t0 = static_cast<std::size_t>(e.t0), t1 = static_cast<std::size_t>(e.t1);
+    const double c = out.normals[t0].dot(out.normals[t1]);
+    e.smooth = c >= cosLimit && c <= 1.0 - 1e-12 && sameMaterials(component, t0, t1);
+  }
+}
+
+/// The smooth surfaces: triangles joined across smooth creases and across flat one-material edges,
+/// where at least one crease is smooth. Each corner of their triangles gets the normal of the
+/// smooth fan around its vertex (the triangles joined to it there across smooth or flat edges),
+/// weighted by the triangles' angles at the vertex: the exact radial normal on a tessellated
+/// cylinder or sphere.
+void findSmoothSurfaces(const Component& component, OutlineMesh& out) {
+  const double cosLimit = std::cos(component.smoothAngle_deg * 3.14159265358979323846 / 180.0);
+  if (std::none_of(out.edges.begin(), out.edges.end(), [](const OutlineMesh::Edge& e) { return e.smooth; })) return;
+  const std::size_t n = out.triangles.size();
+  std::vector<std::uint32_t> parent(n), corner(3 * n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::iota(corner.begin(), corner.end(), 0u);
+  auto root = [](std::vector<std::uint32_t>& p, std::uint32_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  };
+  auto join = [&](std::vector<std::uint32_t>& p, std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t ra = root(p, a), rb = root(p, b);
+    if (ra != rb) p[std::max(ra, rb)] = std::min(ra, rb);
+  };
+  auto cornerOf = [&](std::size_t t, std::uint32_t v) {
+    const auto& tri = out.triangles[t];
+    return static_cast<std::uint32_t>(3 * t + (tri[0] == v ? 0 : tri[1] == v ? 1 : 2));
+  };
+  std::vector<char> smoothPatch(n, 0);
+  for (const auto& e : out.edges) {
+    if (e.always) continue;
+    const auto t0 = static_cast<std::size_t>(e.t0), t1 = static_cast<std::size_t>(e.t1);
+    join(parent, static_cast<std::uint32_t>(t0), static_cast<std::uint32_t>(t1));
+    join(corner, cornerOf(t0, e.a), cornerOf(t1, e.a));
+    join(corner, cornerOf(t0, e.b), cornerOf(t1, e.b));
+  }
+  for (const auto& e : out.edges)
+    if (e.smooth) smoothPatch[root(parent, static_cast<std::uint32_t>(e.t0))] = 1;
+  out.smoothOf.assign(n, -1);
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::uint32_t r = root(parent, static_cast<std::uint32_t>(t));
+    if (smoothPatch[r]) out.smoothOf[t] = static_cast<std::int32_t>(r);
+  }
+  // The corners of each fan (corner group), then each corner's normal: the angle-weighted mean of
+  // the fan's triangles within the smooth angle of its own triangle. Around a cone's apex or where
+  // a fan turns further than that, a corner takes only its near neighbours; elsewhere the whole
+  // fan, one normal shared by its corners.
+  std::vector<std::uint32_t> fanFirst(3 * n + 1, 0), fanMembers(3 * n);
+  for (std::uint32_t c = 0; c < 3 * n; ++c)
+    if (out.smoothOf[c / 3] >= 0) ++fanFirst[root(corner, c) + 1];
+  for (std::size_t g = 0; g < 3 * n; ++g) fanFirst[g + 1] += fanFirst[g];
+  std::vector<std::uint32_t> fill(fanFirst.begin(), fanFirst.end() - 1);
+  for (std::uint32_t c = 0; c < 3 * n; ++c)
+    if (out.smoothOf[c / 3] >= 0) fanMembers[fill[root(corner, c)]++] = c;
+  auto weighted = [&](std::uint32_t c) {  // the corner's angle times its triangle's normal
+    const std::size_t t = c / 3, k = c % 3;
+    const Vec3& p = out.vertices_m[out.triangles[t][k]];
+    const Vec3 a = out.vertices_m[out.triangles[t][(k + 1) % 3]] - p, b = out.vertices_m[out.triangles[t][(k + 2) % 3]] - p;
+    return Vec3(std::atan2(a.cross(b).norm(), a.dot(b)) * out.normals[t]);
+  };
+  std::vector<std::uint32_t> sharedNormal(3 * n, UINT32_MAX);
+  out.cornerNormalOf.assign(n, {0u, 0u, 0u});
+  for (std::uint32_t c = 0; c < 3 * n; ++c) {
+    const std::size_t t = c / 3;
+    if (out.smoothOf[t] < 0) continue;
+    const std::uint32_t g = root(corner, c);
+    Vec3 sum = Vec3::Zero();
+    bool whole = true;
+    for (std::uint32_t m = fanFirst[g]; m < fanFirst[g + 1]; ++m) {
+      const std::uint32_t other = fanMembers[m];
+      if (out.normals[other / 3].dot(out.normals[t]) >= cosLimit) sum += weighted(other);
+      else whole = false;
+    }
+    std::uint32_t& index = out.cornerNormalOf[t][c % 3];
+    if (whole && sharedNormal[g] != UINT32_MAX) {
+      index = sharedNormal[g];
+      continue;
+    }
+    index = static_cast<std::uint32_t>(out.shadingNormals.size());
+    out.shadingNormals.push_back(sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : out.normals[t]);
+    if (whole) sharedNormal[g] = index;
+  }
+}
+
 /// Flat one-material facets of a mesh: triangles joined across edges where nothing changes.
 void findFacets(const TriangleMesh& mesh, const Component& component, OutlineMesh& out) {
   std::vector<std::uint32_t> parent(out.triangles.size());
@@ -74,16 +172,14 @@ void findFacets(const TriangleMesh& mesh, const Component& component, OutlineMes
   };
   const double scale = std::max(bounds(mesh).diagonal().norm(), 1e-9);
   for (auto& e : out.edges) {
-    if (e.always) continue;
+    if (e.always || e.smooth) continue;
     const auto t0 = static_cast<std::size_t>(e.t0), t1 = static_cast<std::size_t>(e.t1);
     const Vec3& n0 = out.normals[t0];
     const Vec3& n1 = out.normals[t1];
     const Vec3& p0 = out.vertices_m[out.triangles[t0][0]];
     const Vec3& p1 = out.vertices_m[out.triangles[t1][0]];
     const bool flat = n0.dot(n1) > 1.0 - 1e-12 && std::abs(n0.dot(p1 - p0)) <= 1e-12 * scale;
-    const bool oneMaterial = component.materialOf(t0, true) == component.materialOf(t1, true) &&
-                             component.materialOf(t0, false) == component.materialOf(t1, false);
-    e.always = !(flat && oneMaterial);
+    e.always = !(flat && sameMaterials(component, t0, t1));
     if (!e.always) {
       const std::uint32_t r0 = root(static_cast<std::uint32_t>(t0)), r1 = root(static_cast<std::uint32_t>(t1));
       if (r0 != r1) parent[std::max(r0, r1)] = std::min(r0, r1);
@@ -189,7 +285,8 @@ void findMirrors(const Component& component, const std::vector<Optics>& optics, 
   std::unordered_map<std::uint32_t, std::size_t> byFacet;
   out.mirrorOf.assign(out.triangles.size(), -1);
   for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-    if (out.normals[t].squaredNorm() == 0.0) continue;
+    // A smooth surface is no mirror: what it shows is left to the samples, as on a curved shape.
+    if (out.normals[t].squaredNorm() == 0.0 || (!out.smoothOf.empty() && out.smoothOf[t] >= 0)) continue;
     const bool front = optics[static_cast<std::size_t>(component.materialOf(t, true))].specular() > 0.0;
     const bool back = optics[static_cast<std::size_t>(component.materialOf(t, false))].specular() > 0.0;
     if (!front && !back) continue;
@@ -241,7 +338,9 @@ OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& opt
   if (const auto* mesh = std::get_if<TriangleMesh>(&component.shape)) {
     weld(*mesh, out);
     buildEdges(out);
+    findSmoothCreases(component, out);
     findFacets(*mesh, component, out);
+    findSmoothSurfaces(component, out);
     findClosure(out);
     findConvexity(out);
     findMirrors(component, optics, out);

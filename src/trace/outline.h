@@ -1,7 +1,9 @@
 #pragma once
 // Where a component's projected image can change abruptly (internal): the edges the adaptive pixel
 // array must refine along. A triangle mesh's feature edges are its boundary edges and the edges
-// between triangles that are not one flat, one-material facet; a curved shape is handled through
+// between triangles that are neither one flat, one-material facet nor one smooth surface (a crease
+// of at most Component::smoothAngle_deg, one material: counted, as a curved shape's edges are,
+// only where it lies on the contour for the Sun direction at hand); a curved shape is handled through
 // a fine tessellation of it, whose boundary edges (rims) always count and whose other edges count
 // when they lie on the contour for the Sun direction at hand (adjacent triangles facing opposite
 // ways along it). `margin_m` bounds how far the tessellated outline lies from the true one.
@@ -19,6 +21,7 @@ struct OutlineMesh {
     std::uint32_t a, b;   // vertices
     std::int32_t t0, t1;  // adjacent triangles; t1 = -1 on a boundary
     bool always;          // a boundary, a crease or a material change: refined from every direction
+    bool smooth = false;  // a smooth crease of a mesh: refined where it lies on the contour
   };
   std::vector<Vec3> vertices_m;  // in the component's own frame, welded
   std::vector<std::array<std::uint32_t, 3>> triangles;
@@ -27,6 +30,14 @@ struct OutlineMesh {
   /// Per triangle of a mesh component: the flat one-material facet it belongs to (the smallest
   /// triangle index in it). Empty for curved shapes, whose primitives are their parts.
   std::vector<std::uint32_t> facetOf;
+  /// Per triangle of a mesh with smooth creases: the smooth surface it belongs to (the smallest
+  /// triangle index in it), or -1 where it is a flat facet bounded by sharp edges. Empty when the
+  /// mesh has no smooth crease. A smooth surface's triangles are struck as a curved shape's parts:
+  /// with the normal interpolated from `shadingNormals` (per corner: `cornerNormalOf`), and
+  /// refined by the force tolerance.
+  std::vector<std::int32_t> smoothOf;
+  std::vector<std::array<std::uint32_t, 3>> cornerNormalOf;
+  std::vector<Vec3> shadingNormals;  // unit, in the component's own frame
   double margin_m = 0.0;
   bool curved = false;
   /// Every edge between exactly two triangles: the surface encloses a volume, and outwardSign

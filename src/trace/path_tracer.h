@@ -187,15 +187,26 @@ class PathTracer {
     const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
     const int material = component.materialOf(hit.primID, front);
     const Optics& optics = infrared ? infrared_.optics[material] : optics_[material];
-    const Interaction out = interact(optics, normalLit, dir, power_W);
+    // The force kernel's normal: on a smooth surface of a mesh the interpolated one, wherever the
+    // light arrives on its lit side and its mirror reflection leaves the triangle; the triangle's
+    // own elsewhere (within a facet's angle of the contour).
+    Vec3 kernelNormal = normalLit;
+    if (h.smooth) {
+      const Vec3 shading = front ? h.shadingNormal_B : Vec3(-h.shadingNormal_B);
+      const double c = dir.dot(shading);
+      if (c < 0.0 && (dir - 2.0 * c * shading).dot(normalLit) > 0.0) kernelNormal = shading;
+    }
+    const Interaction out = interact(optics, kernelNormal, dir, power_W);
     const Vec3 arm = h.point_B - craft_.centerOfMass_m;
-    const auto& facets = outlines_[hit.geomID].facetOf;
-    const bool curved = facets.empty();
+    const OutlineMesh& outline = outlines_[hit.geomID];
+    const bool curved = outline.facetOf.empty() || h.smooth;
     const double absorbed_W = power_W * optics.absorbed();
-    const unsigned surface = curved ? hit.primID : facets[hit.primID];
+    const unsigned surface = outline.facetOf.empty() ? hit.primID
+                             : h.smooth             ? static_cast<unsigned>(outline.smoothOf[hit.primID])
+                                                    : outline.facetOf[hit.primID];
     if (partials_) {
       const HitForPartials hp{power_W, dW, nDW, &optics, material, component.materialOf(hit.primID, !front), hit.geomID, &component.thermal,
-                              dir, normalLit, arm};
+                              dir, kernelNormal, arm};
       bookHitPartials(hp, *partials_, craft_.materials, sink);
       if (power_W == 0.0) return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
     }
@@ -203,7 +214,7 @@ class PathTracer {
       const Vec3 torque = arm.cross(out.force_N);
       sink.hit(PathStep{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, torque, power_W, absorbed_W});
       if constexpr (Sink::kRecordsHits)
-        if (recordHits_) sink.hits.push_back({h.point_B, normalLit, out.force_N, bounce, static_cast<int>(hit.geomID)});
+        if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, out.force_N, bounce, static_cast<int>(hit.geomID)});
       return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
     }
     PathStep step{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
@@ -218,7 +229,7 @@ class PathTracer {
       const double litShare =
           component.thermal.kind == ThermalModel::Kind::TwoSided ? infrared_.share(material, component.materialOf(hit.primID, !front)) : 1.0;
       heat = reemission(component.thermal, power_W, absorbed_W, litShare);
-      step.thermalForce_N = heat.recoil_N(normalLit);
+      step.thermalForce_N = heat.recoil_N(kernelNormal);
       step.thermalTorque_Nm = arm.cross(step.thermalForce_N);
       step.emitted_W = heat.total_W();
       step.pooled_W = heat.pooled_W;
@@ -226,7 +237,7 @@ class PathTracer {
     step.thermal = true;
     sink.hit(step);
     if constexpr (Sink::kRecordsHits)
-      if (recordHits_) sink.hits.push_back({h.point_B, normalLit, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
+      if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat, material};
   }
 

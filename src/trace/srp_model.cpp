@@ -37,17 +37,20 @@ struct SrpModel::Impl {
   Impl(const Spacecraft& model, int buildThreads)
       : craft(model), threads(buildThreads), infrared(model.materials), surfaceEmitters(model), parameters(opticalParameters(model)),
         parameterIndex(parameters, model.materials.size(), model.components.size()) {
-    all.push_back(std::make_unique<RayScene>(craft, threads));
-    idle.push_back(all.back().get());
     for (const auto& m : craft.materials) optics.push_back(m.optics);
     for (const auto& c : craft.components) {
       outlines.push_back(detail::outlineOf(c, optics));
-      // Edges the footprint may mark: a mesh's creases and boundaries; a curved shape's rims and
-      // creases, and a contour of some two loops of its tessellation.
+      // Edges the footprint may mark: a mesh's sharp creases and boundaries; a curved shape's
+      // rims and creases, and a contour of some two loops of its tessellation; a smooth surface's
+      // contour, some 4 sqrt(n) of its n smooth creases (a tessellated sphere's two loops).
       const auto& o = outlines.back();
       outlineEdges += static_cast<std::size_t>(std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.always; }));
       if (o.curved) outlineEdges += 4 * detail::kOutlineSegments;
+      const auto smooth = std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.smooth; });
+      outlineEdges += static_cast<std::size_t>(4.0 * std::sqrt(static_cast<double>(smooth)));
     }
+    all.push_back(std::make_unique<RayScene>(craft, threads, &outlines));
+    idle.push_back(all.back().get());
   }
 
   /// A scene no other call is posing, for the length of one compute(): an idle one of the pool,
@@ -63,7 +66,7 @@ struct SrpModel::Impl {
           return;
         }
       }
-      auto built = std::make_unique<RayScene>(impl_.craft, impl_.threads);
+      auto built = std::make_unique<RayScene>(impl_.craft, impl_.threads, &impl_.outlines);
       scene_ = built.get();
       std::lock_guard<std::mutex> lock(impl_.mutex);
       impl_.all.push_back(std::move(built));

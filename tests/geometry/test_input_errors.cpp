@@ -72,6 +72,9 @@ const BadCase kCases[] = {
     {"unknown cone key", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - cone: {base: [0, 0, 0], apex: [0, 0, 1], radius: 1, caps: true}\n    material: m\n", 5, "unknown key 'caps'"},
     {"tessellate a box", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - box: {center: [0, 0, 0], size: [1, 1, 1]}\n    material: m\n    tessellate: 16\n", 7, "tessellate is for curved"},
     {"tessellate too coarse", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 2\n", 7, "whole number of segments"},
+    {"smooth angle on a box", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - box: {center: [0, 0, 0], size: [1, 1, 1]}\n    material: m\n    smooth_angle_deg: 20\n", 7, "smooth_angle_deg is for meshes"},
+    {"smooth angle of 90", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 16\n    smooth_angle_deg: 90\n", 8, "less than 90"},
+    {"smooth angle not a number", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 16\n    smooth_angle_deg: sharp\n", 8, "smooth_angle_deg"},
     {"tessellate fractional", "mass: 10\nmaterials:\n  m: {specular: 0.1}\ncomponents:\n  - sphere: {center: [0, 0, 0], radius: 1}\n    material: m\n    tessellate: 12.5\n", 7, "whole number of segments"},
     {"empty file", "", 1, "empty"},
 };

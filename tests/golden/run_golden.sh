@@ -54,6 +54,10 @@ run eval_spad eval "$out/grid15.spo" --sun 0.2,0.7,-0.1 --mass 1080 --json
 run eval_eps eval "$out/eps5.csv" --eps 47.5 --distance-au 1.3
 run eval_fourier eval "$out/eps5.fourier.json" --eps 47.5 --json
 for m in "$models"/*.yaml; do run "check_$(basename "$m" .yaml)" check "$m"; done
+# The CAD-like orbiter: smooth-shaded meshes read through assimp (docs/geometry.md).
+run force_cad force "$models/cad_orbiter.yaml" --latlon 20,-35 --pitch 1cm --json $q
+run force_cad_uniform force "$models/cad_orbiter.yaml" --sun 0.6,0.3,-0.7 --pitch 1cm --uniform --json $q
+run grid_cad grid "$models/cad_orbiter.yaml" --step 30 --pitch 2cm -o "$out/cad_grid30.csv" $q
 # Thermal re-radiation and emitters (docs/thermal.md).
 run force_thermal force "$th" --sun 0.3,-0.5,0.8 --pitch 1cm --json $q
 run force_thermal_rays force "$th" --eps 37 --pitch 3cm --thermal-rays 4 --json $q

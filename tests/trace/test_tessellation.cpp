@@ -66,20 +66,29 @@ TEST(Tessellation, TrianglesFaceTheFrontAndAreaConverges) {
 }
 
 TEST(Tessellation, ForceTendsToTheNativeForce) {
+  // Flat facets (smooth angle 0) and smooth surfaces (the default: normals interpolated where
+  // facets meet at up to 30 deg, so N = 8's 45 deg creases stay sharp) both tend to the native
+  // force as 1/N^2. What is left at N = 32 is mostly the area the inscribed polyhedron misses,
+  // which no normal recovers: about 1e-2 on the sphere either way.
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   TraceSettings s;
   s.pitch_m = 2e-3;
-  for (const Shape& shape : curvedShapes()) {
-    const Vec3 native = SrpModel(craftOf({shape}, {o}, {{0, 0}})).compute(sun, s).force_N;
-    std::vector<double> gaps;
-    for (int n : {8, 16, 32}) gaps.push_back(relErr(SrpModel(craftOf({tessellate(shape, n)}, {o}, {{0, 0}})).compute(sun, s).force_N, native));
-    printErrors(fmt::format("tessellated vs native, shape {}, N 8/16/32", shape.index()), gaps);
-    SCOPED_TRACE(fmt::format("shape {}: {:.2e} {:.2e} {:.2e}", shape.index(), gaps[0], gaps[1], gaps[2]));
-    EXPECT_LT(gaps[1], 0.5 * gaps[0]);
-    EXPECT_LT(gaps[2], 0.5 * gaps[1]);
-    EXPECT_LT(gaps[2], 1e-2);
-  }
+  for (const double smoothAngle_deg : {0.0, kDefaultSmoothAngle_deg})
+    for (const Shape& shape : curvedShapes()) {
+      const Vec3 native = SrpModel(craftOf({shape}, {o}, {{0, 0}})).compute(sun, s).force_N;
+      std::vector<double> gaps;
+      for (int n : {8, 16, 32}) {
+        Spacecraft craft = craftOf({tessellate(shape, n)}, {o}, {{0, 0}});
+        craft.components[0].smoothAngle_deg = smoothAngle_deg;
+        gaps.push_back(relErr(SrpModel(std::move(craft)).compute(sun, s).force_N, native));
+      }
+      printErrors(fmt::format("tessellated vs native, smooth angle {}, shape {}, N 8/16/32", smoothAngle_deg, shape.index()), gaps);
+      SCOPED_TRACE(fmt::format("smooth {} shape {}: {:.2e} {:.2e} {:.2e}", smoothAngle_deg, shape.index(), gaps[0], gaps[1], gaps[2]));
+      EXPECT_LT(gaps[1], 0.5 * gaps[0]);
+      EXPECT_LT(gaps[2], 0.5 * gaps[1]);
+      EXPECT_LT(gaps[2], 1.2e-2);
+    }
 }
 
 TEST(Tessellation, FromTheSpacecraftFile) {

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "pixsrp/constants.h"
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/geometry/shape.h"
 #include "pixsrp/geometry/thermal.h"
@@ -27,6 +28,11 @@ struct Component {
   int sourceLine = 0;      // line of the component in the spacecraft file
   int tessellation = 0;    // segments of a curved primitive turned into triangles, 0 = native
   ThermalModel thermal;    // how it re-radiates what it absorbs (docs/thermal.md)
+  /// Of a triangle mesh: adjacent triangles of one material whose normals differ by more than 0
+  /// and at most this are one smooth surface (docs/geometry.md): its normal is interpolated over
+  /// the triangles, and refinement follows the force across it instead of marking each crease.
+  /// 0 = every crease is sharp (flat facets).
+  double smoothAngle_deg = kDefaultSmoothAngle_deg;
 
   /// Material of the side of primitive `prim` that is lit (front when `front`).
   int materialOf(std::size_t prim, bool front) const {

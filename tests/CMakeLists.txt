@@ -24,6 +24,7 @@ add_executable(pixsrp_tests
   trace/test_energy.cpp
   trace/test_tessellation.cpp
   trace/test_smooth_mesh.cpp
+  trace/test_facet_tally.cpp
   trace/test_diffuse.cpp
   trace/test_curved_scene.cpp
   trace/test_edge_cases.cpp
@@ -77,6 +78,8 @@ if(TARGET pixsrp_cli)
   endif()
   # Every table, fit, hit cloud and report of the bundled models, byte for byte (golden/).
   add_test(NAME golden.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  # The CAD-like orbiter's meshes are what its script writes (models/cad_orbiter/make_orbiter.py).
+  add_test(NAME models.cad_orbiter COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/models_cad_orbiter.sh ${PROJECT_SOURCE_DIR}/models)
   # Every command line the README and docs/ show runs, or is marked as an example (docs/).
   if(NOT PIXSRP_SANITIZE)
     add_test(NAME docs.commands COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)

@@ -2,8 +2,9 @@
 """Writes the CAD-like science orbiter of models/cad_orbiter.yaml: smooth-shaded triangle meshes as
 a CAD package exports them (OBJ with per-vertex normals `vn`, one file per part, materials by
 `usemtl`), so that pixsrp's speed and refinement are measured on a mesh that no native primitive
-describes. Run from this folder (`python3 make_orbiter.py`); the outputs are committed, and
-tests/geometry checks that they are what this script writes.
+describes. `python3 make_orbiter.py [FOLDER]` writes them into FOLDER (default: this script's own);
+the outputs are committed, and the ctest entry models.cad_orbiter checks that they are what this
+script writes.
 
 Parts (metres, body frame B; +Z is the dish boresight, +Y the array side):
   bus.obj       cylinder r 0.80, z -0.80 .. 0.80, closed by flat caps          96 segments
@@ -234,5 +235,6 @@ def main():
 
 
 if __name__ == "__main__":
-    os.chdir(os.path.dirname(os.path.abspath(__file__)))
+    import sys
+    os.chdir(sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__)))
     main()

@@ -12,9 +12,10 @@ namespace pixsrp::detail {
 /// One hit as the path tracer books it into a sink (Accumulator, PathRecorder): the surface it
 /// struck and what it did there.
 struct PathStep {
-  unsigned instID, geomID, surfaceID;  // surfaceID: flat facet of a mesh, or part of a curved shape
+  unsigned instID, geomID, surfaceID;  // surfaceID: flat facet or smooth surface of a mesh, or part of a curved shape
+  unsigned primID;                     // the triangle (or part) itself
   bool front;                          // the front side was lit
-  bool curved;                         // a curved shape's part
+  bool curved;                         // a curved shape's part, or a smooth surface of a mesh
   int bounce;                          // 0 = primary
   Vec3 force_N, torque_Nm;             // of the light's momentum; torque about the centre of mass
   double incident_W, absorbed_W;       // power arriving, and absorbed here
@@ -24,6 +25,7 @@ struct PathStep {
   double pooled_W = 0.0;               // of which to the component's one temperature (isothermal)
   bool thermal = false;                // the thermal fields are set: a re-radiating hit, or infrared
   bool emitterRay = false;             // infrared of an emitter: its momentum is the emitters' part
+  bool smoothMesh = false;             // a smooth surface of a mesh (curved too)
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.

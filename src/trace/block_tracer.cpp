@@ -4,17 +4,24 @@
 
 namespace pixsrp::detail {
 
-void BlockTracer::tracePixels(int ou, int ov, int s, Accumulator& acc) const {
+void BlockTracer::tracePixels(int ou, int ov, int s, Accumulator& acc, FacetTally* tally) const {
   const PixelArray& pa = tracer_.pixelArray();
   const int u0 = bu_ * Footprint::kBlock + ou, v0 = bv_ * Footprint::kBlock + ov;
   const int u1 = std::min(u0 + s, pa.countU), v1 = std::min(v0 + s, pa.countV);
   for (int pv = v0; pv < v1; pv += kPacketSide)
-    for (int pu = u0; pu < u1; pu += kPacketSide) tracer_.tracePacket(pu, pv, u1, v1, acc);
+    for (int pu = u0; pu < u1; pu += kPacketSide) tracer_.tracePacket(pu, pv, u1, v1, acc, tally);
 }
 
 void BlockTracer::traceUniform(int bu, int bv, Accumulator& acc) {
   bu_ = bu, bv_ = bv;
-  tracePixels(0, 0, Footprint::kBlock, acc);
+  // The adaptive array's 4 x 4 squares (tracePixels) book hit by hit, as before: only the uniform
+  // array's sums are re-associated by the tally.
+  FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
+  tracePixels(0, 0, Footprint::kBlock, acc, tally);
+  if (tally) {
+    tracer_.bookTally(*tally, acc);
+    tally->clear();
+  }
 }
 
 void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
@@ -86,8 +93,18 @@ bool BlockTracer::stands(const SamplePath& centre, const std::array<const Sample
   Vec3 meanForce = Vec3::Zero(), meanTorque = Vec3::Zero();
   for (const SamplePath* c : corners) meanForce += 0.25 * c->force_N, meanTorque += 0.25 * c->torque_Nm;
   const double f = centre.force_N.norm();
-  return (meanForce - centre.force_N).norm() <= kSmoothness * f &&
-         (meanTorque - centre.torque_Nm).norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_);
+  // On a smooth surface of a mesh the interpolated normal is smooth inside each triangle but only
+  // continuous across its edges: where the samples straddle an edge, the five-point rule's error
+  // is of the order of the centre-to-corners difference itself (not far below it, as on a smooth
+  // shape), so such a square stands only on the tighter tolerance.
+  bool acrossTriangles = false;
+  if (centre.smoothMesh)
+    for (const SamplePath* c : corners)
+      for (std::uint32_t k = 0; k < centre.count; ++k)
+        if (pool_[centre.first + k].smoothMesh && pool_[centre.first + k].primID != pool_[c->first + k].primID) acrossTriangles = true;
+  const double tol = acrossTriangles ? kSmoothnessAcrossTriangles : kSmoothness;
+  return (meanForce - centre.force_N).norm() <= tol * f &&
+         (meanTorque - centre.torque_Nm).norm() <= tol * (centre.torque_Nm.norm() + f * torqueScale_m_);
 }
 
 }  // namespace pixsrp::detail

@@ -30,6 +30,11 @@ class BlockTracer {
   /// Relative variation of force (and torque) between a square's centre and its corners' mean
   /// above which a square of curved surface is split.
   static constexpr double kSmoothness = 1e-3;
+  /// The same where the samples of a square strike different triangles of a smooth surface of a
+  /// mesh (its normal has a kink at each edge). Chosen on the CAD-like orbiter at 1 mm: with 1e-3
+  /// its adaptive error was up to 20x the uniform array's in some directions, with 1e-4 it is the
+  /// uniform array's (docs/speed.md).
+  static constexpr double kSmoothnessAcrossTriangles = 1e-4;
   static constexpr int kFinest = 4;  // squares of 4 x 4 pixels are traced pixel by pixel
 
  private:
@@ -44,7 +49,7 @@ class BlockTracer {
   static std::size_t slotIndex(int x, int y) { return static_cast<std::size_t>((y / 2) * kSlots + x / 2); }
   std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
   bool stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
-  void tracePixels(int ou, int ov, int s, Accumulator& acc) const;
+  void tracePixels(int ou, int ov, int s, Accumulator& acc, FacetTally* tally = nullptr) const;
 
   const PathTracer& tracer_;
   const Footprint& footprint_;
@@ -54,6 +59,7 @@ class BlockTracer {
   std::vector<PartialTerm> terms_;                   // the samples' derivative terms (partials on)
   std::array<std::vector<PartialTerm>, 16> laneTerms_;  // a packet's, lane by lane, while it is traced
   std::vector<SamplePath> samples_;
+  FacetTally tally_;  // the uniform array's primary hits on flat triangles (facet_tally.h)
   std::array<int, kSlots * kSlots> slot_{};
   std::vector<Square> squares_, next_;
   std::vector<double> pendingX_, pendingY_;

@@ -214,7 +214,7 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
 
 SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {
   const Shape& shape = craft_.components[geomID].shape;
-  if (const auto* mesh = std::get_if<TriangleMesh>(&shape)) {  // the common case: one dot product and a division
+  if (std::holds_alternative<TriangleMesh>(shape)) {  // the common case: one dot product and a division
     const TrianglePlane& p = planes_[geomID][primID];
     SurfaceHit h;
     h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
@@ -224,11 +224,9 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
       const OutlineMesh& o = (*outlines_)[geomID];
       if (!o.smoothOf.empty() && o.smoothOf[primID] >= 0) {
         // Barycentric weights of the hit point in the triangle, then its corners' normals.
-        const Vec3 a = mesh->vertex(primID, 0), e1 = mesh->vertex(primID, 1) - a, e2 = mesh->vertex(primID, 2) - a;
-        const Vec3 q = origin + h.t * dir - a;
-        const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2), q1 = q.dot(e1), q2 = q.dot(e2);
-        const double det = d11 * d22 - d12 * d12;
-        const double w1 = std::clamp((d22 * q1 - d12 * q2) / det, 0.0, 1.0), w2 = std::clamp((d11 * q2 - d12 * q1) / det, 0.0, 1.0 - w1);
+        const OutlineMesh::Barycentric& b = o.barycentric[primID];
+        const Vec3 q = origin + h.t * dir - b.corner0;
+        const double w1 = std::clamp(b.toCorner1.dot(q), 0.0, 1.0), w2 = std::clamp(b.toCorner2.dot(q), 0.0, 1.0 - w1);
         const auto& corner = o.cornerNormalOf[primID];
         const Vec3 n = (1.0 - w1 - w2) * o.shadingNormals[corner[0]] + w1 * o.shadingNormals[corner[1]] + w2 * o.shadingNormals[corner[2]];
         if (n.squaredNorm() > 0.0) {

@@ -160,6 +160,17 @@ void findSmoothSurfaces(const Component& component, OutlineMesh& out) {
     out.shadingNormals.push_back(sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : out.normals[t]);
     if (whole) sharedNormal[g] = index;
   }
+  // With e1, e2 the edges from corner 0 and q = p - corner0, the weights solve
+  // [e1.e1 e1.e2; e1.e2 e2.e2] (w1, w2) = (q.e1, q.e2): w1 = q . (d22 e1 - d12 e2) / det, and so on.
+  out.barycentric.assign(n, {});
+  for (std::size_t t = 0; t < n; ++t) {
+    if (out.smoothOf[t] < 0) continue;
+    const Vec3& a = out.vertices_m[out.triangles[t][0]];
+    const Vec3 e1 = out.vertices_m[out.triangles[t][1]] - a, e2 = out.vertices_m[out.triangles[t][2]] - a;
+    const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2), det = d11 * d22 - d12 * d12;
+    if (!(det > 0.0)) continue;  // degenerate: weights 0, corner 0's normal
+    out.barycentric[t] = {a, (d22 * e1 - d12 * e2) / det, (d11 * e2 - d12 * e1) / det};
+  }
 }
 
 /// Flat one-material facets of a mesh: triangles joined across edges where nothing changes.

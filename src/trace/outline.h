@@ -38,6 +38,12 @@ struct OutlineMesh {
   std::vector<std::int32_t> smoothOf;
   std::vector<std::array<std::uint32_t, 3>> cornerNormalOf;
   std::vector<Vec3> shadingNormals;  // unit, in the component's own frame
+  /// Per triangle of a smooth surface: the barycentric weights of corners 1 and 2 at a point p of
+  /// its plane are toCorner1 . (p - corner0) and toCorner2 . (p - corner0).
+  struct Barycentric {
+    Vec3 corner0, toCorner1, toCorner2;
+  };
+  std::vector<Barycentric> barycentric;
   double margin_m = 0.0;
   bool curved = false;
   /// Every edge between exactly two triangles: the surface encloses a volume, and outwardSign

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "trace/accumulator.h"
 #include "trace/embree_scene.h"
+#include "trace/facet_tally.h"
 #include "trace/outline.h"
 #include "trace/path_partials.h"
 #include "trace/primary_packet.h"
@@ -76,30 +78,76 @@ class PathTracer {
     follow(packet, [&](int) -> Sink& { return sink; });
   }
 
+  /// Whether the uniform array may tally its primary hits on flat triangles (facet_tally.h): no
+  /// diffuse or thermal rays, or hit cloud, which need each pixel's own hit. (Partials are
+  /// tallied too, so that carrying them changes no bit of the force.)
+  bool tallies() const { return settings_.diffuseRays == 0 && settings_.thermalRays == 0 && !recordHits_; }
+
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
-  /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too.
+  /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too. With
+  /// `tally` (tallies() only), primary hits on flat triangles are counted there instead of booked
+  /// (bookTally books them).
   template <class Sink>
-  void tracePacket(int pu, int pv, int u1, int v1, Sink& sink) const {
+  void tracePacket(int pu, int pv, int u1, int v1, Sink& sink, FacetTally* tally = nullptr) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
-    fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
+    Vec3 origin[16];
+    fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
+    // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
+    const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
+    bool anyLive = false;
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-      const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
+      if constexpr (std::is_same_v<Sink, Accumulator>)
+        if (tally && tallyHit(*tally, hitOf(rh, lane), origin[lane], pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane)) {
+          anyLive = anyLive || packet.live[lane];
+          continue;
+        }
       Flight& f = packet.lanes[lane];
-      f = {pa_.center_m(u, v), pa_.dir, pixelPower_W_, 0, false, false, false, 0,
-           PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u))};
+      f.origin = origin[lane];
+      f.dir = pa_.dir;
+      f.power_W = pixelPower_W_;
+      f.bounce = 0;
+      f.scattered = f.infrared = f.emitter = false;
+      f.sink = 0;
+      f.partials = 0;
+      if (scatters) {
+        const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
+        f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
+      }
       packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, laneDW(packet, lane));
+      anyLive = anyLive || packet.live[lane];
     }
-    follow(packet, [&](int) -> Sink& { return sink; });
+    if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
+  }
+
+  /// Books every triangle of `tally` as its pixels' hits: the kernel once, at the mean pixel, with
+  /// their summed power; and what leaves them untraced or escaping, as arrive() would.
+  void bookTally(const FacetTally& tally, Accumulator& acc) const {
+    for (const FacetTally::Entry& e : tally.entries()) {
+      const double n = static_cast<double>(e.count);
+      const Vec3 origin = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
+                          (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
+      CountedSink sink{acc, e.count};
+      const double power_W = n * pixelPower_W_;
+      const Struck s = strike(EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, origin, pa_.dir, power_W, 0, false, false, nullptr, 0, sink);
+      if (s.heat.lit_W > 0.0 || s.heat.other_W > 0.0) acc.untraced(s.heat.lit_W + s.heat.other_W);
+      if (s.heat.pooled_W > 0.0) acc.untraced(s.heat.pooled_W);  // no thermal rays when tallying
+      const double diffuse_W = power_W * s.optics->diffuse();
+      if (diffuse_W > 0.0) acc.untraced(diffuse_W);
+      const double reflected_W = s.out.reflectedPower_W;
+      if (reflected_W == 0.0 || e.castsReflection) continue;  // cast: booked where the rays go
+      if (settings_.bounces == 0) acc.untraced(reflected_W);
+      else acc.escaped(reflected_W);
+    }
   }
 
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
@@ -162,6 +210,16 @@ class PathTracer {
     float t;
   };
 
+  /// Books a tallied triangle's step as `count` pixels' hits.
+  struct CountedSink {
+    Accumulator& acc;
+    std::uint64_t count;
+    static constexpr bool kRecordsHits = false;
+    void hit(const PathStep& s) { acc.addHit(s, 1.0, count); }
+    void partial(const PartialTerm& t) { acc.partial(t); }  // a term of the summed power: already N pixels' worth
+  };
+
+
   /// What the force kernel did at one hit, for the caller to follow the reflected light.
   struct Struck {
     Vec3 launch_B;     // just off the surface on the lit side
@@ -212,12 +270,15 @@ class PathTracer {
     }
     if (!infrared && !component.thermal.on()) {  // sunlight on a surface that keeps what it absorbs: as ever
       const Vec3 torque = arm.cross(out.force_N);
-      sink.hit(PathStep{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, torque, power_W, absorbed_W});
+      PathStep step{hit.instID, hit.geomID, surface, hit.primID, front, curved, bounce, out.force_N, torque, power_W, absorbed_W};
+      step.smoothMesh = h.smooth;
+      sink.hit(step);
       if constexpr (Sink::kRecordsHits)
         if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, out.force_N, bounce, static_cast<int>(hit.geomID)});
       return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
     }
-    PathStep step{hit.instID, hit.geomID, surface, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
+    PathStep step{hit.instID, hit.geomID, surface, hit.primID, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
+    step.smoothMesh = h.smooth;
     Reemission heat;
     if (infrared) {
       step.emitterRay = emitter;
@@ -252,7 +313,7 @@ class PathTracer {
     bool infrared;  // a thermal ray (scattered too)
     bool emitter;   // an emitter's ray (infrared too)
     std::uint16_t sink;  // which sink books the path
-    PixelRng rng{0, 0};  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
+    PixelRng rng;  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
     std::uint32_t partials = 0;  // entries of its power's derivative (partials on; pixel paths only)
   };
 
@@ -411,6 +472,61 @@ class PathTracer {
         packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
       }
     }
+  }
+
+  /// Counts a primary hit into `tally` if it is on a flat triangle (true), setting up its
+  /// reflection in lane `lane` when it is followed; else false (the hit is the caller's).
+  bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, int u, int v, Accumulator& acc, Packet& packet, int lane) const {
+    // Parallel rays all strike a triangle on the same side: the side is the triangle's, found
+    // when it is first struck.
+    FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
+    if (!e) {
+      const OutlineMesh& outline = outlines_[hit.geomID];
+      if (outline.facetOf.empty() || (!outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0)) return false;
+      if (tally.full()) {
+        bookTally(tally, acc);
+        tally.clear();
+      }
+      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
+      const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
+      FacetTally::Entry fresh;
+      fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID, fresh.front = front;
+      fresh.normalLit_B = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
+      fresh.material = craft_.components[hit.geomID].materialOf(hit.primID, front);
+      const Optics& optics = optics_[static_cast<std::size_t>(fresh.material)];
+      fresh.specular = optics.specular();
+      const Interaction out = interact(optics, fresh.normalLit_B, pa_.dir, pixelPower_W_);
+      fresh.reflectedPower_W = out.reflectedPower_W;
+      fresh.reflectedDir_B = out.reflectedDir.normalized();
+      fresh.specularParam = partials_ ? static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(fresh.material)]) : 0u;
+      // As arrive() decides for each pixel: a reflection of zero power goes on (partials on) for
+      // the derivative it carries, unless the derivative escapes test sends it off at once.
+      bool goesOn = out.reflectedPower_W != 0.0;
+      if (!goesOn && partials_) {
+        std::array<PowerPartial, 1> dW{};
+        const std::uint32_t n = reflectPowerPartials(dW.data(), 0, pixelPower_W_, optics.specular(), fresh.specularParam);
+        goesOn = n > 0 && dW[0].dW != 0.0 && settings_.bounces > 0 && !derivativeReflectionEscapes(hit);
+      }
+      fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit);
+      e = &tally.add(fresh);
+    }
+    ++e->count;
+    e->sumU += u;
+    e->sumV += v;
+    if (e->castsReflection) {
+      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
+      Flight& f = packet.lanes[lane];
+      f.origin = h.point_B + scene_.launchOffset_m() * e->normalLit_B;
+      f.dir = e->reflectedDir_B;
+      f.power_W = e->reflectedPower_W;
+      f.bounce = 1;
+      f.scattered = f.infrared = f.emitter = false;
+      f.sink = 0;
+      f.partials = 0;
+      if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e->specular, e->specularParam);
+      packet.live[lane] = true;
+    }
+    return true;
   }
 
   bool derivativeReflectionEscapes(const EmbreeHit& hit) const {

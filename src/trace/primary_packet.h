@@ -50,8 +50,9 @@ inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, const V
 
 /// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond
 /// (u1, v1) are invalid lanes.
-inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
-  Vec3 origin[16];
+/// `origin` receives the lanes' origins in B.
+inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh,
+                              Vec3* origin) {
   for (int lane = 0; lane < 16; ++lane) {
     const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
     valid[lane] = (i < u1 && j < v1) ? -1 : 0;
@@ -60,6 +61,11 @@ inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int 
   fillParallelPacket(pa, origin, sceneOrigin_B, rh);
   for (int lane = 0; lane < 16; ++lane)
     if (!valid[lane]) disableLane(rh, lane);
+}
+
+inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
+  Vec3 origin[16];
+  fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
 }
 
 }  // namespace pixsrp::detail

@@ -13,6 +13,8 @@ namespace pixsrp::detail {
 /// order in which tiles are traced.
 class PixelRng {
  public:
+  /// A stream that must be seeded (assigned) before use: costs nothing to make.
+  PixelRng() = default;
   PixelRng(std::uint64_t seed, std::uint64_t pixel) : state_(mix(seed ^ mix(pixel + 0x632BE59BD9B4E019ull))) {}
 
   std::uint64_t next() {
@@ -28,7 +30,7 @@ class PixelRng {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   }
-  std::uint64_t state_;
+  std::uint64_t state_ = 0;
 };
 
 /// A direction on the hemisphere about unit `n` with density cos(theta) / pi (Lambert's law):

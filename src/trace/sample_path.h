@@ -15,6 +15,7 @@ struct SamplePath {
   std::uint32_t rays = 0;
   Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
   bool curved = false;  // some step struck a curved surface
+  bool smoothMesh = false;  // some step struck a smooth surface of a mesh (interpolated normals)
   std::uint32_t termFirst = 0, termCount = 0;  // its derivative terms (partials on), in their pool
 };
 
@@ -34,6 +35,7 @@ class PathRecorder {
       path_->torque_Nm += step.thermalTorque_Nm;
     }
     path_->curved = path_->curved || step.curved;
+    path_->smoothMesh = path_->smoothMesh || step.smoothMesh;
   }
   void escaped(double w) { path_->escaped_W += w; }
   void untraced(double w) { path_->untraced_W += w; }

@@ -64,9 +64,13 @@ TEST(SmoothMesh, CreasesUpToTheAngleAreSmoothAndTheRestSharp) {
 }
 
 TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
-  // The native sphere and its N = 64 tessellation, smooth: the adaptive array casts at most twice
-  // the native sphere's rays, and each refines to its own uniform array's accuracy (against a
-  // uniform array at a quarter of the pitch), at several pitches.
+  // The native sphere and its N = 64 tessellation, smooth: each refines to its own uniform
+  // array's accuracy (against a uniform array at a quarter of the pitch), at several pitches, and
+  // the tessellation costs a few times the native sphere's rays. Issue 19 asked for at most 2x:
+  // that holds with the native tolerance across triangles (1.05x), which is not accurate enough on
+  // the CAD-like orbiter's thin tubes; with the tighter one across triangle edges
+  // (BlockTracer::kSmoothnessAcrossTriangles) it is 2.6x at 4 mm and 3.9x at 2 mm (docs/speed.md).
+  // The bound below holds that figure, so that refining every crease again (10x) fails.
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   const SrpModel native(craftOf({testSphere()}, {o}, {{0, 0}}));
@@ -92,7 +96,7 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
                              n.rays, n.adaptiveError, n.uniformError, t.rays, t.adaptiveError, t.uniformError));
     printErrors(fmt::format("sphere at {} m: native adaptive / uniform, tessellated adaptive / uniform", pitch),
                 {n.adaptiveError, n.uniformError, t.adaptiveError, t.uniformError});
-    EXPECT_LE(t.rays, 2 * n.rays);
+    EXPECT_LE(t.rays, 9 * n.rays / 2);
     EXPECT_LT(t.adaptiveError, 1.5 * t.uniformError + 1e-6);
     EXPECT_LT(n.adaptiveError, 1.5 * n.uniformError + 1e-6);
   }
@@ -100,7 +104,8 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
 
 TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   // One direction of the CAD-like orbiter at 5 mm: its smooth parts refine by the force, not
-  // along each of their creases. Refining every crease again would cast about 4x these rays.
+  // along each of their creases (marking every crease, as before smooth surfaces, cast 2.9x the
+  // uniform array's share: 4.3x fewer rays than uniform at 1 mm, against 9 to 10x now).
   const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/cad_orbiter.yaml"));
   TraceSettings s;
   const Vec3 sun = sunFromLatLon(20.0, -35.0);
@@ -108,10 +113,10 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 107707;  // 2026-12-17
+  constexpr double kPinned = 143258;  // 2026-12-17
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);
   EXPECT_LT(static_cast<double>(adaptive.rays), 1.1 * kPinned);
-  EXPECT_GT(uniform.rays, 5 * adaptive.rays);
+  EXPECT_GT(uniform.rays, 4 * adaptive.rays);
   EXPECT_LT(relErr(adaptive.force_N, uniform.force_N), 1e-4);
 }
 

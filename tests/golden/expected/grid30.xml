@@ -118,7 +118,7 @@
     <force_B index="21"><value_1>-2.129684449235386e-21</value_1><value_2>0</value_2><value_3>0.00010261325068024215</value_3></force_B>
     <force_B index="22"><value_1>-3.6580471928869236e-21</value_1><value_2>3.377654792102866e-05</value_2><value_3>8.472196732637349e-05</value_3></force_B>
     <force_B index="23"><value_1>-2.6163396291146945e-21</value_1><value_2>3.635655516664093e-05</value_2><value_3>2.7847652152743076e-05</value_3></force_B>
-    <force_B index="24"><value_1>2.319222883063194e-10</value_1><value_2>1.979464609072136e-05</value_2><value_3>0</value_3></force_B>
+    <force_B index="24"><value_1>2.3192228830641803e-10</value_1><value_2>1.9794646090721075e-05</value_2><value_3>0</value_3></force_B>
     <force_B index="25"><value_1>-6.922046232372223e-11</value_1><value_2>3.663416367803243e-05</value_2><value_3>-2.8042729489879168e-05</value_3></force_B>
     <force_B index="26"><value_1>7.955458735357001e-10</value_1><value_2>3.387244718490825e-05</value_2><value_3>-8.525780986581426e-05</value_3></force_B>
     <force_B index="27"><value_1>-2.129684449235386e-21</value_1><value_2>0</value_2><value_3>-0.00010332509247047158</value_3></force_B>
@@ -160,7 +160,7 @@
     <force_B index="63"><value_1>-2.129684449235386e-21</value_1><value_2>0</value_2><value_3>0.00010261325068024215</value_3></force_B>
     <force_B index="64"><value_1>-3.658047192886928e-21</value_1><value_2>-3.3776547921028546e-05</value_2><value_3>8.472196732637325e-05</value_3></force_B>
     <force_B index="65"><value_1>-2.6163396291146896e-21</value_1><value_2>-3.6356555166641136e-05</value_2><value_3>2.784765215274304e-05</value_3></force_B>
-    <force_B index="66"><value_1>-2.3192228830883268e-10</value_1><value_2>-1.979464609072136e-05</value_2><value_3>0</value_3></force_B>
+    <force_B index="66"><value_1>-2.319222883087373e-10</value_1><value_2>-1.979464609072108e-05</value_2><value_3>0</value_3></force_B>
     <force_B index="67"><value_1>6.922046231860378e-11</value_1><value_2>-3.663416377544234e-05</value_2><value_3>-2.8042729489878765e-05</value_3></force_B>
     <force_B index="68"><value_1>-7.955458735427758e-10</value_1><value_2>-3.387244720087756e-05</value_2><value_3>-8.525780986581418e-05</value_3></force_B>
     <force_B index="69"><value_1>-2.129684449235386e-21</value_1><value_2>0</value_2><value_3>-0.00010332509247047158</value_3></force_B>
@@ -211,7 +211,7 @@
     <torque_B index="21"><value_1>-1.1858461261560205e-20</value_1><value_2>-2.4669834588781497e-20</value_2><value_3>-7.52316384526264e-37</value_3></torque_B>
     <torque_B index="22"><value_1>-8.13120629952725e-09</value_1><value_2>-6.885723337782526e-10</value_2><value_3>1.1644952938795554e-10</value_3></torque_B>
     <torque_B index="23"><value_1>-1.1750553376687546e-07</value_1><value_2>3.415889290426822e-10</value_2><value_3>2.327669679144727e-10</value_3></torque_B>
-    <torque_B index="24"><value_1>-2.1408773449029775e-06</value_1><value_2>2.895117520773301e-10</value_2><value_3>-1.250888578449791e-09</value_3></torque_B>
+    <torque_B index="24"><value_1>-2.1408773449029775e-06</value_1><value_2>2.895117520771247e-10</value_2><value_3>-1.2508885784475874e-09</value_3></torque_B>
     <torque_B index="25"><value_1>-3.526143118221782e-08</value_1><value_2>-6.547010009725548e-10</value_2><value_3>3.849042079007518e-10</value_3></torque_B>
     <torque_B index="26"><value_1>-8.129977639012262e-08</value_1><value_2>1.867487844332334e-09</value_2><value_3>2.774509746966555e-10</value_3></torque_B>
     <torque_B index="27"><value_1>-1.1858461261560205e-20</value_1><value_2>2.4246318115154347e-20</value_2><value_3>7.52316384526264e-37</value_3></torque_B>
@@ -253,7 +253,7 @@
     <torque_B index="63"><value_1>-1.1858461261560205e-20</value_1><value_2>-2.4669834588781497e-20</value_2><value_3>-7.52316384526264e-37</value_3></torque_B>
     <torque_B index="64"><value_1>8.131206299407394e-09</value_1><value_2>6.885723338381272e-10</value_2><value_3>1.1644952940915784e-10</value_3></torque_B>
     <torque_B index="65"><value_1>1.175055337668546e-07</value_1><value_2>-3.415889290603508e-10</value_2><value_3>2.32766967874146e-10</value_3></torque_B>
-    <torque_B index="66"><value_1>2.1408773449029775e-06</value_1><value_2>-2.895117520772048e-10</value_2><value_3>-1.250888578447197e-09</value_3></torque_B>
+    <torque_B index="66"><value_1>2.140877344902976e-06</value_1><value_2>-2.8951175207740647e-10</value_2><value_3>-1.2508885784428229e-09</value_3></torque_B>
     <torque_B index="67"><value_1>3.526151461542677e-08</value_1><value_2>6.545262683347332e-10</value_2><value_3>3.849042078614177e-10</value_3></torque_B>
     <torque_B index="68"><value_1>8.129978478338735e-08</value_1><value_2>-1.8674049233633834e-09</value_2><value_3>2.7745097472185474e-10</value_3></torque_B>
     <torque_B index="69"><value_1>-1.1858461261560205e-20</value_1><value_2>2.4246318115154347e-20</value_2><value_3>7.52316384526264e-37</value_3></torque_B>

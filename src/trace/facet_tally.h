@@ -1,0 +1,83 @@
+#pragma once
+// Primary hits of the uniform array on flat triangles, tallied instead of booked one by one
+// (internal). On a flat triangle the force kernel is the same for every pixel that strikes it
+// (one normal, one incidence, one pixel power), and the torque is affine in the hit point, which
+// is affine in the pixel: N pixels give N times the force and the torque about their mean hit
+// point, which is where the ray through their mean pixel strikes the triangle's plane. So a block
+// counts its hits per triangle and side with the exact integer sums of their pixel indices, and
+// books each triangle once, at its mean pixel with N pixels' power (PathTracer::bookTally). The
+// sums are the per-pixel ones re-associated: equal to rounding, not bit for bit. What each
+// pixel's mirror reflection does is the same for the whole triangle too, and is kept here so that
+// the reflections are cast exactly as before.
+#include <cstdint>
+#include <vector>
+
+#include "pixsrp/vec.h"
+
+namespace pixsrp::detail {
+
+class FacetTally {
+ public:
+  struct Entry {
+    unsigned instID = 0, geomID = 0, primID = 0;
+    bool front = true;                // the lit side
+    std::uint64_t count = 0;
+    std::int64_t sumU = 0, sumV = 0;  // pixel indices
+    bool castsReflection = false;     // each pixel's reflection is followed as a ray
+    Vec3 normalLit_B, reflectedDir_B;
+    double reflectedPower_W = 0.0;    // of one pixel
+    int material = 0;                 // of the lit side
+    double specular = 0.0;            // its rho_s
+    std::uint32_t specularParam = 0;  // its specular reflectance's parameter (partials on)
+  };
+
+  /// The entry of triangle (instID, geomID, primID), or null if it is not there yet. (One side
+  /// of a triangle is lit by the parallel rays of the array.)
+  Entry* find(unsigned instID, unsigned geomID, unsigned primID) {
+    if (last_ < entries_.size() && matches(entries_[last_], instID, geomID, primID)) return &entries_[last_];
+    for (std::size_t slot = hash(instID, geomID, primID) & kMask;; slot = (slot + 1) & kMask) {
+      const std::int32_t k = table_[slot];
+      if (k < 0) return nullptr;
+      if (matches(entries_[static_cast<std::size_t>(k)], instID, geomID, primID)) {
+        last_ = static_cast<std::size_t>(k);
+        return &entries_[last_];
+      }
+    }
+  }
+  /// Adds a new entry (find gave null); full() says when to book and clear.
+  Entry& add(const Entry& e) {
+    std::size_t slot = hash(e.instID, e.geomID, e.primID) & kMask;
+    while (table_[slot] >= 0) slot = (slot + 1) & kMask;
+    table_[slot] = static_cast<std::int32_t>(entries_.size());
+    used_.push_back(slot);
+    last_ = entries_.size();
+    entries_.push_back(e);
+    return entries_.back();
+  }
+  bool full() const { return entries_.size() >= kMaxEntries; }
+  const std::vector<Entry>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+  void clear() {
+    for (std::size_t slot : used_) table_[slot] = -1;
+    used_.clear();
+    entries_.clear();
+    last_ = SIZE_MAX;
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 1024, kMask = kSlots - 1, kMaxEntries = kSlots / 2;
+  static bool matches(const Entry& e, unsigned instID, unsigned geomID, unsigned primID) {
+    return e.primID == primID && e.geomID == geomID && e.instID == instID;
+  }
+  static std::size_t hash(unsigned instID, unsigned geomID, unsigned primID) {
+    std::uint64_t h = static_cast<std::uint64_t>(primID) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(geomID) * 0xBF58476D1CE4E5B9ull) ^ (static_cast<std::uint64_t>(instID) * 0x94D049BB133111EBull);
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+  std::vector<Entry> entries_;
+  std::vector<std::int32_t> table_ = std::vector<std::int32_t>(kSlots, -1);
+  std::vector<std::size_t> used_;  // slots of table_ in use
+  std::size_t last_ = SIZE_MAX;
+};
+
+}  // namespace pixsrp::detail

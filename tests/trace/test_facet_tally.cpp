@@ -1,0 +1,73 @@
+// The uniform array tallies its primary hits on flat triangles (src/trace/facet_tally.h): each
+// triangle booked once at its pixels' mean, with their summed power. That is the per-pixel sum
+// re-associated: the same rays, hits and ledger, and force, torque and power equal to rounding.
+// A run that records the hit cloud books every pixel itself, so it is the per-pixel reference.
+#include <fmt/format.h>
+
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/sun.h"
+#include "pixsrp/trace/srp_model.h"
+#include "test_util.h"
+
+namespace pixsrp::test {
+namespace {
+
+void expectClose(const Vec3& a, const Vec3& b, double scale, const std::string& what) {
+  EXPECT_LE((a - b).norm(), 1e-12 * scale) << what << ": " << a.transpose() << " vs " << b.transpose();
+}
+
+TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
+  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
+    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
+      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
+      TraceSettings s;
+      s.pitch_m = 1e-2;
+      s.adaptive = false;
+      TraceExecution perPixel;
+      perPixel.recordHits = true;
+      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+      EXPECT_EQ(tallied.rays, reference.rays);
+      EXPECT_EQ(tallied.hitsPerBounce, reference.hitsPerBounce);
+      const double f = reference.force_N.norm(), t = reference.torque_Nm.norm() + f;
+      expectClose(tallied.force_N, reference.force_N, f, "force");
+      expectClose(tallied.torque_Nm, reference.torque_Nm, t, "torque");
+      for (std::size_t c = 0; c < reference.components.size(); ++c) {
+        EXPECT_EQ(tallied.components[c].hits, reference.components[c].hits);
+        expectClose(tallied.components[c].force_N, reference.components[c].force_N, f, reference.components[c].name);
+        expectClose(tallied.components[c].torque_Nm, reference.components[c].torque_Nm, t, reference.components[c].name);
+      }
+      const double p = reference.incidentPower_W;
+      EXPECT_NEAR(tallied.absorbedPower_W, reference.absorbedPower_W, 1e-12 * p);
+      EXPECT_NEAR(tallied.escapedPower_W, reference.escapedPower_W, 1e-12 * p);
+      EXPECT_NEAR(tallied.untracedPower_W, reference.untracedPower_W, 1e-12 * p);
+      EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
+    }
+  }
+}
+
+TEST(FacetTally, PartialsEqualPixelByPixelBooking) {
+  // The derivatives too: a tallied triangle books its terms once with its pixels' power, and each
+  // pixel's reflection carries its own power derivative, as before (zero-power ones included).
+  const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/gnss_boxwing.yaml"));
+  for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0)}) {
+    TraceSettings s;
+    s.pitch_m = 1e-2;
+    s.adaptive = false;
+    s.partials = true;
+    TraceExecution perPixel;
+    perPixel.recordHits = true;
+    const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+    ASSERT_EQ(tallied.partials.size(), reference.partials.size());
+    EXPECT_EQ(tallied.rays, reference.rays);
+    for (std::size_t i = 0; i < reference.partials.size(); ++i) {
+      const double scale = reference.force_N.norm() + reference.partials[i].force_N.norm();
+      expectClose(tallied.partials[i].force_N, reference.partials[i].force_N, scale, reference.partials[i].parameter);
+      expectClose(tallied.partials[i].torque_Nm, reference.partials[i].torque_Nm, scale + reference.torque_Nm.norm(),
+                  reference.partials[i].parameter);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pixsrp::test

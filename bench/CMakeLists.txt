@@ -1,4 +1,4 @@
-# The bench program reaches into the tracer's internal Embree scene for the bare-Embree baseline.
+# The bench programs reach into the tracer's internal Embree scene for the bare-Embree and plain-loop baselines (plain_loop.h).
 add_executable(pixsrp_bench pixsrp_bench.cpp)
 target_link_libraries(pixsrp_bench PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
@@ -9,9 +9,9 @@ add_executable(pixsrp_bench_curved native_vs_tessellated.cpp)
 target_link_libraries(pixsrp_bench_curved PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_curved PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
-# Sweep rate of a lat/lon grid.
+# Sweep rate of a lat/lon grid, against a plain Embree loop's primary rays.
 add_executable(pixsrp_bench_grid grid_rate.cpp)
-target_link_libraries(pixsrp_bench_grid PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_link_libraries(pixsrp_bench_grid PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings pixsrp_internal)
 target_compile_definitions(pixsrp_bench_grid PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
 
 # Adaptive refinement against the uniform array and a fine reference.

@@ -1,7 +1,8 @@
 // Adaptive refinement against the uniform array: on N Sun directions (a Fibonacci
 // lattice of the sphere), the force of the adaptive array at a target pitch and of the uniform array
 // at that pitch, both against a uniform reference at a quarter of it; errors and rays cast.
-// Prints figures; asserts nothing. Usage: pixsrp_bench_adaptive [MODEL] [PITCH] [DIRECTIONS]
+// Prints figures; asserts nothing. Usage: pixsrp_bench_adaptive [MODEL] [PITCH] [DIRECTIONS] [TESSELLATE]
+// TESSELLATE N > 0 turns every curved component into N-segment triangles first (smooth surfaces).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,8 +20,14 @@ int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : PIXSRP_MODELS "/gnss_boxwing.yaml";
   const double pitch_m = argc > 2 ? parseLength_m(argv[2]) : 1e-3;
   const int n = argc > 3 ? std::stoi(argv[3]) : 50;
-  const SrpModel model(loadSpacecraft(path));
-  fmt::print("model: {}  target pitch: {} m  reference: uniform at {} m  directions: {}  bounces: 3\n", path, pitch_m, pitch_m / 4, n);
+  const int segments = argc > 4 ? std::stoi(argv[4]) : 0;
+  Spacecraft craft = loadSpacecraft(path);
+  if (segments > 0)
+    for (Component& c : craft.components)
+      if (!std::holds_alternative<TriangleMesh>(c.shape)) c.shape = tessellate(c.shape, segments), c.tessellation = segments;
+  const SrpModel model(std::move(craft));
+  fmt::print("model: {}  tessellate: {}  target pitch: {} m  reference: uniform at {} m  directions: {}  bounces: 3\n", path,
+             segments, pitch_m, pitch_m / 4, n);
   double sumU = 0, sumA = 0, maxU = 0, maxA = 0, raysU = 0, raysA = 0, raysRef = 0, tU = 0, tA = 0, tRef = 0;
   for (int i = 0; i < n; ++i) {
     const double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = i * std::numbers::pi * (3.0 - std::sqrt(5.0));

@@ -1,8 +1,11 @@
 // pixsrp bench: for each model, the tracer against bare Embree on the same scene
 // (coherent rtcIntersect16 over the whole pixel array of the projected bounding box, no force
-// kernel): rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
-// (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive one.
-// Prints figures; asserts nothing but that the kernel and bare Embree see the same hits.
+// kernel) and against a plain loop (plain_loop.h: a flat scene without robust mode) over the
+// rectangle, over the uniform array's own rays, and over the mirror reflections of those rays:
+// rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
+// (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive
+// one; then the ratios of docs/speed.md. Prints figures; asserts nothing but that the tracer on
+// 1 and 2 threads sees the same primary hits (the plain loop, without robust mode, may not).
 // For a model with thermal models or emitters, also the cost of thermal re-radiation: the same
 // directions with it off (a copy of the model without thermal models and emitters), on, and traced
 // with 8 infrared rays, interleaved and the fastest of 5 rounds kept, and the Monte Carlo scatter of
@@ -13,10 +16,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "plain_loop.h"
 #include "trace/embree_scene.h"
 #include "trace/primary_packet.h"
 #include "pixsrp/geometry/articulation.h"
@@ -59,10 +64,10 @@ struct Figures {
 };
 
 void print(const char* what, const Figures& f, const Figures& one, double directions) {
-  fmt::print("  {:<30} {:>12.0f} {:>12.0f} {:>10.2f} {:>10.2f} {:>9.4f} {:>7.3f} {:>6.2f}x\n", what,
+  fmt::print("  {:<34} {:>12.0f} {:>12.0f} {:>10.2f} {:>10.2f} {:>9.4f} {:>7.3f} {:>6.2f}x\n", what,
              static_cast<double>(f.rays) / directions, static_cast<double>(f.primaryRays) / directions,
              static_cast<double>(f.primaryRays) / f.seconds * 1e-6, static_cast<double>(f.rays) / f.seconds * 1e-6, f.seconds / directions,
-             static_cast<double>(f.primaryHits) / static_cast<double>(f.primaryRays), one.seconds / f.seconds);
+             f.primaryRays ? static_cast<double>(f.primaryHits) / static_cast<double>(f.primaryRays) : 0.0, one.seconds / f.seconds);
 }
 
 void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m);
@@ -75,30 +80,53 @@ int benchModel(const std::string& path, double pitch_m) {
   for (double eps = 0.0; eps <= 180.0; eps += 30.0) suns.push_back(sunFromEps(eps));
   suns.push_back(sunFromLatLon(35.0, 60.0));
   const double n = static_cast<double>(suns.size());
+  std::vector<std::unique_ptr<bench::PlainScene>> plain;
+  for (const Vec3& sun : suns) plain.push_back(std::make_unique<bench::PlainScene>(craft, sun, pitch_m));
 
   fmt::print("\nmodel: {}  pitch: {} m  directions: {}\n", path, pitch_m, suns.size());
-  fmt::print("  {:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
+  fmt::print("  {:<34} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
              "Mrays/s", "s/dir", "fill", "1->2");
   bool agree = true;
+  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, Tracer };
   struct Run {
     const char* name;
-    bool bareEmbree, adaptive;
+    Kind kind;
+    bool adaptive;
     int bounces;
   };
-  for (const Run run : {Run{"bare Embree, primary", true, false, 0}, Run{"uniform, primary (0 bounces)", false, false, 0},
-                        Run{"uniform, 3 bounces", false, false, 3}, Run{"adaptive, primary (0 bounces)", false, true, 0},
-                        Run{"adaptive, 3 bounces", false, true, 3}}) {
-    Figures byThreads[2];
+  Figures figures[9][2];
+  const Run runs[] = {{"bare Embree, rectangle", Kind::Bare, false, 0},
+                      {"plain loop, rectangle", Kind::PlainRectangle, false, 0},
+                      {"plain loop, uniform array's rays", Kind::PlainTight, false, 0},
+                      {"plain loop, reflections (incoh.)", Kind::PlainReflections, false, 0},
+                      {"uniform, primary (0 bounces)", Kind::Tracer, false, 0},
+                      {"uniform, 3 bounces", Kind::Tracer, false, 3},
+                      {"adaptive, primary (0 bounces)", Kind::Tracer, true, 0},
+                      {"adaptive, 3 bounces", Kind::Tracer, true, 3}};
+  std::vector<std::vector<float>> reflections(suns.size());
+  for (std::size_t d = 0; d < suns.size(); ++d) reflections[d] = plain[d]->primary(true, 1, true).reflected;
+  for (std::size_t r = 0; r < std::size(runs); ++r) {
+    const Run& run = runs[r];
     for (int threads = 1; threads <= 2; ++threads) {
-      Figures& f = byThreads[threads - 1];
-      for (const Vec3& sun : suns) {
-        if (run.bareEmbree) {
+      Figures& f = figures[r][threads - 1];
+      for (std::size_t d = 0; d < suns.size(); ++d) {
+        const Vec3& sun = suns[d];
+        const auto t0 = Clock::now();
+        if (run.kind == Kind::Bare) {
           bare.setPose(poseFor(craft, sun));
           const PixelArray pa = makePixelArray(bare.posedBounds(), sun, pitch_m);
-          const auto t0 = Clock::now();
+          const auto t1 = Clock::now();
           f.primaryHits += bareEmbreeHits(bare, pa, threads);
-          f.seconds += seconds(t0);
+          f.seconds += seconds(t1);
           f.rays += pa.size(), f.primaryRays += pa.size();
+        } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {
+          const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
+          f.seconds += seconds(t0);
+          f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
+        } else if (run.kind == Kind::PlainReflections) {
+          const std::uint64_t hits = plain[d]->secondary(reflections[d], threads);
+          f.seconds += seconds(t0);
+          f.rays += reflections[d].size() / 6, f.primaryHits += hits;
         } else {
           TraceSettings s;
           s.pitch_m = pitch_m;
@@ -106,22 +134,32 @@ int benchModel(const std::string& path, double pitch_m) {
           s.adaptive = run.adaptive;
           TraceExecution execution;
           execution.threads = threads;
-          const auto t0 = Clock::now();
-          const SrpResult r = model.compute(sun, s, execution);
+          const SrpResult res = model.compute(sun, s, execution);
           f.seconds += seconds(t0);
-          f.rays += r.rays, f.primaryRays += r.primaryRays;
-          f.primaryHits += run.adaptive ? r.samples : r.hitsPerBounce[0];  // adaptive: fill not defined per ray
+          f.rays += res.rays, f.primaryRays += res.primaryRays;
+          f.primaryHits += run.adaptive ? 0 : res.hitsPerBounce[0];  // adaptive: fill not defined per ray
         }
       }
     }
     for (int threads = 1; threads <= 2; ++threads) {
       const std::string label = fmt::format("{}; {}", run.name, threads);
-      Figures f = byThreads[threads - 1];
-      if (run.adaptive) f.primaryHits = 0;
-      print(label.c_str(), f, byThreads[0], n);
+      print(label.c_str(), figures[r][threads - 1], figures[r][0], n);
     }
-    if (!run.bareEmbree && !run.adaptive && run.bounces == 0) agree = byThreads[1].primaryHits == byThreads[0].primaryHits;
   }
+  agree = figures[4][0].primaryHits == figures[4][1].primaryHits;  // the plain loop, not robust, may differ by a few
+  // The issue-19 ratios, on 2 threads.
+  auto rate = [](const Figures& f, bool primary) {
+    return static_cast<double>(primary ? f.primaryRays : f.rays) / f.seconds;
+  };
+  const Figures &plainTight = figures[2][1], &plainRefl = figures[3][1], &uni0 = figures[4][1], &uni3 = figures[5][1],
+                &ada3 = figures[7][1], &bareRect = figures[0][1];
+  const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
+  fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); secondary rays at {:.2f}x "
+             "incoherent plain reflections' rays/s (target 0.8); primary hits: tracer {} / plain loop {}\n",
+             rate(uni0, true) / rate(plainTight, true), secondarySeconds > 0.0 ? secondaryRays / secondarySeconds / rate(plainRefl, false) : 0.0,
+             uni0.primaryHits, plainTight.primaryHits);
+  fmt::print("  2 threads: adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n",
+             ada3.seconds / bareRect.seconds);
   benchThermal(craft, suns, pitch_m);
   return agree ? 0 : 1;
 }
@@ -195,7 +233,7 @@ int main(int argc, char** argv) {
     if (a.find(".yaml") != std::string::npos || a.find(".yml") != std::string::npos) models.push_back(a);
     else pitch_m = parseLength_m(a);
   }
-  if (models.empty()) models = {PIXSRP_MODELS "/gnss_boxwing.yaml", PIXSRP_MODELS "/probe_curved.yaml"};
+  if (models.empty()) models = {PIXSRP_MODELS "/gnss_boxwing.yaml", PIXSRP_MODELS "/probe_curved.yaml", PIXSRP_MODELS "/cad_orbiter.yaml"};
   fmt::print("pixsrp bench: {} hardware threads; adaptive fill column is blank (its samples stand for many pixels)\n",
              omp_get_num_procs());
   int status = 0;

@@ -1,0 +1,156 @@
+#pragma once
+// The plain-Embree yardstick of the benches (as ../shared/tools/embree-probe): the model's own
+// geometry posed for one Sun direction in one flat scene (articulated meshes baked where they
+// stand, no instance level), without Embree's robust mode, cast in coherent rtcIntersect16
+// packets of 4 x 4 pixels with no force kernel; and incoherent packets of mirror reflections.
+#include <embree3/rtcore.h>
+#include <omp.h>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "trace/embree_scene.h"
+#include "trace/footprint.h"
+#include "trace/outline.h"
+#include "trace/primary_packet.h"
+#include "pixsrp/geometry/articulation.h"
+#include "pixsrp/trace/pixel_array.h"
+
+namespace pixsrp::bench {
+
+/// `craft` with every articulated group turned to its pose for `sun_B` and fixed to the body.
+inline Spacecraft posedFlat(const Spacecraft& craft, const Vec3& sun_B) {
+  const std::vector<Rigid3> pose = poseFor(craft, sun_B);
+  Spacecraft flat = craft;
+  for (Component& c : flat.components) {
+    if (c.articulation < 0) continue;
+    auto* mesh = std::get_if<TriangleMesh>(&c.shape);
+    if (!mesh) throw std::runtime_error("posedFlat: an articulated curved primitive (bake meshes only)");
+    for (Vec3& v : mesh->vertices_m) v = pose[static_cast<std::size_t>(c.articulation)] * v;
+    c.articulation = -1;
+  }
+  flat.articulations.clear();
+  return flat;
+}
+
+/// A plain scene of the model for one Sun direction, and what the tracer's uniform array casts.
+class PlainScene {
+ public:
+  /// The pixel array and its blocks are the tracer's (from the model's own posed scene).
+  PlainScene(const Spacecraft& craft, const Vec3& sun_B, double pitch_m)
+      : flat_(posedFlat(craft, sun_B)), scene_(flat_, 0, nullptr, false) {
+    detail::RayScene tracers(craft, 0);
+    tracers.setPose(poseFor(craft, sun_B));
+    std::vector<Optics> optics;
+    for (const auto& m : craft.materials) optics.push_back(m.optics);
+    for (const auto& c : craft.components) outlines_.push_back(detail::outlineOf(c, optics));
+    pa_ = makePixelArray(tracers.posedBounds(), sun_B, pitch_m);
+    const auto posed = detail::posedVertices(outlines_, tracers.bodyFromComponent());
+    footprint_ = std::make_unique<detail::Footprint>(outlines_, tracers.bodyFromComponent(), posed, pa_, false);
+  }
+  const PixelArray& pixelArray() const { return pa_; }
+  const detail::RayScene& scene() const { return scene_; }
+
+  struct Cast {
+    std::uint64_t rays = 0, hits = 0;
+    std::vector<float> reflected;  // origin and direction of each mirror reflection (recentred frame), when asked
+  };
+
+  /// The pixels of the whole rectangle of the projected bounds (`tight` = false), or only of the
+  /// 64 x 64 blocks the uniform array casts (`tight`: the same rays as the tracer's primary pass).
+  Cast primary(bool tight, int threads, bool keepReflections = false) const {
+    const detail::Footprint& fp = *footprint_;
+    const int blocksU = fp.blocksU(), blocksV = fp.blocksV();
+    std::vector<Cast> perThread(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+      Cast& mine = perThread[static_cast<std::size_t>(omp_get_thread_num())];
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      alignas(64) int valid[16];
+      alignas(64) RTCRayHit16 rh;
+#pragma omp for schedule(dynamic, 1)
+      for (int b = 0; b < blocksU * blocksV; ++b) {
+        const int bu = b % blocksU, bv = b / blocksU;
+        if (tight && !fp.occupied(bu, bv)) continue;
+        const int u0 = bu * detail::Footprint::kBlock, v0 = bv * detail::Footprint::kBlock;
+        const int u1 = std::min(u0 + detail::Footprint::kBlock, pa_.countU), v1 = std::min(v0 + detail::Footprint::kBlock, pa_.countV);
+        for (int pv = v0; pv < v1; pv += 4)
+          for (int pu = u0; pu < u1; pu += 4) {
+            detail::fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
+            rtcIntersect16(valid, scene_.top(), &context, &rh);
+            for (int lane = 0; lane < 16; ++lane) {
+              if (!valid[lane]) continue;
+              ++mine.rays;
+              if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+              ++mine.hits;
+              if (keepReflections) reflect(rh, lane, mine.reflected);
+            }
+          }
+      }
+    }
+    Cast all;
+    for (const Cast& c : perThread) {
+      all.rays += c.rays, all.hits += c.hits;
+      all.reflected.insert(all.reflected.end(), c.reflected.begin(), c.reflected.end());
+    }
+    return all;
+  }
+
+  /// Casts the given reflections as incoherent packets of 16; hits.
+  std::uint64_t secondary(const std::vector<float>& rays, int threads) const {
+    const std::size_t n = rays.size() / 6;
+    std::uint64_t hits = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : hits) num_threads(threads)
+    for (std::size_t first = 0; first < n; first += 16) {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+      alignas(64) int valid[16];
+      alignas(64) RTCRayHit16 rh;
+      for (int lane = 0; lane < 16; ++lane) {
+        const std::size_t k = first + static_cast<std::size_t>(lane);
+        if (k >= n) {
+          detail::disableLane(rh, lane);
+          valid[lane] = 0;
+          continue;
+        }
+        const float* r = &rays[6 * k];
+        detail::setLane(rh, lane, Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]));
+        valid[lane] = -1;
+      }
+      rtcIntersect16(valid, scene_.top(), &context, &rh);
+      for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+    }
+    return hits;
+  }
+
+ private:
+  /// The mirror reflection of a hit off a side that reflects specularly, from just off the
+  /// surface (Embree's float hit and normal: a yardstick, not the tracer's reflection).
+  void reflect(const RTCRayHit16& rh, int lane, std::vector<float>& out) const {
+    const Component& c = flat_.components[rh.hit.geomID[lane]];
+    const Vec3 d(rh.ray.dir_x[lane], rh.ray.dir_y[lane], rh.ray.dir_z[lane]);
+    Vec3 n(rh.hit.Ng_x[lane], rh.hit.Ng_y[lane], rh.hit.Ng_z[lane]);
+    if (std::holds_alternative<TriangleMesh>(c.shape) ? false : true) return;  // user geometry's Ng is a placeholder
+    n.normalize();
+    const bool front = d.dot(n) < 0.0;
+    if (flat_.materials[static_cast<std::size_t>(c.materialOf(rh.hit.primID[lane], front))].optics.specular() <= 0.0) return;
+    if (!front) n = -n;
+    const Vec3 o = Vec3(rh.ray.org_x[lane], rh.ray.org_y[lane], rh.ray.org_z[lane]) + rh.ray.tfar[lane] * d + scene_.launchOffset_m() * n;
+    const Vec3 r = d - 2.0 * d.dot(n) * n;
+    out.insert(out.end(), {static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()), static_cast<float>(r.x()),
+                           static_cast<float>(r.y()), static_cast<float>(r.z())});
+  }
+
+  Spacecraft flat_;
+  detail::RayScene scene_;
+  std::vector<detail::OutlineMesh> outlines_;
+  PixelArray pa_;
+  std::unique_ptr<detail::Footprint> footprint_;
+};
+
+}  // namespace pixsrp::bench

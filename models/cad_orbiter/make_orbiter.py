@@ -81,6 +81,18 @@ def scale(s, v):
     return tuple(s * x for x in v)
 
 
+def stitch(m, rings, material):
+    """Two triangles for each quad between consecutive rings of vertices, wound outward when the
+    rings run counter-clockwise about an axis pointing from the first ring to the last."""
+    for k in range(len(rings) - 1):
+        n = len(rings[k])
+        for i in range(n):
+            j = (i + 1) % n
+            p, q, r, s = rings[k][i], rings[k][j], rings[k + 1][j], rings[k + 1][i]
+            m.face(material, [p, q, r])
+            m.face(material, [p, r, s])
+
+
 def tube(m, base, top, radius, segments, stacks, material, caps):
     """A cylinder from base to top, outward, smooth sides; flat caps (their own vertices and
     normals: a sharp rim) when `caps`."""
@@ -95,12 +107,7 @@ def tube(m, base, top, radius, segments, stacks, material, caps):
             radial = add(scale(math.cos(phi), u), scale(math.sin(phi), w))
             ring.append(m.vertex(add(centre, scale(radius, radial)), radial))
         rings.append(ring)
-    for k in range(stacks):
-        for i in range(segments):
-            j = (i + 1) % segments
-            p, q, r, s = rings[k][i], rings[k][j], rings[k + 1][j], rings[k + 1][i]
-            m.face(material, [p, q, r])
-            m.face(material, [p, r, s])
+    stitch(m, rings, material)
     if caps:
         for end, centre, sign in ((0, base, -1.0), (stacks, top, 1.0)):
             n = scale(sign, a)
@@ -151,12 +158,7 @@ def cone(m, base_z, apex_z, radius, segments, stacks, material):
             c, s = math.cos(phi), math.sin(phi)
             ring.append(m.vertex((rho * c, rho * s, z), unit((slant[0] * c, slant[0] * s, slant[2]))))
         rings.append(ring)
-    for k in range(stacks):
-        for i in range(segments):
-            j = (i + 1) % segments
-            p, q, r, s = rings[k][i], rings[k][j], rings[k + 1][j], rings[k + 1][i]
-            m.face(material, [p, q, r])
-            m.face(material, [p, r, s])
+    stitch(m, rings, material)
 
 
 def sphere(m, centre, radius, segments, stacks, material):

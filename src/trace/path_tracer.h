@@ -219,7 +219,6 @@ class PathTracer {
     void partial(const PartialTerm& t) { acc.partial(t); }  // a term of the summed power: already N pixels' worth
   };
 
-
   /// What the force kernel did at one hit, for the caller to follow the reflected light.
   struct Struck {
     Vec3 launch_B;     // just off the surface on the lit side

@@ -31,9 +31,10 @@ class BlockTracer {
   /// above which a square of curved surface is split.
   static constexpr double kSmoothness = 1e-3;
   /// The same where the samples of a square strike different triangles of a smooth surface of a
-  /// mesh (its normal has a kink at each edge). Chosen on the CAD-like orbiter at 1 mm: with 1e-3
-  /// its adaptive error was up to 20x the uniform array's in some directions, with 1e-4 it is the
-  /// uniform array's (docs/speed.md).
+  /// mesh (its normal has a kink at each edge). Chosen on the CAD-like orbiter at 1 mm, 50
+  /// directions: with 1e-3 its adaptive RMS error was 4.7x the uniform array's (2.1e-5 against
+  /// 4.4e-6); with 1e-4 it is 1.1x. Keeping 1e-3 where only two triangles are struck cast 14 %
+  /// fewer rays but left 1.5x, and 13x in single directions (docs/speed.md).
   static constexpr double kSmoothnessAcrossTriangles = 1e-4;
   static constexpr int kFinest = 4;  // squares of 4 x 4 pixels are traced pixel by pixel
 

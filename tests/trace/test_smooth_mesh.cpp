@@ -69,8 +69,9 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
   // the tessellation costs a few times the native sphere's rays. Issue 19 asked for at most 2x:
   // that holds with the native tolerance across triangles (1.05x), which is not accurate enough on
   // the CAD-like orbiter's thin tubes; with the tighter one across triangle edges
-  // (BlockTracer::kSmoothnessAcrossTriangles) it is 2.6x at 4 mm and 3.9x at 2 mm (docs/speed.md).
-  // The bound below holds that figure, so that refining every crease again (10x) fails.
+  // (BlockTracer::kSmoothnessAcrossTriangles) it is 2.6x at 4 mm and 3.9x at 2 mm (docs/speed.md),
+  // no better than flat facets with every crease marked (2.1x and 3.9x). The bound below holds
+  // that figure; the gain of smooth surfaces is pinned on the CAD-like orbiter (next test).
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   const SrpModel native(craftOf({testSphere()}, {o}, {{0, 0}}));
@@ -104,8 +105,8 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
 
 TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   // One direction of the CAD-like orbiter at 5 mm: its smooth parts refine by the force, not
-  // along each of their creases (marking every crease, as before smooth surfaces, cast 2.9x the
-  // uniform array's share: 4.3x fewer rays than uniform at 1 mm, against 9 to 10x now).
+  // along each of their creases. (When every crease was marked, before smooth surfaces, adaptive
+  // cast 4.2x fewer rays than uniform at 1 mm; 9.0x now, 4.8x at this pitch.)
   const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/cad_orbiter.yaml"));
   TraceSettings s;
   const Vec3 sun = sunFromLatLon(20.0, -35.0);

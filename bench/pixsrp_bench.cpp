@@ -23,7 +23,6 @@
 
 #include "plain_loop.h"
 #include "trace/embree_scene.h"
-#include "trace/primary_packet.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
@@ -37,26 +36,6 @@ using namespace pixsrp;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-/// The primary pass with nothing but Embree: the same pixel array, in the same 4 x 4 packets.
-std::uint64_t bareEmbreeHits(const detail::RayScene& scene, const PixelArray& pa, int threads) {
-  const int packetsU = (pa.countU + 3) / 4, packetsV = (pa.countV + 3) / 4;
-  std::uint64_t hits = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : hits) num_threads(threads)
-  for (int pv = 0; pv < packetsV; ++pv) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) int valid[16];
-    alignas(64) RTCRayHit16 rh;
-    for (int pu = 0; pu < packetsU; ++pu) {
-      detail::fillPrimaryPacket(pa, 4 * pu, 4 * pv, pa.countU, pa.countV, scene.sceneOrigin_B(), valid, rh);
-      rtcIntersect16(valid, scene.top(), &context, &rh);
-      for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-    }
-  }
-  return hits;
-}
 
 struct Figures {
   double seconds = 0.0;
@@ -116,7 +95,7 @@ int benchModel(const std::string& path, double pitch_m) {
           bare.setPose(poseFor(craft, sun));
           const PixelArray pa = makePixelArray(bare.posedBounds(), sun, pitch_m);
           const auto t1 = Clock::now();
-          f.primaryHits += bareEmbreeHits(bare, pa, threads);
+          f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, [](int, const RTCRayHit16&, int) {}).hits;
           f.seconds += seconds(t1);
           f.rays += pa.size(), f.primaryRays += pa.size();
         } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {

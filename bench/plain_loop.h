@@ -6,6 +6,7 @@
 #include <embree3/rtcore.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,53 @@ inline Spacecraft posedFlat(const Spacecraft& craft, const Vec3& sun_B) {
   return flat;
 }
 
+/// Cast counts of castPrimary.
+struct PrimaryCast {
+  std::uint64_t rays = 0, hits = 0;
+};
+
+/// The pixel array's primary rays in coherent rtcIntersect16 packets of 4 x 4 pixels, block by
+/// 64 x 64-pixel block over the threads: every block, or (`tight`) only those the footprint marks
+/// occupied, as the tracer's uniform array casts them. `onHit(thread, rh, lane)` sees each hit.
+template <class OnHit>
+PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, const detail::Footprint* tight, int threads, OnHit&& onHit) {
+  constexpr int kBlock = detail::Footprint::kBlock;
+  const int blocksU = (pa.countU + kBlock - 1) / kBlock, blocksV = (pa.countV + kBlock - 1) / kBlock;
+  std::vector<PrimaryCast> perThread(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const int thread = omp_get_thread_num();
+    PrimaryCast& mine = perThread[static_cast<std::size_t>(thread)];
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+#pragma omp for schedule(dynamic, 1)
+    for (int b = 0; b < blocksU * blocksV; ++b) {
+      const int bu = b % blocksU, bv = b / blocksU;
+      if (tight && !tight->occupied(bu, bv)) continue;
+      const int u0 = bu * kBlock, v0 = bv * kBlock;
+      const int u1 = std::min(u0 + kBlock, pa.countU), v1 = std::min(v0 + kBlock, pa.countV);
+      for (int pv = v0; pv < v1; pv += 4)
+        for (int pu = u0; pu < u1; pu += 4) {
+          detail::fillPrimaryPacket(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
+          rtcIntersect16(valid, scene.top(), &context, &rh);
+          for (int lane = 0; lane < 16; ++lane) {
+            if (!valid[lane]) continue;
+            ++mine.rays;
+            if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+            ++mine.hits;
+            onHit(thread, rh, lane);
+          }
+        }
+    }
+  }
+  PrimaryCast all;
+  for (const PrimaryCast& c : perThread) all.rays += c.rays, all.hits += c.hits;
+  return all;
+}
+
 /// A plain scene of the model for one Sun direction, and what the tracer's uniform array casts.
 class PlainScene {
  public:
@@ -61,42 +109,13 @@ class PlainScene {
   /// The pixels of the whole rectangle of the projected bounds (`tight` = false), or only of the
   /// 64 x 64 blocks the uniform array casts (`tight`: the same rays as the tracer's primary pass).
   Cast primary(bool tight, int threads, bool keepReflections = false) const {
-    const detail::Footprint& fp = *footprint_;
-    const int blocksU = fp.blocksU(), blocksV = fp.blocksV();
-    std::vector<Cast> perThread(static_cast<std::size_t>(threads));
-#pragma omp parallel num_threads(threads)
-    {
-      Cast& mine = perThread[static_cast<std::size_t>(omp_get_thread_num())];
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-      alignas(64) int valid[16];
-      alignas(64) RTCRayHit16 rh;
-#pragma omp for schedule(dynamic, 1)
-      for (int b = 0; b < blocksU * blocksV; ++b) {
-        const int bu = b % blocksU, bv = b / blocksU;
-        if (tight && !fp.occupied(bu, bv)) continue;
-        const int u0 = bu * detail::Footprint::kBlock, v0 = bv * detail::Footprint::kBlock;
-        const int u1 = std::min(u0 + detail::Footprint::kBlock, pa_.countU), v1 = std::min(v0 + detail::Footprint::kBlock, pa_.countV);
-        for (int pv = v0; pv < v1; pv += 4)
-          for (int pu = u0; pu < u1; pu += 4) {
-            detail::fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh);
-            rtcIntersect16(valid, scene_.top(), &context, &rh);
-            for (int lane = 0; lane < 16; ++lane) {
-              if (!valid[lane]) continue;
-              ++mine.rays;
-              if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-              ++mine.hits;
-              if (keepReflections) reflect(rh, lane, mine.reflected);
-            }
-          }
-      }
-    }
+    std::vector<std::vector<float>> reflected(static_cast<std::size_t>(threads));
+    const PrimaryCast counts = castPrimary(scene_, pa_, tight ? footprint_.get() : nullptr, threads, [&](int thread, const RTCRayHit16& rh, int lane) {
+      if (keepReflections) reflect(rh, lane, reflected[static_cast<std::size_t>(thread)]);
+    });
     Cast all;
-    for (const Cast& c : perThread) {
-      all.rays += c.rays, all.hits += c.hits;
-      all.reflected.insert(all.reflected.end(), c.reflected.begin(), c.reflected.end());
-    }
+    all.rays = counts.rays, all.hits = counts.hits;
+    for (const auto& r : reflected) all.reflected.insert(all.reflected.end(), r.begin(), r.end());
     return all;
   }
 

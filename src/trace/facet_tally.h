@@ -4,7 +4,7 @@
 // (one normal, one incidence, one pixel power), and the torque is affine in the hit point, which
 // is affine in the pixel: N pixels give N times the force and the torque about their mean hit
 // point, which is where the ray through their mean pixel strikes the triangle's plane. So a block
-// counts its hits per triangle and side with the exact integer sums of their pixel indices, and
+// counts its hits per triangle with the exact integer sums of their pixel indices, and
 // books each triangle once, at its mean pixel with N pixels' power (PathTracer::bookTally). The
 // sums are the per-pixel ones re-associated: equal to rounding, not bit for bit. What each
 // pixel's mirror reflection does is the same for the whole triangle too, and is kept here so that
@@ -20,14 +20,12 @@ class FacetTally {
  public:
   struct Entry {
     unsigned instID = 0, geomID = 0, primID = 0;
-    bool front = true;                // the lit side
     std::uint64_t count = 0;
     std::int64_t sumU = 0, sumV = 0;  // pixel indices
     bool castsReflection = false;     // each pixel's reflection is followed as a ray
     Vec3 normalLit_B, reflectedDir_B;
     double reflectedPower_W = 0.0;    // of one pixel
-    int material = 0;                 // of the lit side
-    double specular = 0.0;            // its rho_s
+    double specular = 0.0;            // rho_s of the lit side
     std::uint32_t specularParam = 0;  // its specular reflectance's parameter (partials on)
   };
 
@@ -56,7 +54,6 @@ class FacetTally {
   }
   bool full() const { return entries_.size() >= kMaxEntries; }
   const std::vector<Entry>& entries() const { return entries_; }
-  bool empty() const { return entries_.empty(); }
   void clear() {
     for (std::size_t slot : used_) table_[slot] = -1;
     used_.clear();

@@ -68,12 +68,15 @@ bool sameMaterials(const Component& component, std::size_t t0, std::size_t t1) {
   return component.materialOf(t0, true) == component.materialOf(t1, true) && component.materialOf(t0, false) == component.materialOf(t1, false);
 }
 
+/// Cosine of the component's smooth angle: normals at least this aligned are smoothly joined.
+double smoothCosine(const Component& component) { return std::cos(component.smoothAngle_deg * 3.14159265358979323846 / 180.0); }
+
 /// Smooth creases of a mesh: an edge between two triangles of one material, front sides the same
 /// way, whose normals differ by more than the flat test's 1e-12 and at most the component's
 /// smooth angle.
 void findSmoothCreases(const Component& component, OutlineMesh& out) {
   if (!(component.smoothAngle_deg > 0.0)) return;
-  const double cosLimit = std::cos(component.smoothAngle_deg * 3.14159265358979323846 / 180.0);
+  const double cosLimit = smoothCosine(component);
   for (auto& e : out.edges) {
     if (e.always) continue;
     const auto t0 = static_cast<std::size_t>(e.t0), t1 = static_cast<std::size_t>(e.t1);
@@ -88,7 +91,7 @@ void findSmoothCreases(const Component& component, OutlineMesh& out) {
 /// weighted by the triangles' angles at the vertex: the exact radial normal on a tessellated
 /// cylinder or sphere.
 void findSmoothSurfaces(const Component& component, OutlineMesh& out) {
-  const double cosLimit = std::cos(component.smoothAngle_deg * 3.14159265358979323846 / 180.0);
+  const double cosLimit = smoothCosine(component);
   if (std::none_of(out.edges.begin(), out.edges.end(), [](const OutlineMesh::Edge& e) { return e.smooth; })) return;
   const std::size_t n = out.triangles.size();
   std::vector<std::uint32_t> parent(n), corner(3 * n);

@@ -129,24 +129,23 @@ class PathTracer {
     if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
   }
 
-  /// Books every triangle of `tally` as its pixels' hits: the kernel once, at the mean pixel, with
-  /// their summed power; and what leaves them untraced or escaping, as arrive() would.
+  /// Books every triangle of `tally` as its pixels' hits: arrive() once, at the mean pixel, with
+  /// their summed power, which books the kernel and what leaves untraced or escaping. Reflections
+  /// it would follow are not followed here: each pixel's was cast from its own hit (tallyHit).
   void bookTally(const FacetTally& tally, Accumulator& acc) const {
+    std::vector<ScatterSource> none;  // (no diffuse or thermal rays when tallying)
     for (const FacetTally::Entry& e : tally.entries()) {
       const double n = static_cast<double>(e.count);
-      const Vec3 origin = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
-                          (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
       CountedSink sink{acc, e.count};
-      const double power_W = n * pixelPower_W_;
-      const Struck s = strike(EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, origin, pa_.dir, power_W, 0, false, false, nullptr, 0, sink);
-      if (s.heat.lit_W > 0.0 || s.heat.other_W > 0.0) acc.untraced(s.heat.lit_W + s.heat.other_W);
-      if (s.heat.pooled_W > 0.0) acc.untraced(s.heat.pooled_W);  // no thermal rays when tallying
-      const double diffuse_W = power_W * s.optics->diffuse();
-      if (diffuse_W > 0.0) acc.untraced(diffuse_W);
-      const double reflected_W = s.out.reflectedPower_W;
-      if (reflected_W == 0.0 || e.castsReflection) continue;  // cast: booked where the rays go
-      if (settings_.bounces == 0) acc.untraced(reflected_W);
-      else acc.escaped(reflected_W);
+      Flight f;
+      f.origin = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
+                 (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
+      f.dir = pa_.dir;
+      f.power_W = n * pixelPower_W_;
+      f.bounce = 0;
+      f.scattered = f.infrared = f.emitter = false;
+      f.sink = 0;
+      (void)arrive(f, EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, sink, none, nullptr);
     }
   }
 
@@ -217,6 +216,8 @@ class PathTracer {
     static constexpr bool kRecordsHits = false;
     void hit(const PathStep& s) { acc.addHit(s, 1.0, count); }
     void partial(const PartialTerm& t) { acc.partial(t); }  // a term of the summed power: already N pixels' worth
+    void escaped(double w) { acc.escaped(w); }              // the summed power too
+    void untraced(double w) { acc.untraced(w); }
   };
 
   /// What the force kernel did at one hit, for the caller to follow the reflected light.
@@ -478,10 +479,10 @@ class PathTracer {
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, int u, int v, Accumulator& acc, Packet& packet, int lane) const {
     // Parallel rays all strike a triangle on the same side: the side is the triangle's, found
     // when it is first struck.
+    const OutlineMesh& outline = outlines_[hit.geomID];
+    if (outline.facetOf.empty() || (!outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0)) return false;
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
-      const OutlineMesh& outline = outlines_[hit.geomID];
-      if (outline.facetOf.empty() || (!outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0)) return false;
       if (tally.full()) {
         bookTally(tally, acc);
         tally.clear();
@@ -489,15 +490,15 @@ class PathTracer {
       const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
       const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
       FacetTally::Entry fresh;
-      fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID, fresh.front = front;
+      fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID;
       fresh.normalLit_B = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
-      fresh.material = craft_.components[hit.geomID].materialOf(hit.primID, front);
-      const Optics& optics = optics_[static_cast<std::size_t>(fresh.material)];
+      const int material = craft_.components[hit.geomID].materialOf(hit.primID, front);
+      const Optics& optics = optics_[static_cast<std::size_t>(material)];
       fresh.specular = optics.specular();
       const Interaction out = interact(optics, fresh.normalLit_B, pa_.dir, pixelPower_W_);
       fresh.reflectedPower_W = out.reflectedPower_W;
       fresh.reflectedDir_B = out.reflectedDir.normalized();
-      fresh.specularParam = partials_ ? static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(fresh.material)]) : 0u;
+      fresh.specularParam = partials_ ? static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(material)]) : 0u;
       // As arrive() decides for each pixel: a reflection of zero power goes on (partials on) for
       // the derivative it carries, unless the derivative escapes test sends it off at once.
       bool goesOn = out.reflectedPower_W != 0.0;

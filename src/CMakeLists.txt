@@ -35,6 +35,8 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   # cluster: how directions are handed out to threads and ranks
   cluster/compute_each.cpp
   cluster/direction_run.cpp
+  # earth: Earth radiation pressure, the cap's directions traced
+  earth/earth_radiation.cpp
   # tables: hit clouds and reports (the table model and its formats are in pixsrp_eval)
   tables/hit_cloud.cpp
   tables/report.cpp
@@ -66,6 +68,8 @@ install(TARGETS pixsrp EXPORT pixsrpTargets
 # in it.
 add_library(pixsrp_eval ${PIXSRP_LIBRARY_TYPE}
   sun.cpp
+  earth/cap_quadrature.cpp
+  earth/earth_model.cpp
   tables/fourier_json.cpp
   tables/table_csv.cpp
   tables/table_formats.cpp

@@ -40,6 +40,7 @@ add_executable(pixsrp_tests
   eval/test_spin_drift.cpp
   eval/test_spin_rate.cpp
   eval/test_fuzz_regressions.cpp
+  earth/test_earth_radiation.cpp
 )
 target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_util.h
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)

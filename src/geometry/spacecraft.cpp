@@ -16,11 +16,11 @@ bool Spacecraft::hasThermal() const {
   return std::any_of(components.begin(), components.end(), [](const Component& c) { return c.thermal.on(); });
 }
 
-void requireInfrared(const Spacecraft& craft) {
+void requireInfrared(const Spacecraft& craft, const std::string& why) {
   for (const auto& m : craft.materials)
     if (!m.infrared.emissivity)
       throw InputError(craft.sourceFile, m.sourceLine,
-                       "material '" + m.name + "' needs 'emissivity': thermal rays are absorbed with the emissivity of the side they strike");
+                       "material '" + m.name + "' needs 'emissivity': " + why);
 }
 
 }  // namespace pixsrp

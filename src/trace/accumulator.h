@@ -26,6 +26,13 @@ struct PathStep {
   bool thermal = false;                // the thermal fields are set: a re-radiating hit, or infrared
   bool emitterRay = false;             // infrared of an emitter: its momentum is the emitters' part
   bool smoothMesh = false;             // a smooth surface of a mesh (curved too)
+  // The infrared response (TraceSettings::infraredResponse): the same hit of infrared light of the
+  // same power, the side's infrared optics in the kernel; its momentum and the recoil of the heat
+  // it leaves, and the heat an isothermal component pools of it.
+  bool infraredLit = false;
+  Vec3 infraredForce_N = Vec3::Zero();
+  Vec3 infraredTorque_Nm = Vec3::Zero();
+  double infraredPooled_W = 0.0;
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
@@ -42,10 +49,13 @@ struct alignas(64) Accumulator {
     double pooled_W = 0.0;  // absorbed sunlight an isothermal component radiates from all of it
     Vec3 emitterForce_N = Vec3::Zero();  // of emitters' rays that strike it (thermal rays on)
     Vec3 emitterTorque_Nm = Vec3::Zero();
+    double infraredPooled_W = 0.0;  // of the infrared response, pooled by an isothermal component
   };
 
   Vec3 force_N = Vec3::Zero();  // reflection: the momentum of the sunlight
   Vec3 torque_Nm = Vec3::Zero();
+  Vec3 infraredForce_N = Vec3::Zero();  // the infrared response (TraceSettings::infraredResponse)
+  Vec3 infraredTorque_Nm = Vec3::Zero();
   std::uint64_t rays = 0;
   std::uint64_t primaryRays = 0;
   std::uint64_t samples = 0;  // primary rays of adaptive samples (the rest are pixels)
@@ -63,6 +73,8 @@ struct alignas(64) Accumulator {
   void reset(std::size_t componentCount, int bounces, std::size_t parameters = 0) {
     force_N.setZero();
     torque_Nm.setZero();
+    infraredForce_N.setZero();
+    infraredTorque_Nm.setZero();
     rays = 0;
     primaryRays = 0;
     samples = 0;
@@ -110,6 +122,7 @@ struct alignas(64) Accumulator {
     c.absorbed_W += s.absorbed_W;
     ++c.hits;
     if (s.thermal) addThermal(c, s, 1.0);
+    if (s.infraredLit) addInfrared(c, s, 1.0);
   }
 
   /// `count` pixels' worth of the same hit, when an adaptive block adds a sample in with `weight`.
@@ -125,6 +138,13 @@ struct alignas(64) Accumulator {
     c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
     if (s.thermal) addThermal(c, s, weight);
+    if (s.infraredLit) addInfrared(c, s, weight);
+  }
+
+  void addInfrared(PerComponent& c, const PathStep& s, double weight) {
+    infraredForce_N += weight * s.infraredForce_N;
+    infraredTorque_Nm += weight * s.infraredTorque_Nm;
+    c.infraredPooled_W += weight * s.infraredPooled_W;
   }
 
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
@@ -160,6 +180,8 @@ struct alignas(64) Accumulator {
   void add(const Accumulator& o) {
     force_N += o.force_N;
     torque_Nm += o.torque_Nm;
+    infraredForce_N += o.infraredForce_N;
+    infraredTorque_Nm += o.infraredTorque_Nm;
     rays += o.rays;
     primaryRays += o.primaryRays;
     samples += o.samples;
@@ -179,6 +201,7 @@ struct alignas(64) Accumulator {
       components[i].pooled_W += o.components[i].pooled_W;
       components[i].emitterForce_N += o.components[i].emitterForce_N;
       components[i].emitterTorque_Nm += o.components[i].emitterTorque_Nm;
+      components[i].infraredPooled_W += o.components[i].infraredPooled_W;
     }
     hits.insert(hits.end(), o.hits.begin(), o.hits.end());
     for (std::size_t i = 0; i < partials.size(); ++i) {

@@ -106,6 +106,16 @@ void SurfaceEmitters::addPartials(const Accumulator& total, const std::vector<Ri
   }
 }
 
+void SurfaceEmitters::addInfraredPooled(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, ForcePart& infrared) const {
+  Vec3 f, t;
+  for (std::size_t c = 0; c < craft_.components.size(); ++c) {
+    if (craft_.components[c].thermal.kind != ThermalModel::Kind::Isothermal) continue;
+    isothermal_[c].recoil(total.components[c].infraredPooled_W, bodyFromComponent[c], craft_.centerOfMass_m, f, t);
+    infrared.force_N += f;
+    infrared.torque_Nm += t;
+  }
+}
+
 void SurfaceEmitters::add(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const std::vector<Rigid3>& bodyFromGroup,
                           bool traced, SrpResult& r) const {
   const Vec3& cm = craft_.centerOfMass_m;

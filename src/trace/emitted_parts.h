@@ -21,6 +21,10 @@ class SurfaceEmitters {
   void add(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, const std::vector<Rigid3>& bodyFromGroup,
            bool traced, SrpResult& r) const;
 
+  /// Adds to `infrared` the recoil of what the isothermal components pooled of the infrared
+  /// response (TraceSettings::infraredResponse), emitted as they emit the sunlight's.
+  void addInfraredPooled(const Accumulator& total, const std::vector<Rigid3>& bodyFromComponent, ForcePart& infrared) const;
+
   /// The rays of that emission when thermal rays are on: `thermalRays` per pixel area (pitch^2) of
   /// each emitting surface, points drawn over it (surface_sampler.h), and one ray for a beam with a
   /// position. Deterministic in `seed`; launched `launchOffset_m` off the surface.

@@ -44,7 +44,8 @@ class PathTracer {
              const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr,
              const DerivativeEscapes* derivativeEscapes = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
-        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()), partials_(partials),
+        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
+        infraredPixelPower_W_(settings.infraredResponse ? pixelPower_W_ : 0.0), partials_(partials),
         derivativeEscapes_(derivativeEscapes),
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {}
 
@@ -81,7 +82,7 @@ class PathTracer {
   /// Whether the uniform array may tally its primary hits on flat triangles (facet_tally.h): no
   /// diffuse or thermal rays, or hit cloud, which need each pixel's own hit. (Partials are
   /// tallied too, so that carrying them changes no bit of the force.)
-  bool tallies() const { return settings_.diffuseRays == 0 && settings_.thermalRays == 0 && !recordHits_; }
+  bool tallies() const { return settings_.diffuseRays == 0 && settings_.thermalRays == 0 && !recordHits_ && !settings_.infraredResponse; }
 
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
   /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too. With
@@ -115,6 +116,7 @@ class PathTracer {
       f.origin = origin[lane];
       f.dir = pa_.dir;
       f.power_W = pixelPower_W_;
+      f.powerIR_W = infraredPixelPower_W_;
       f.bounce = 0;
       f.scattered = f.infrared = f.emitter = false;
       f.sink = 0;
@@ -186,6 +188,7 @@ class PathTracer {
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
+      f.powerIR_W = infraredPixelPower_W_;
       packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
@@ -226,6 +229,7 @@ class PathTracer {
     Vec3 normalLit_B;
     const Optics* optics;
     Interaction out;
+    double reflectedIR_W;  // the infrared response's specular reflection (0 without it)
     Reemission heat;   // what the hit re-emits (sunlight only)
     int material;      // of the lit side
   };
@@ -237,8 +241,8 @@ class PathTracer {
   /// With partials on, `dW` (count `nDW`) is the derivative of power_W, and the hit's derivative
   /// terms are booked too. A hit of zero power (derivative only) books nothing else.
   template <class Sink>
-  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, int bounce, bool infrared, bool emitter,
-                const PowerPartial* dW, std::uint32_t nDW, Sink& sink) const {
+  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, double powerIR_W, int bounce, bool infrared,
+                bool emitter, const PowerPartial* dW, std::uint32_t nDW, Sink& sink) const {
     const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
     const Component& component = craft_.components[hit.geomID];
     const bool front = dir.dot(h.frontNormal_B) < 0.0;
@@ -256,6 +260,31 @@ class PathTracer {
     }
     const Interaction out = interact(optics, kernelNormal, dir, power_W);
     const Vec3 arm = h.point_B - craft_.centerOfMass_m;
+    Interaction outIR{Vec3::Zero(), out.reflectedDir, 0.0};
+    Vec3 forceIR_N = Vec3::Zero();
+    double pooledIR_W = 0.0;
+    if (powerIR_W != 0.0) {
+      // The infrared response: the same ray, of infrared light, in the side's infrared optics;
+      // the heat it leaves is re-emitted under the thermal model, none turned into electricity.
+      const Optics& ir = infrared_.optics[static_cast<std::size_t>(material)];
+      outIR = interact(ir, kernelNormal, dir, powerIR_W);
+      forceIR_N = outIR.force_N;
+      if (component.thermal.on()) {
+        ThermalModel heatOnly = component.thermal;
+        heatOnly.electricalEfficiency = 0.0;
+        const double litShare = heatOnly.kind == ThermalModel::Kind::TwoSided ? infrared_.share(material, component.materialOf(hit.primID, !front)) : 1.0;
+        const Reemission heat = reemission(heatOnly, powerIR_W, powerIR_W * ir.absorbed(), litShare);
+        forceIR_N += heat.recoil_N(kernelNormal);
+        pooledIR_W = heat.pooled_W;
+      }
+    }
+    const auto withInfrared = [&](PathStep& step) {
+      if (powerIR_W == 0.0) return;
+      step.infraredLit = true;
+      step.infraredForce_N = forceIR_N;
+      step.infraredTorque_Nm = arm.cross(forceIR_N);
+      step.infraredPooled_W = pooledIR_W;
+    };
     const OutlineMesh& outline = outlines_[hit.geomID];
     const bool curved = outline.facetOf.empty() || h.smooth;
     const double absorbed_W = power_W * optics.absorbed();
@@ -266,16 +295,17 @@ class PathTracer {
       const HitForPartials hp{power_W, dW, nDW, &optics, material, component.materialOf(hit.primID, !front), hit.geomID, &component.thermal,
                               dir, kernelNormal, arm};
       bookHitPartials(hp, *partials_, craft_.materials, sink);
-      if (power_W == 0.0) return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
+      if (power_W == 0.0) return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, 0.0, Reemission{}, material};
     }
     if (!infrared && !component.thermal.on()) {  // sunlight on a surface that keeps what it absorbs: as ever
       const Vec3 torque = arm.cross(out.force_N);
       PathStep step{hit.instID, hit.geomID, surface, hit.primID, front, curved, bounce, out.force_N, torque, power_W, absorbed_W};
       step.smoothMesh = h.smooth;
+      withInfrared(step);
       sink.hit(step);
       if constexpr (Sink::kRecordsHits)
         if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, out.force_N, bounce, static_cast<int>(hit.geomID)});
-      return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, Reemission{}, material};
+      return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, outIR.reflectedPower_W, Reemission{}, material};
     }
     PathStep step{hit.instID, hit.geomID, surface, hit.primID, front, curved, bounce, out.force_N, arm.cross(out.force_N), power_W, absorbed_W};
     step.smoothMesh = h.smooth;
@@ -296,10 +326,11 @@ class PathTracer {
       step.pooled_W = heat.pooled_W;
     }
     step.thermal = true;
+    withInfrared(step);
     sink.hit(step);
     if constexpr (Sink::kRecordsHits)
       if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
-    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, heat, material};
+    return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, outIR.reflectedPower_W, heat, material};
   }
 
   /// A light path in flight: one lane of the packets the tracer casts. A pixel's own path is its
@@ -315,6 +346,7 @@ class PathTracer {
     std::uint16_t sink;  // which sink books the path
     PixelRng rng;  // a pixel path draws its scattered rays' seeds; a scattered ray its directions
     std::uint32_t partials = 0;  // entries of its power's derivative (partials on; pixel paths only)
+    double powerIR_W = 0.0;  // of the infrared response carried on the same path (pixel paths only)
   };
 
   /// The diffuse light of one hit of a pixel path, leaving as `diffuseRays` rays that share it; or
@@ -360,7 +392,7 @@ class PathTracer {
   /// reflection; a path of zero power goes on while it carries a derivative.
   template <class Sink>
   bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources, PowerPartial* dW) const {
-    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.bounce, f.infrared, f.emitter, dW, f.partials, sink);
+    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.powerIR_W, f.bounce, f.infrared, f.emitter, dW, f.partials, sink);
     const bool last = f.bounce >= settings_.bounces;
     // Re-emitted heat: traced from the hits of a pixel's own path as thermal rays, otherwise
     // counted in its recoil only; isothermal heat leaves the component afterwards (surface_emission.h).
@@ -411,7 +443,9 @@ class PathTracer {
       }
     } else {
       f.power_W = s.out.reflectedPower_W;
-      if (f.power_W == 0.0) return false;  // (negative only below specular 0: a finite difference's)
+      f.powerIR_W = s.reflectedIR_W;
+      // (negative only below specular 0: a finite difference's)
+      if (f.power_W == 0.0 && f.powerIR_W == 0.0) return false;
     }
     if (last) {
       sink.untraced(f.power_W);  // its momentum is already counted as leaving
@@ -463,7 +497,7 @@ class PathTracer {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];
         auto& sink = sinkOf(f.sink);
-        if (f.power_W != 0.0) sink.ray(false);  // a derivative-only ray is not counted
+        if (f.power_W != 0.0 || f.powerIR_W != 0.0) sink.ray(false);  // a derivative-only ray is not counted
         if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
           sink.escaped(f.power_W);
           packet.live[lane] = false;
@@ -554,6 +588,7 @@ class PathTracer {
   const TraceSettings& settings_;
   bool recordHits_;
   double pixelPower_W_;
+  double infraredPixelPower_W_;  // of the infrared response's pixel paths (TraceSettings::infraredResponse), else 0
   const ParameterIndex* partials_;
   const DerivativeEscapes* derivativeEscapes_;
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)

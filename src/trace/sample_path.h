@@ -34,6 +34,10 @@ class PathRecorder {
       path_->force_N += step.thermalForce_N;
       path_->torque_Nm += step.thermalTorque_Nm;
     }
+    if (step.infraredLit) {  // refinement follows the infrared response too
+      path_->force_N += step.infraredForce_N;
+      path_->torque_Nm += step.infraredTorque_Nm;
+    }
     path_->curved = path_->curved || step.curved;
     path_->smoothMesh = path_->smoothMesh || step.smoothMesh;
   }

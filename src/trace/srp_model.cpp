@@ -127,6 +127,10 @@ void detail::validateTrace(const Vec3& sun_B, const Vec3& articulationSun_B, con
   if (s.diffuseRays < 0) throw std::invalid_argument("the diffuse ray count must not be negative");
   if (s.thermalRays < 0) throw std::invalid_argument("the thermal ray count must not be negative");
   if (!(s.flux_Wpm2 > 0.0) || !std::isfinite(s.flux_Wpm2)) throw std::invalid_argument("the flux must be positive");
+  if (s.infraredResponse && (s.diffuseRays > 0 || s.thermalRays > 0 || s.partials))
+    throw std::invalid_argument(
+        "the infrared response is traced on the pixels' own specular paths only: trace it with diffuse_rays 0, thermal_rays 0 and "
+        "no partials");
   if (s.partials && (s.diffuseRays > 0 || s.thermalRays > 0))
     throw std::invalid_argument(
         "partials are not carried along diffuse or thermal rays (their Monte Carlo estimate would need its own random streams "
@@ -181,6 +185,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
                             const TraceExecution& execution) const {
   detail::validateTrace(sun_B, articulationSun_B, settings);
   if (settings.thermalRays > 0 && craft_.hasParts()) requireInfrared(craft_);
+  if (settings.infraredResponse) requireInfrared(craft_, "infrared light is absorbed with the emissivity of the side it strikes");
   const auto start = std::chrono::steady_clock::now();
   const Impl::Lease lease(*impl_);
   RayScene& scene = lease.scene();
@@ -284,6 +289,10 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   r.escapedPower_W = total.escaped_W;
   r.untracedPower_W = total.untraced_W;
   r.parts.reflection = {total.force_N, total.torque_Nm};
+  if (settings.infraredResponse) {
+    r.infrared = {total.infraredForce_N, total.infraredTorque_Nm};
+    impl_->surfaceEmitters.addInfraredPooled(total, scene.bodyFromComponent(), r.infrared);
+  }
   if (craft_.hasParts()) {
     // Thermal models and emitters add parts; without them the total is the reflection, bit for bit.
     r.thermal = craft_.hasThermal();

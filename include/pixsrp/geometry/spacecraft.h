@@ -76,7 +76,9 @@ struct Spacecraft {
 };
 
 /// Throws InputError, naming the spacecraft file, the material and its line, unless every material
-/// has an emissivity: the infrared rays of TraceSettings::thermalRays can strike any side.
-void requireInfrared(const Spacecraft& craft);
+/// has an emissivity: infrared (thermal rays, the infrared response) can strike any side; `why`
+/// ends the message.
+void requireInfrared(const Spacecraft& craft,
+                     const std::string& why = "thermal rays are absorbed with the emissivity of the side they strike");
 
 }  // namespace pixsrp

@@ -36,6 +36,15 @@ struct TraceSettings {
   /// (SrpResult::partials; docs/partials.md). The force itself is unchanged, bit for bit. Not
   /// with diffuse or thermal rays (std::invalid_argument).
   bool partials = false;
+  /// Also the response to infrared light of the same irradiance from the same direction, traced on
+  /// the same rays with a second kernel: each side's infrared optics (absorbed with its
+  /// emissivity, reflected specularly with its ir_specular, the rest diffusely), and the heat it
+  /// leaves re-emitted under the component's thermal model with no electrical efficiency (cells
+  /// make no power of infrared). Booked apart, in SrpResult::infrared; the force and everything
+  /// else are the sunlight's, as without it. The Earth's light is traced so (docs/earth-radiation.md).
+  /// Needs an emissivity on every material (InputError); not with diffuse or thermal rays or
+  /// partials (std::invalid_argument).
+  bool infraredResponse = false;
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   /// Adaptive refinement of the pixel array: the uniform array's result where anything changes

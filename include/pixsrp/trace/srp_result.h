@@ -66,6 +66,10 @@ struct SrpResult {
   std::vector<ComponentResult> components;
   std::vector<HitRecord> hits;            // only when asked for
   ForceParts parts;                       // reflection + thermal + emitters = force_N, torque_Nm
+  /// With TraceSettings::infraredResponse: the force and torque of infrared light of the flux's
+  /// irradiance from the same direction (its momentum and the recoil of the heat it leaves); not
+  /// in force_N. Its hits are not in the counts, the components or the power ledger.
+  ForcePart infrared;
   bool thermal = false;                   // the model re-radiates (some thermal model is on)
   bool emitters = false;                  // the model has emitters
   // Power ledger: incident + emitted = absorbed + escaped + untraced, to rounding.

@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(pixsrp_cli pixsrp.cpp cluster.cpp spin_commands.cpp)
+add_executable(pixsrp_cli pixsrp.cpp cluster.cpp spin_commands.cpp erp_command.cpp)
 set_target_properties(pixsrp_cli PROPERTIES OUTPUT_NAME pixsrp)
 target_link_libraries(pixsrp_cli PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal CLI11::CLI11 fmt::fmt pixsrp_warnings)
 if(PIXSRP_WITH_MPI)

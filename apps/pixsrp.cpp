@@ -32,6 +32,7 @@
 #include "cluster.h"
 #include "progress_bar.h"
 #include "spin_commands.h"
+#include "erp_command.h"
 #include "support/number_list.h"
 
 namespace {
@@ -356,6 +357,8 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   for (CLI::App* sweep : {epsCmd, gridCmd, dirsCmd}) runOptions.addTo(*sweep);
   app::SpinCommands spinCommands;
   spinCommands.addTo(app, common, runOptions);
+  app::ErpCommand erpCommand;
+  erpCommand.addTo(app, common);
 
   try {
     app.parse(argc, argv);
@@ -382,6 +385,7 @@ int run(app::Cluster& cluster, int argc, char** argv) {
   if (fitCmd->parsed()) return runFit(tablePath, fitOrder, fitOutput, fitQuiet);
   if (evalCmd->parsed()) return runEval(tablePath, evalSun, evalEps, distanceAu, evalMass, evalFlux, evalJson, evalPartials);
   if (check->parsed()) return runCheck(modelPath, checkStrict, silhouette, checkSun);
+  if (erpCommand.parsed()) return erpCommand.run(commandLine);
   return 1;
 }
 

@@ -27,3 +27,8 @@ target_link_libraries(pixsrp_bench_mesh PRIVATE pixsrp::pixsrp fmt::fmt pixsrp_w
 add_executable(pixsrp_bench_partials partials_cost.cpp)
 target_link_libraries(pixsrp_bench_partials PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_partials PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# Earth radiation pressure: one geometry against one SRP direction, the cap's rules, the EPS table.
+add_executable(pixsrp_bench_erp erp_cost.cpp)
+target_link_libraries(pixsrp_bench_erp PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
+target_compile_definitions(pixsrp_bench_erp PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

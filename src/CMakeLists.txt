@@ -37,6 +37,7 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   cluster/direction_run.cpp
   # earth: Earth radiation pressure, the cap's directions traced
   earth/earth_radiation.cpp
+  earth/erp_output.cpp
   # tables: hit clouds and reports (the table model and its formats are in pixsrp_eval)
   tables/hit_cloud.cpp
   tables/report.cpp

@@ -87,6 +87,7 @@ if(TARGET pixsrp_cli)
     set_tests_properties(docs.commands PROPERTIES TIMEOUT 900)
   endif()
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  add_test(NAME cli.erp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_erp.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()
 
 # An installed tree is usable from another CMake project through find_package(pixsrp CONFIG).

@@ -107,5 +107,19 @@ cp "$work/again.partials.csv" "$work/kept.partials.csv"
 cp "$work/kept.partials.csv" "$work/again.partials.csv"
 expect_bad "partials of another run" "partials are of another run: their pitch_m is '0.05', the table's '0.04'" "" eval "$work/again.csv" --eps 45 --partials
 
+# Earth radiation: every material needs an emissivity; the rule, the table and the Earth model's
+# options are checked before anything is traced.
+sed 's/gold/m/' "$work/badmat.yaml" >"$work/noir.yaml"
+expect_bad "erp without emissivity" "^$work/noir.yaml:3: error: material 'm' needs 'emissivity': the Earth's infrared" "" erp "$work/noir.yaml" --altitude-km 500 --sun 1,0,0
+sed 's/specular: 0.1}/specular: 0.1, emissivity: 0.8}/' "$work/noir.yaml" >"$work/ir.yaml"
+expect_bad "erp rings" "^erp: error: the cap's rings must be a multiple of 7" "" erp "$work/ir.yaml" --altitude-km 500 --sun 1,0,0 --cap-rings 8
+expect_bad "erp altitude" "^--altitude-km: error:" "" erp "$work/ir.yaml" --altitude-km -3 --sun 1,0,0
+expect_bad "erp table without -o" "^--eps-step: error: the EPS table needs -o" "" erp "$work/ir.yaml" --altitude-km 500 --eps-step 10
+expect_bad "erp table step" "^--eps-step: error: the EPS step must divide 180" "$work/erp.csv" erp "$work/ir.yaml" --altitude-km 500 --eps-step 7 -o "$work/erp.csv"
+expect_bad "erp knocke without a date" "^--earth: error: the Knocke Earth needs --date" "" erp "$work/ir.yaml" --altitude-km 500 --sun 1,0,0 --earth knocke
+expect_bad "erp knocke bad date" "^--date: error: date '2026-02-30': no such day" "" erp "$work/ir.yaml" --altitude-km 500 --earth knocke --date 2026-02-30 --subpoint-latlon 0,0
+expect_bad "erp knocke other sun" "^erp: error: the Sun of --sun is .* deg from the Earth's direction" "" erp "$work/ir.yaml" --altitude-km 500 --earth knocke --date 2026-03-20T12:00 --subpoint-latlon 0,0 --sun 0,0,1
+expect_bad "erp diffuse rays" "^erp: error: .*no --diffuse-rays" "" erp "$work/ir.yaml" --altitude-km 500 --sun 1,0,0 --diffuse-rays 2
+
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi
 exit $fail

@@ -76,9 +76,10 @@ ErpResult computeEarthRadiation(const SrpModel& model, const ErpGeometry& g, con
 std::vector<ErpResult> earthRadiationEpsTable(const SrpModel& model, double altitude_m, double step_deg, const EarthModel& earth,
                                               const TraceSettings& settings, const CapRule& rule, int threads,
                                               const std::function<void(std::size_t, std::size_t)>& progress) {
-  if (!(step_deg > 0.0) || !(step_deg <= 180.0)) throw std::invalid_argument("the EPS step must be in (0, 180] deg");
+  if (!(step_deg > 0.0) || !(step_deg <= 180.0) || std::abs(180.0 / step_deg - std::round(180.0 / step_deg)) > 1e-9)
+    throw std::invalid_argument("the EPS step must divide 180 deg");
   if (earth.kind() != EarthModel::Kind::Uniform) throw std::invalid_argument("the EPS table is of a uniform Earth (the Knocke Earth depends on where the spacecraft is)");
-  const auto count = static_cast<std::size_t>(std::floor(180.0 / step_deg + 1e-9)) + 1;
+  const auto count = static_cast<std::size_t>(std::lround(180.0 / step_deg)) + 1;
   std::vector<ErpResult> rows;
   for (std::size_t i = 0; i < count; ++i) {
     ErpGeometry g;

@@ -32,15 +32,26 @@ void ErpCommand::addTo(CLI::App& app, CommonOptions& common) {
   cmd_->add_option("--cap-rings", rings_, "Rings of the cap's quadrature (a multiple of 7)")->capture_default_str();
   cmd_->add_option("--cap-azimuths", azimuths_, "Azimuths of the cap's quadrature (even, >= 4)")->capture_default_str();
   cmd_->add_flag("--json", json_, "Print one JSON object (one geometry)");
+  cmd_->add_flag("--response", response_,
+                 "Write the response table that pixsrp::eval's ErpLookup evaluates at any geometry from --altitude-km up (with -o)");
+  cmd_->add_option("--response-rings", responseRings_, "Response table: nadir angles from 0 to the cap's edge")->capture_default_str();
+  cmd_->add_option("--response-azimuths", responseAzimuths_, "Response table: azimuths")->capture_default_str();
+  cmd_->add_option("--array-step-deg", arrayStep_deg_, "Response table: step of the arrays' angle [deg]")->capture_default_str();
+  cmd_->add_option("--edge-on-step-deg", edgeOnStep_deg_, "Response table: the step where the arrays are edge-on to the cap [deg]")
+      ->capture_default_str();
   common.addTo(*cmd_);
 }
 
 int ErpCommand::run(const std::string& commandLine) const {
   const CommonOptions& common = *common_;
-  if ((sun_ ? 1 : 0) + (epsStep_deg_ ? 1 : 0) + (earth_ == "knocke" && !sun_ && !epsStep_deg_ ? 1 : 0) != 1)
-    throw InputError("erp", 0, "give --sun X,Y,Z (one geometry) or --eps-step S -o TABLE (the EPS table)");
-  if (epsStep_deg_ && output_.empty()) throw InputError("--eps-step", 0, "the EPS table needs -o TABLE.csv");
-  if (!epsStep_deg_ && !output_.empty()) throw InputError("-o", 0, "-o goes with --eps-step (one geometry prints its result)");
+  if ((sun_ ? 1 : 0) + (epsStep_deg_ ? 1 : 0) + (response_ ? 1 : 0) + (earth_ == "knocke" && !sun_ && !epsStep_deg_ && !response_ ? 1 : 0) != 1)
+    throw InputError("erp", 0, "give --sun X,Y,Z (one geometry), --eps-step S -o TABLE (the EPS table) or --response -o TABLE (the response)");
+  if ((epsStep_deg_ || response_) && output_.empty())
+    throw InputError(response_ ? "--response" : "--eps-step", 0, response_ ? "the response table needs -o TABLE.csv" : "the EPS table needs -o TABLE.csv");
+  if (!epsStep_deg_ && !response_ && !output_.empty())
+    throw InputError("-o", 0, "-o goes with --eps-step or --response (one geometry prints its result)");
+  if (response_ && (earth_ != "uniform" || albedo_ || exitance_Wpm2_ || date_ || subpoint_))
+    throw InputError("--response", 0, "the response table holds no Earth model: ErpLookup takes one at each evaluation");
   if (!(*altitude_km_ > 0.0) || !std::isfinite(*altitude_km_)) throw InputError("--altitude-km", 0, "the altitude must be positive");
   if (common.diffuseRays > 0 || common.thermalRays > 0 || common.partials)
     throw InputError("erp", 0, "the Earth's light is traced on the pixels' specular paths: no --diffuse-rays, --thermal-rays or --partials");
@@ -89,6 +100,23 @@ int ErpCommand::run(const std::string& commandLine) const {
   TraceSettings settings = common.settings();
   const SrpModel model(common.loadForTracing(model_), common.threads);
   requireInfrared(model.spacecraft(), "the Earth's infrared is absorbed with the emissivity of the side it strikes");
+  if (response_) {
+    ProgressBar bar(common.quiet, "dirs/s", 1.0);
+    ErpResponseTable t;
+    try {
+      t = buildErpResponse(model, settings, setup.altitude_m, {responseRings_, responseAzimuths_, arrayStep_deg_, edgeOnStep_deg_}, rule,
+                           common.threads, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--response", 0, e.what());
+    }
+    bar.finish();
+    t.metadata.commandLine = commandLine;
+    writeFileAtomically(output_, [&](std::ostream& out) { writeErpResponseCsv(out, t); });
+    if (!common.quiet)
+      std::cerr << fmt::format("pixsrp: wrote the response ({} directions x {} array angles) to {}\n", t.grid.rings * t.grid.azimuths,
+                               t.articulation_deg.size(), output_);
+    return 0;
+  }
   if (epsStep_deg_) {
     if (!(*epsStep_deg_ > 0.0) || std::abs(180.0 / *epsStep_deg_ - std::round(180.0 / *epsStep_deg_)) > 1e-9)
       throw InputError("--eps-step", 0, fmt::format("the EPS step must divide 180 deg, not {}", *epsStep_deg_));

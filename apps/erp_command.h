@@ -24,7 +24,9 @@ class ErpCommand {
   std::optional<double> altitude_km_, epsStep_deg_, albedo_, exitance_Wpm2_;
   std::optional<std::string> sun_, date_, subpoint_;
   int rings_ = 7, azimuths_ = 8;
-  bool json_ = false;
+  bool json_ = false, response_ = false;
+  int responseRings_ = 15, responseAzimuths_ = 48;
+  double arrayStep_deg_ = 10.0, edgeOnStep_deg_ = 2.0;
 };
 
 }  // namespace pixsrp::app

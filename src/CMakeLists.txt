@@ -38,6 +38,7 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   # earth: Earth radiation pressure, the cap's directions traced
   earth/earth_radiation.cpp
   earth/erp_output.cpp
+  earth/erp_response_build.cpp
   # tables: hit clouds and reports (the table model and its formats are in pixsrp_eval)
   tables/hit_cloud.cpp
   tables/report.cpp
@@ -71,6 +72,7 @@ add_library(pixsrp_eval ${PIXSRP_LIBRARY_TYPE}
   sun.cpp
   earth/cap_quadrature.cpp
   earth/earth_model.cpp
+  earth/erp_response.cpp
   tables/fourier_json.cpp
   tables/table_csv.cpp
   tables/table_formats.cpp

@@ -41,6 +41,7 @@ add_executable(pixsrp_tests
   eval/test_spin_rate.cpp
   eval/test_fuzz_regressions.cpp
   earth/test_earth_radiation.cpp
+  earth/test_erp_lookup.cpp
 )
 target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_util.h
 target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
@@ -54,7 +55,7 @@ target_compile_definitions(pixsrp_tests PRIVATE
 # the checking build (sanitizers) runs every other test, whose code paths are the same ones, and
 # the golden outputs cover every primitive there (run_checked_suite.sh: ctest -LE long).
 set(PIXSRP_LONG_TESTS
-  "*ErrorShrinks*:*Converge*:*TendsTo*:*ErrorFalls*:SpinAverage.Element*:EdgeCases.MeshOfTwoMillionTriangles:Adaptive.MatchesUniform*")
+  "*ErrorShrinks*:*Converge*:*TendsTo*:*ErrorFalls*:SpinAverage.Element*:EdgeCases.MeshOfTwoMillionTriangles:Adaptive.MatchesUniform*:ErpLookup.MatchesTheDirectTrace*:ErpLookup.ReturnsTheTracedValues*")
 # A hang fails, not stalls the run.
 gtest_discover_tests(pixsrp_tests TEST_FILTER "-${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 gtest_discover_tests(pixsrp_tests TEST_FILTER "${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS long)

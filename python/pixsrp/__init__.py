@@ -167,6 +167,29 @@ class Model:
             articulation, s = _core.sun_from_eps(eps, 0.0), _core.sun_from_eps(eps, perturb_deg)
         return self._m.force(s, articulation, settings(**options), hits)
 
+    def erp(self, altitude_km: float, sun, *, earth: str = "uniform", albedo: float = 0.3, ir_exitance_Wpm2: float = 239.0,
+            date: Optional[str] = None, north_B=None, solar_Wpm2: float = DEFAULT_FLUX_Wpm2, cap_rings: int = 7, cap_azimuths: int = 8,
+            **options) -> dict:
+        """Earth radiation pressure at one nadir-pointing geometry, as ``pixsrp erp --sun``: the Earth at +Z_B, ``sun`` the
+        Sun in B. ``earth="knocke"`` needs ``date`` (ISO, UTC: the season) and ``north_B`` (the Earth's axis in B: the
+        latitudes). Returns ``force_N``, ``accel_mps2``, ``torque_Nm``, ``parts`` (``albedo``, ``ir``), ``directions`` and
+        ``estimated_error_N`` (docs/earth-radiation.md)."""
+        if earth not in ("uniform", "knocke"):
+            raise ValueError("earth must be 'uniform' or 'knocke'")
+        if earth == "knocke" and (date is None or north_B is None):
+            raise ValueError("the Knocke Earth needs date and north_B")
+        days = _core.knocke_days(_core.unix_days(date)) if earth == "knocke" else 0.0
+        north = _vectors(north_B if north_B is not None else (0.0, 0.0, 1.0), "north_B")
+        return self._m.erp(float(altitude_km) * 1e3, _vectors(sun, "sun"), earth, float(albedo), float(ir_exitance_Wpm2), days, north,
+                           float(solar_Wpm2), int(cap_rings), int(cap_azimuths), settings(**options))
+
+    def erp_response(self, path, min_altitude_km: float, *, rings: int = 15, azimuths: int = 48, array_step_deg: float = 10.0,
+                     edge_on_step_deg: float = 2.0, cap_rings: int = 7, cap_azimuths: int = 8, **options) -> int:
+        """Writes the response table :class:`ErpLookup` evaluates at any geometry from ``min_altitude_km`` up, as
+        ``pixsrp erp --response``; returns its entry count."""
+        return self._m.erp_response(os.fspath(path), float(min_altitude_km) * 1e3, int(rings), int(azimuths), float(array_step_deg),
+                                    float(edge_on_step_deg), int(cap_rings), int(cap_azimuths), settings(**options))
+
     def grid(self, step_deg: float = 2.5, *, checkpoint=None, resume: bool = False, **options) -> Table:
         """Lat/lon grid as ``pixsrp grid``: lon -180..180 (outer), lat -90..90 (inner), both ends included."""
         return self._m.sweep("grid", float(step_deg), 0.0, None, None, settings(**options), _path(checkpoint), resume)
@@ -292,6 +315,44 @@ class Lookup:
         return self._l.at_eps(e, self._distance(distance_m, distance_au), float(mass_kg), bool(partials))
 
 
+class ErpLookup:
+    """An Earth radiation response table (``pixsrp erp --response``) loaded once and evaluated as an orbit-determination code
+    does (``pixsrp::eval``'s ErpLookup): the cap's nodes of the direct trace, the response interpolated there; vectorised."""
+
+    def __init__(self, path):
+        self._l = _core.ErpLookup.load(os.fspath(path))
+
+    min_altitude_km = property(lambda self: self._l.min_altitude_m / 1e3, doc="The lowest altitude the table serves [km]")
+    mass_kg = property(lambda self: self._l.mass_kg)
+
+    def at_body(self, sun_B, altitude_km, *, earth: str = "uniform", albedo: float = 0.3, ir_exitance_Wpm2: float = 239.0,
+                date: Optional[str] = None, north_B=None, solar_Wpm2: float = DEFAULT_FLUX_Wpm2, mass_kg: float = 0.0) -> dict:
+        """Sun direction(s) in B (3 or n x 3) and altitude(s) [km] of a nadir-pointing spacecraft: ``{"accel_mps2",
+        "force_N", "torque_Nm", "parts": {"albedo": ..., "ir": ...}}`` of n x 3 arrays. ``earth="knocke"`` needs ``date``
+        and ``north_B`` (one vector, or one per Sun)."""
+        if earth not in ("uniform", "knocke"):
+            raise ValueError("earth must be 'uniform' or 'knocke'")
+        if earth == "knocke" and (date is None or north_B is None):
+            raise ValueError("the Knocke Earth needs date and north_B")
+        days = _core.knocke_days(_core.unix_days(date)) if earth == "knocke" else 0.0
+        north = _vectors(north_B if north_B is not None else (0.0, 0.0, 1.0), "north_B")
+        h = np.ascontiguousarray(np.asarray(altitude_km, float).reshape(-1) * 1e3)
+        return self._l.at_body(_vectors(sun_B, "sun_B"), h, earth, float(albedo), float(ir_exitance_Wpm2), days, north, float(solar_Wpm2),
+                               float(mass_kg))
+
+    def at_state(self, position_m, sun_position_m, *, yaw_deg=0.0, date: str = "2000-01-01T12:00", earth: str = "uniform",
+                 albedo: float = 0.3, ir_exitance_Wpm2: float = 239.0, mass_kg: float = 0.0) -> dict:
+        """From positions [m] of the spacecraft and the Sun in an Earth-centred inertial frame whose Z is the Earth's axis
+        (n x 3, or one Sun for all), the yaw [deg] about +Z_B from yaw steering, and the date (ISO, UTC; one for all)."""
+        if earth not in ("uniform", "knocke"):
+            raise ValueError("earth must be 'uniform' or 'knocke'")
+        r = _vectors(position_m, "position_m")
+        yaw = np.ascontiguousarray(np.radians(np.asarray(yaw_deg, float).reshape(-1)))
+        days = np.ascontiguousarray(np.full(1, _core.unix_days(date)))
+        return self._l.at_state(r, _vectors(sun_position_m, "sun_position_m"), yaw, days, earth, float(mass_kg), float(albedo),
+                                float(ir_exitance_Wpm2))
+
+
 def drift(spin_table, inertia_kgm2: float, spin_rpm: float, axis_radec=None, ecliptic_pole_north: Optional[bool] = None,
           start_day: float = 0.0, days: float = 365.25, distance_au: float = 1.0, step_day: float = 0.05,
           output_step_day: float = 1.0) -> dict:
@@ -312,7 +373,7 @@ def spin_rate(spin_table, inertia_kgm2: float, spin_rpm: float, days: float, sun
 
 
 __all__ = [
-    "AU_m", "FourierModel", "ForceResult", "InputError", "Lookup", "Model", "SpinTable", "SpinTableFile", "Table",
+    "AU_m", "ErpLookup", "FourierModel", "ForceResult", "InputError", "Lookup", "Model", "SpinTable", "SpinTableFile", "Table",
     "TraceSettings", "drift", "fit_fourier", "length_m", "read_spin_table", "read_table", "settings", "spin_rate",
     "sun_from_eps", "sun_from_latlon", "write_table",
 ]

@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "bindings.h"
+#include "pixsrp/earth/erp_response.h"
 #include "pixsrp/eval/spin_drift.h"
 #include "pixsrp/eval/spin_rate.h"
 #include "pixsrp/eval/spin_table.h"
@@ -87,7 +88,62 @@ std::vector<double> scalarsOf(const Vectors& a, std::size_t n, const char* what)
 
 }  // namespace
 
+/// n ERP values as {"accel_mps2", "force_N", "torque_Nm", "parts": {"albedo": {...}, "ir": {...}}}, n x 3 arrays.
+nb::dict erpDict(const std::vector<ErpValue>& v) {
+  const auto col = [&](Vec3 ErpValue::*m) { return vectorColumn(v, [&](const ErpValue& x) { return x.*m; }); };
+  nb::dict d, albedo, ir, parts;
+  d["accel_mps2"] = col(&ErpValue::accel_mps2), d["force_N"] = col(&ErpValue::force_N), d["torque_Nm"] = col(&ErpValue::torque_Nm);
+  albedo["accel_mps2"] = col(&ErpValue::albedoAccel_mps2), albedo["force_N"] = col(&ErpValue::albedoForce_N),
+  albedo["torque_Nm"] = col(&ErpValue::albedoTorque_Nm);
+  ir["accel_mps2"] = col(&ErpValue::irAccel_mps2), ir["force_N"] = col(&ErpValue::irForce_N), ir["torque_Nm"] = col(&ErpValue::irTorque_Nm);
+  parts["albedo"] = albedo, parts["ir"] = ir;
+  d["parts"] = parts;
+  return d;
+}
+
 void bindEval(nb::module_& m) {
+  m.def("unix_days", &unixDays, nb::arg("iso_date"), "Days from 1970-01-01 00:00 UTC to an ISO 8601 UTC date");
+  m.def("knocke_days", nb::overload_cast<double>(&knockeDays), nb::arg("unix_days"), "Days from the Knocke model's epoch, 1981-12-22 00:00 UTC");
+  nb::class_<ErpLookup>(m, "ErpLookup", "An Earth radiation response table, loaded once and evaluated as an OD code does (docs/earth-radiation.md)")
+      .def_static("load", &ErpLookup::load, nb::arg("path"))
+      .def_prop_ro("min_altitude_m", [](const ErpLookup& l) { return l.table().minAltitude_m; })
+      .def_prop_ro("mass_kg", [](const ErpLookup& l) { return l.table().metadata.mass_kg; })
+      .def(
+          "at_body",
+          [](const ErpLookup& l, const Vectors& suns, const Vectors& altitudes_m, const std::string& earthName, double albedo, double exitance,
+             double knockeDaysSinceReference, const Vectors& norths, double solar_Wpm2, double mass_kg) {
+            const std::vector<Vec3> s = vectorsOf(suns, "sun_B"), n = vectorsOf(norths, "north_B");
+            const std::vector<double> h = scalarsOf(altitudes_m, s.size(), "altitude_m");
+            if (n.size() != 1 && n.size() != s.size()) throw std::invalid_argument("north_B must be one vector or one per Sun");
+            const EarthModel earth = earthName == "knocke" ? EarthModel::knocke(knockeDaysSinceReference) : EarthModel::uniform(albedo, exitance);
+            std::vector<ErpValue> out(s.size());
+            {
+              nb::gil_scoped_release release;
+              for (std::size_t i = 0; i < s.size(); ++i) out[i] = l.atBody(s[i], h[i], earth, n[n.size() == 1 ? 0 : i], solar_Wpm2, mass_kg);
+            }
+            return erpDict(out);
+          },
+          nb::arg("sun_B"), nb::arg("altitude_m"), nb::arg("earth"), nb::arg("albedo"), nb::arg("ir_exitance_Wpm2"), nb::arg("knocke_days"),
+          nb::arg("north_B"), nb::arg("solar_Wpm2"), nb::arg("mass_kg"))
+      .def(
+          "at_state",
+          [](const ErpLookup& l, const Vectors& positions, const Vectors& sunPositions, const Vectors& yaw_rad, const Vectors& unix_days,
+             const std::string& earthName, double mass_kg, double albedo, double exitance) {
+            const std::vector<Vec3> r = vectorsOf(positions, "position_m"), sp = vectorsOf(sunPositions, "sun_position_m");
+            if (sp.size() != 1 && sp.size() != r.size()) throw std::invalid_argument("sun_position_m must be one vector or one per position");
+            const std::vector<double> yaw = scalarsOf(yaw_rad, r.size(), "yaw"), days = scalarsOf(unix_days, r.size(), "date");
+            const EarthModel::Kind kind = earthName == "knocke" ? EarthModel::Kind::Knocke : EarthModel::Kind::Uniform;
+            std::vector<ErpValue> out(r.size());
+            {
+              nb::gil_scoped_release release;
+              for (std::size_t i = 0; i < r.size(); ++i)
+                out[i] = l.atState(r[i], sp[sp.size() == 1 ? 0 : i], yaw[i], days[i], kind, mass_kg, albedo, exitance);
+            }
+            return erpDict(out);
+          },
+          nb::arg("position_m"), nb::arg("sun_position_m"), nb::arg("yaw_rad"), nb::arg("unix_days"), nb::arg("earth"), nb::arg("mass_kg"),
+          nb::arg("albedo"), nb::arg("ir_exitance_Wpm2"));
+
   nb::class_<SrpLookup>(m, "Lookup", "A grid, EPS table or Fourier model, loaded once and evaluated as an OD code does (see docs/library.md)")
       .def_static("load", &SrpLookup::load, nb::arg("path"), nb::arg("flux_Wpm2") = 0.0)
       .def_prop_ro("flux_Wpm2", &SrpLookup::flux_Wpm2)

@@ -16,6 +16,9 @@
 #include <filesystem>
 
 #include "bindings.h"
+#include "pixsrp/earth/earth_radiation.h"
+#include "pixsrp/earth/erp_response.h"
+#include "support/atomic_file.h"
 #include "support/atomic_file.h"
 #include "pixsrp/tables/hit_cloud.h"
 #include "pixsrp/geometry/model_check.h"
@@ -311,7 +314,52 @@ void bindModel(nb::module_& m) {
             return runSpinSweep(*s.model, spin, settings, {}, control);
           },
           nb::arg("axis"), nb::arg("phases"), nb::arg("gamma_step_deg"), nb::arg("settings"), nb::arg("checkpoint").none(),
-          nb::arg("resume"));
+          nb::arg("resume"))
+      .def(
+          "erp",
+          [](const Model& s, double altitude_m, const Vectors& sun, const std::string& earthName, double albedo, double exitance_Wpm2,
+             double knockeDaysSinceReference, const Vectors& north, double solar_Wpm2, int rings, int azimuths, const PyTraceSettings& settings) {
+            ErpGeometry g;
+            g.altitude_m = altitude_m;
+            g.sun_B = vectorsOf(sun, "sun").at(0).normalized();
+            g.north_B = vectorsOf(north, "north_B").at(0);
+            g.solar_Wpm2 = solar_Wpm2;
+            const EarthModel earth = earthName == "knocke" ? EarthModel::knocke(knockeDaysSinceReference) : EarthModel::uniform(albedo, exitance_Wpm2);
+            ErpResult r;
+            {
+              nb::gil_scoped_release release;
+              r = computeEarthRadiation(*s.model, g, earth, settings, {rings, azimuths}, settings.threads);
+            }
+            const auto part = [](const ErpPart& p) {
+              nb::dict d;
+              d["force_N"] = toNumpy(p.force_N), d["accel_mps2"] = toNumpy(p.accel_mps2), d["torque_Nm"] = toNumpy(p.torque_Nm);
+              return d;
+            };
+            nb::dict d = part(r.total);
+            nb::dict parts;
+            parts["albedo"] = part(r.albedo), parts["ir"] = part(r.ir);
+            d["parts"] = parts;
+            d["directions"] = r.nodes, d["estimated_error_N"] = r.estimatedError_N, d["cap_half_angle_deg"] = r.capHalfAngle_deg;
+            d["rays"] = r.rays, d["seconds"] = r.seconds;
+            return d;
+          },
+          nb::arg("altitude_m"), nb::arg("sun"), nb::arg("earth"), nb::arg("albedo"), nb::arg("ir_exitance_Wpm2"), nb::arg("knocke_days"),
+          nb::arg("north_B"), nb::arg("solar_Wpm2"), nb::arg("cap_rings"), nb::arg("cap_azimuths"), nb::arg("settings"))
+      .def(
+          "erp_response",
+          [](const Model& s, const std::string& path, double minAltitude_m, int rings, int azimuths, double arrayStep_deg, double edgeOnStep_deg,
+             int capRings, int capAzimuths, const PyTraceSettings& settings) {
+            ErpResponseTable t;
+            {
+              nb::gil_scoped_release release;
+              t = buildErpResponse(*s.model, settings, minAltitude_m, {rings, azimuths, arrayStep_deg, edgeOnStep_deg}, {capRings, capAzimuths},
+                                   settings.threads);
+            }
+            writeFileAtomically(path, [&](std::ostream& out) { writeErpResponseCsv(out, t); });
+            return t.articulation_deg.size() * static_cast<std::size_t>(rings * azimuths);
+          },
+          nb::arg("path"), nb::arg("min_altitude_m"), nb::arg("rings"), nb::arg("azimuths"), nb::arg("array_step_deg"),
+          nb::arg("edge_on_step_deg"), nb::arg("cap_rings"), nb::arg("cap_azimuths"), nb::arg("settings"));
 
   nb::register_exception_translator([](const std::exception_ptr& p, void*) {
     try {

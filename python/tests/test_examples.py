@@ -46,3 +46,9 @@ def test_estimate_optics(tmp_path):
     assert "mli.diffuse                    0.000e+00" in out  # insulated MLI: diffuse and absorbed recoil alike
     for name, (value, truth) in recovered.items():
         assert abs(value - truth) < 1e-10, name  # the same pixel array as the observations: recovered to rounding
+
+
+def test_erp_orbit(tmp_path):
+    out = run_example("erp_orbit.py", tmp_path / "erp.png", cwd=tmp_path)
+    assert "20200 km: mean radial SRP" in out and "500 km:" in out
+    assert (tmp_path / "erp.png").stat().st_size > 10000

@@ -65,6 +65,12 @@ run eps_thermal eps "$th" --step 10 --pitch 2cm -o "$out/eps10_thermal.csv" $q
 run grid_thermal_spad grid "$th" --step 30 --pitch 2cm --format spad --exclude emitters -o "$out/grid30_thermal.spo" $q
 run spin_thermal spin "$th" --axis 0,1,0 --phases 4 --gamma-step 30 --pitch 3cm -o "$out/spin_thermal.csv" $q
 run eval_thermal eval "$out/eps10_thermal.csv" --eps 47.5 --json
+# Earth radiation pressure (docs/earth-radiation.md): one geometry of each Earth, the EPS table,
+# a small response table.
+run erp_gnss erp "$th" --altitude-km 20200 --sun 0.6,0.1,-0.79 --pitch 3cm --json $q
+run erp_knocke erp "$th" --altitude-km 500 --earth knocke --date 2026-06-21T06:00 --subpoint-latlon 35,20 --pitch 3cm $q
+run erp_eps erp "$th" --altitude-km 500 --eps-step 30 --pitch 4cm -o "$out/erp_eps30.csv" $q
+run erp_response erp "$th" --altitude-km 20000 --response --response-rings 3 --response-azimuths 8 --array-step-deg 90 --edge-on-step-deg 45 --pitch 6cm -o "$out/erp_response.csv" $q
 
 # What may differ between runs of the same inputs: the version, the time, the command line and
 # the spin table's path (temporary), the folder the models are in, the tracing time.

@@ -9,6 +9,7 @@
 #include "pixsrp/constants.h"
 #include "pixsrp/earth/cap_quadrature.h"
 #include "pixsrp/earth/earth_model.h"
+#include "pixsrp/earth/erp_response.h"
 #include "pixsrp/trace/srp_model.h"
 
 namespace pixsrp {
@@ -60,5 +61,14 @@ ErpResult computeEarthRadiation(const SrpModel& model, const ErpGeometry& geomet
 std::vector<ErpResult> earthRadiationEpsTable(const SrpModel& model, double altitude_m, double step_deg, const EarthModel& earth,
                                               const TraceSettings& settings, const CapRule& rule = {}, int threads = 0,
                                               const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
+
+/// The response table pixsrp::eval's ErpLookup evaluates (erp_response.h): every direction of its
+/// grid over the nadir cone of `minAltitude_m` traced once per array angle with `settings`
+/// (unit irradiance, both kinds of light), on `threads` threads. The array angles are those of the
+/// model's sun-tracking groups, which must share one axis and one normal (std::invalid_argument
+/// otherwise); without any, one step. `rule` is the cap's rule the lookup will sum with.
+ErpResponseTable buildErpResponse(const SrpModel& model, const TraceSettings& settings, double minAltitude_m, const ErpResponseGrid& grid,
+                                  const CapRule& rule = {}, int threads = 0,
+                                  const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
 
 }  // namespace pixsrp

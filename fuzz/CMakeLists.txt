@@ -2,7 +2,7 @@
 # each for a few seconds from its seed corpus (fuzz/corpus/NAME) and replays every input in
 # fuzz/regressions/NAME (inputs that once crashed, kept so that they never do again).
 set(PIXSRP_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs in the test suite")
-foreach(name spacecraft csv_table spad fourier spin_table checkpoint lookup)
+foreach(name spacecraft csv_table spad fourier spin_table checkpoint lookup erp_response)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

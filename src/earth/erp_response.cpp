@@ -145,6 +145,8 @@ ErpResponseTable readErpResponseCsv(const std::string& text, const std::string& 
   }();
   if (header != want) throw InputError(file, headerLine, "the header is not an erp_response table's");
   const std::size_t count = t.articulation_deg.size() * static_cast<std::size_t>(t.grid.rings) * static_cast<std::size_t>(t.grid.azimuths);
+  if (count > text.size() / 24 + 1)  // a row is at least 18 cells: more entries than the file can hold
+    throw InputError(file, need("rings").second, fmt::format("the grid has {} entries, more than the file can hold", count));
   t.entries.reserve(count);
   while (std::getline(in, line)) {
     ++lineNo;

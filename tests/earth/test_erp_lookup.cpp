@@ -135,5 +135,16 @@ TEST(ErpLookup, FromAnOrbitState) {
   EXPECT_THROW(lookup.atBody(Vec3(0, 0, 1), 20'000e3, EarthModel::knocke(0.0), Vec3::Zero(), 1361.0), InputError);
 }
 
+TEST(ErpLookup, ThreadSafeEvaluation) {
+  const ErpLookup lookup(smallResponse());
+  const auto sunOf = [](int i) { return Vec3(std::sin(0.37 * i), std::cos(0.11 * i), std::sin(0.05 * i + 0.3)); };
+  const EarthModel knocke = EarthModel::knocke(3000.0);
+  std::vector<Vec3> serial(200), parallel(200);
+  for (int i = 0; i < 200; ++i) serial[i] = lookup.atBody(sunOf(i), 20'000e3 + 100.0 * i, knocke, Vec3(0, 0.6, 0.8), 1361.0).accel_mps2;
+#pragma omp parallel for num_threads(2)
+  for (int i = 0; i < 200; ++i) parallel[i] = lookup.atBody(sunOf(i), 20'000e3 + 100.0 * i, knocke, Vec3(0, 0.6, 0.8), 1361.0).accel_mps2;
+  EXPECT_EQ(serial, parallel);
+}
+
 }  // namespace
 }  // namespace pixsrp::test

@@ -111,6 +111,16 @@ def sun_from_eps(eps_deg, perturb_deg: float = 0.0) -> np.ndarray:
     return np.array([_core.sun_from_eps(x, float(perturb_deg)) for x in e.ravel()]).reshape(e.shape + (3,))
 
 
+def _earth_place(earth: str, date, north_B):
+    """The Knocke Earth's days from its epoch and the north pole in B (the uniform Earth needs neither)."""
+    if earth not in ("uniform", "knocke"):
+        raise ValueError("earth must be 'uniform' or 'knocke'")
+    if earth == "knocke" and (date is None or north_B is None):
+        raise ValueError("the Knocke Earth needs date and north_B")
+    days = _core.knocke_days(_core.unix_days(date)) if earth == "knocke" else 0.0
+    return days, _vectors(north_B if north_B is not None else (0.0, 0.0, 1.0), "north_B")
+
+
 class Model:
     """A spacecraft file (see docs/spacecraft-file.md), read, checked (errors refused; warnings too with ``strict``) and ready to trace.
 
@@ -174,12 +184,7 @@ class Model:
         Sun in B. ``earth="knocke"`` needs ``date`` (ISO, UTC: the season) and ``north_B`` (the Earth's axis in B: the
         latitudes). Returns ``force_N``, ``accel_mps2``, ``torque_Nm``, ``parts`` (``albedo``, ``ir``), ``directions`` and
         ``estimated_error_N`` (docs/earth-radiation.md)."""
-        if earth not in ("uniform", "knocke"):
-            raise ValueError("earth must be 'uniform' or 'knocke'")
-        if earth == "knocke" and (date is None or north_B is None):
-            raise ValueError("the Knocke Earth needs date and north_B")
-        days = _core.knocke_days(_core.unix_days(date)) if earth == "knocke" else 0.0
-        north = _vectors(north_B if north_B is not None else (0.0, 0.0, 1.0), "north_B")
+        days, north = _earth_place(earth, date, north_B)
         return self._m.erp(float(altitude_km) * 1e3, _vectors(sun, "sun"), earth, float(albedo), float(ir_exitance_Wpm2), days, north,
                            float(solar_Wpm2), int(cap_rings), int(cap_azimuths), settings(**options))
 
@@ -330,12 +335,7 @@ class ErpLookup:
         """Sun direction(s) in B (3 or n x 3) and altitude(s) [km] of a nadir-pointing spacecraft: ``{"accel_mps2",
         "force_N", "torque_Nm", "parts": {"albedo": ..., "ir": ...}}`` of n x 3 arrays. ``earth="knocke"`` needs ``date``
         and ``north_B`` (one vector, or one per Sun)."""
-        if earth not in ("uniform", "knocke"):
-            raise ValueError("earth must be 'uniform' or 'knocke'")
-        if earth == "knocke" and (date is None or north_B is None):
-            raise ValueError("the Knocke Earth needs date and north_B")
-        days = _core.knocke_days(_core.unix_days(date)) if earth == "knocke" else 0.0
-        north = _vectors(north_B if north_B is not None else (0.0, 0.0, 1.0), "north_B")
+        days, north = _earth_place(earth, date, north_B)
         h = np.ascontiguousarray(np.asarray(altitude_km, float).reshape(-1) * 1e3)
         return self._l.at_body(_vectors(sun_B, "sun_B"), h, earth, float(albedo), float(ir_exitance_Wpm2), days, north, float(solar_Wpm2),
                                float(mass_kg))

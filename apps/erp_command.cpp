@@ -94,7 +94,8 @@ int ErpCommand::run(const std::string& commandLine) const {
     }
     (void)capQuadrature(g.altitude_m, kEarthRadius_m, g.sun_B, {rings_, azimuths_});  // the rule checked before the model is read
   } catch (const std::invalid_argument& e) {
-    throw InputError(knocke && !date_->empty() && std::string(e.what()).starts_with("date") ? "--date" : "erp", 0, e.what());
+    const std::string what = e.what();
+    throw InputError(what.starts_with("date") ? "--date" : what.starts_with("the sub-point") ? "--subpoint-latlon" : "erp", 0, what);
   }
   const CapRule rule{rings_, azimuths_};
   TraceSettings settings = common.settings();

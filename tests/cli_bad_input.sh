@@ -119,6 +119,7 @@ expect_bad "erp table step" "^--eps-step: error: the EPS step must divide 180" "
 expect_bad "erp knocke without a date" "^--earth: error: the Knocke Earth needs --date" "" erp "$work/ir.yaml" --altitude-km 500 --sun 1,0,0 --earth knocke
 expect_bad "erp knocke bad date" "^--date: error: date '2026-02-30': no such day" "" erp "$work/ir.yaml" --altitude-km 500 --earth knocke --date 2026-02-30 --subpoint-latlon 0,0
 expect_bad "erp knocke other sun" "^erp: error: the Sun of --sun is .* deg from the Earth's direction" "" erp "$work/ir.yaml" --altitude-km 500 --earth knocke --date 2026-03-20T12:00 --subpoint-latlon 0,0 --sun 0,0,1
+expect_bad "erp knocke sub-point" "^--subpoint-latlon: error: the sub-point must have a latitude in \[-90, 90\]" "" erp "$work/ir.yaml" --altitude-km 500 --earth knocke --date 2026-03-20 --subpoint-latlon 95,0
 expect_bad "erp diffuse rays" "^erp: error: .*no --diffuse-rays" "" erp "$work/ir.yaml" --altitude-km 500 --sun 1,0,0 --diffuse-rays 2
 
 if [ "$fail" -eq 0 ]; then echo "cli bad input: all cases exit 2 with one line and no output file"; fi

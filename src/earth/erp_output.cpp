@@ -103,7 +103,8 @@ void writeErpTableCsv(std::ostream& out, const TableMetadata& metadata, const Er
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double eps = std::min(180.0, static_cast<double>(i) * step_deg);
     const Vec3 sun = sunFromEps(eps);
-    std::string line = fmt::format("{},{},{},{}", eps, sun.x(), sun.y(), sun.z());
+    const auto plain = [](double x) { return x == 0.0 ? 0.0 : x; };  // no -0
+    std::string line = fmt::format("{},{},{},{}", eps, plain(sun.x()), plain(sun.y()), plain(sun.z()));
     for (const ErpPart* p : {&rows[i].total, &rows[i].albedo, &rows[i].ir})
       for (const Vec3* v : {&p->force_N, &p->accel_mps2, &p->torque_Nm})
         for (int k = 0; k < 3; ++k) line += fmt::format(",{}", (*v)[k] == 0.0 ? 0.0 : (*v)[k]);

@@ -67,6 +67,12 @@ int ErpCommand::run(const std::string& commandLine) const {
   ErpGeometry g;
   g.altitude_m = setup.altitude_m;
   g.solar_Wpm2 = common.flux;
+  const auto givenSun = [&] {  // --sun, normalised
+    const auto v = parseNumberList(*sun_, 3, "--sun");
+    const Vec3 sun(v[0], v[1], v[2]);
+    if (!(sun.norm() > 1e-12)) throw InputError("--sun", 0, "the Sun vector must not be zero");
+    return Vec3(sun.normalized());
+  };
   try {
     if (knocke) {
       const double days = unixDays(*date_);
@@ -77,19 +83,13 @@ int ErpCommand::run(const std::string& commandLine) const {
       g.sun_B = place.sun_B;
       g.north_B = place.north_B;
       if (sun_) {
-        const auto v = parseNumberList(*sun_, 3, "--sun");
-        const Vec3 sun(v[0], v[1], v[2]);
-        if (!(sun.norm() > 1e-12)) throw InputError("--sun", 0, "the Sun vector must not be zero");
-        g.sun_B = sun.normalized();
+        g.sun_B = givenSun();
         g.north_B = northForSun(place, g.sun_B);
       }
     } else {
       setup.earth = EarthModel::uniform(albedo_.value_or(0.3), exitance_Wpm2_.value_or(239.0));
       if (sun_) {
-        const auto v = parseNumberList(*sun_, 3, "--sun");
-        const Vec3 sun(v[0], v[1], v[2]);
-        if (!(sun.norm() > 1e-12)) throw InputError("--sun", 0, "the Sun vector must not be zero");
-        g.sun_B = sun.normalized();
+        g.sun_B = givenSun();
       }
     }
     (void)capQuadrature(g.altitude_m, kEarthRadius_m, g.sun_B, {rings_, azimuths_});  // the rule checked before the model is read

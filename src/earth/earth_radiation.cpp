@@ -35,9 +35,7 @@ ErpResult computeEarthRadiation(const SrpModel& model, const ErpGeometry& g, con
   std::vector<Weights> weights;
   ErpResult out;
   for (const CapNode& n : cap.nodes) {
-    const double sinLat = earth.kind() == EarthModel::Kind::Knocke ? n.normal_B.dot(g.north_B) : 0.0;
-    const double albedo_Wpm2sr = n.day ? earth.albedo(sinLat) * g.solar_Wpm2 * n.normal_B.dot(g.sun_B) / std::numbers::pi : 0.0;
-    const double ir_Wpm2sr = earth.exitance_Wpm2(sinLat, g.solar_Wpm2) / std::numbers::pi;
+    const auto [albedo_Wpm2sr, ir_Wpm2sr] = earth.radiance(n.normal_B, n.day, g.sun_B, g.north_B, g.solar_Wpm2);
     out.irradianceAlbedo_Wpm2 += albedo_Wpm2sr * n.solidAngle_sr * n.toElement_B.z();
     out.irradianceIr_Wpm2 += ir_Wpm2sr * n.solidAngle_sr * n.toElement_B.z();
     if (albedo_Wpm2sr == 0.0 && ir_Wpm2sr == 0.0) continue;

@@ -240,9 +240,8 @@ ErpValue ErpLookup::atBody(const Vec3& sunIn_B, double altitude_m, const EarthMo
   const double articulation = across.norm() < 1e-12 ? 0.0 : std::atan2(normal.cross(across).dot(axis), normal.dot(across));
   Vec3 albedoF = Vec3::Zero(), albedoT = Vec3::Zero(), irF = Vec3::Zero(), irT = Vec3::Zero();
   forEachCapNode(altitude_m, kEarthRadius_m, sun_B, table_.rule, [&](const CapNode& n) {
-    const double sinLat = knocke ? n.normal_B.dot(north_B) : 0.0;
-    const double albedo = n.day ? earth.albedo(sinLat) * solar_Wpm2 * n.normal_B.dot(sun_B) / std::numbers::pi * n.solidAngle_sr : 0.0;
-    const double ir = earth.exitance_Wpm2(sinLat, solar_Wpm2) / std::numbers::pi * n.solidAngle_sr;
+    const EarthModel::Radiance L = earth.radiance(n.normal_B, n.day, sun_B, north_B, solar_Wpm2);
+    const double albedo = L.albedo_Wpm2sr * n.solidAngle_sr, ir = L.ir_Wpm2sr * n.solidAngle_sr;
     if (albedo == 0.0 && ir == 0.0) return;
     const ErpResponseEntry e = response(n.toElement_B, articulation);
     albedoF += albedo * e.visibleForce_N, albedoT += albedo * e.visibleTorque_Nm;

@@ -1,6 +1,7 @@
 #pragma once
 // What the Earth radiates (docs/earth-radiation.md): the fraction of sunlight it reflects (albedo)
 // and the infrared it emits (exitance), each element a Lambertian radiator. Eigen only.
+#include <numbers>
 #include <string>
 
 #include "pixsrp/vec.h"
@@ -41,6 +42,17 @@ class EarthModel {
   double uniformAlbedo() const { return albedo_; }
   double uniformExitance_Wpm2() const { return exitance_Wpm2_; }
   double daysSinceReference() const { return days_; }
+
+  /// The radiances [W/m^2/sr] towards the spacecraft of the element of outward unit normal
+  /// `normal_B`: reflected sunlight a E cos(zeta) / pi where the element is in `day` (0 on the night
+  /// side), and infrared M / pi. The Knocke Earth's latitude is that of `north_B`.
+  struct Radiance {
+    double albedo_Wpm2sr, ir_Wpm2sr;
+  };
+  Radiance radiance(const Vec3& normal_B, bool day, const Vec3& sun_B, const Vec3& north_B, double solar_Wpm2) const {
+    const double sinLat = kind_ == Kind::Knocke ? normal_B.dot(north_B) : 0.0;
+    return {day ? albedo(sinLat) * solar_Wpm2 * normal_B.dot(sun_B) / std::numbers::pi : 0.0, exitance_Wpm2(sinLat, solar_Wpm2) / std::numbers::pi};
+  }
 
  private:
   Kind kind_ = Kind::Uniform;

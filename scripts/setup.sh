@@ -27,9 +27,19 @@ cmake --build build --parallel "$(nproc)"
 # build-py/venv, with the test extras (pytest); scikit-build-core keeps its build tree in build-py/,
 # so that a second run rebuilds only what changed. The main test run runs its tests (python.pytest).
 # PIXSRP_PYTHON=0 skips it.
+# The Orekit adapter (java/, docs/orekit.md): built with Maven in build/java, its JUnit tests run
+# once here (which also fetches what the offline test run needs), when a JDK and Maven are here.
+# The Python package then carries its jar, and the extra `orekit` (orekit-jpype) is installed.
+extras="test"
+if command -v javac >/dev/null && command -v mvn >/dev/null; then
+  mvn -q -B -f java/pom.xml "-Dpixsrp.java.build=$PWD/build/java" package
+  extras="test,orekit"
+else
+  echo "setup: no JDK or no Maven: the Orekit adapter (java/, pixsrp.orekit) is not built; its tests will skip"
+fi
 if [ "${PIXSRP_PYTHON:-1}" != 0 ]; then
   [ -x build-py/venv/bin/python ] || python3 -m venv build-py/venv
-  build-py/venv/bin/python -m pip install -q --disable-pip-version-check ".[test]"
+  build-py/venv/bin/python -m pip install -q --disable-pip-version-check ".[$extras]"
 fi
 
 # The checking build: the library, tests and libFuzzer targets built with clang,

@@ -77,6 +77,12 @@ if(TARGET pixsrp_cli)
   if(NOT PIXSRP_SANITIZE)
     add_test(NAME python.pytest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)
     set_tests_properties(python.pytest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    # The Orekit adapter (docs/orekit.md): its JUnit tests, and Orekit propagations from Python. Each
+    # skips, saying why, without a JDK, Maven or orekit-jpype (exit 77; pytest's skip names the reason).
+    add_test(NAME java.orekit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_java.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(java.orekit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+    add_test(NAME python.orekit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli> python/tests/orekit)
+    set_tests_properties(python.orekit PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   endif()
   # Every table, fit, hit cloud and report of the bundled models, byte for byte (golden/).
   add_test(NAME golden.outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)

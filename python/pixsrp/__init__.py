@@ -288,7 +288,8 @@ class Lookup:
     def __init__(self, path, flux_Wpm2: float = 0.0):
         """``flux_Wpm2``: the irradiance at 1 AU your force model assumes; a SPAD file's area vectors become forces at it
         (0: 1361 W/m^2), a pixsrp table's forces are scaled to it from the flux they were traced at (0: as traced)."""
-        self._l = _core.Lookup.load(os.fspath(path), float(flux_Wpm2))
+        self.path = os.fspath(path)
+        self._l = _core.Lookup.load(self.path, float(flux_Wpm2))
 
     kind = property(lambda self: self._l.kind)
     flux_Wpm2 = property(lambda self: self._l.flux_Wpm2, doc="The irradiance at 1 AU the forces are for [W/m^2]")

@@ -55,7 +55,7 @@ target_compile_definitions(pixsrp_tests PRIVATE
 # the checking build (sanitizers) runs every other test, whose code paths are the same ones, and
 # the golden outputs cover every primitive there (run_checked_suite.sh: ctest -LE long).
 set(PIXSRP_LONG_TESTS
-  "*ErrorShrinks*:*Converge*:*TendsTo*:*ErrorFalls*:SpinAverage.Element*:EdgeCases.MeshOfTwoMillionTriangles:Adaptive.MatchesUniform*:ErpLookup.MatchesTheDirectTrace*:ErpLookup.ReturnsTheTracedValues*")
+  "*ErrorShrinks*:*Converge*:*TendsTo*:*ErrorFalls*:SpinAverage.Element*:EdgeCases.MeshOfTwoMillionTriangles:Adaptive.MatchesUniform*:ErpLookup.MatchesTheDirectTrace*")
 # A hang fails, not stalls the run.
 gtest_discover_tests(pixsrp_tests TEST_FILTER "-${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 gtest_discover_tests(pixsrp_tests TEST_FILTER "${PIXSRP_LONG_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS long)

@@ -33,8 +33,9 @@ const ErpResponseTable& gnssResponse() {
   return t;
 }
 
-TEST(ErpLookup, ReturnsTheTracedValuesAtTheNodes) {
-  const ErpLookup lookup(gnssResponse());
+/// At the table's nodes the lookup returns the traced values (a part of the test below, which
+/// builds the same table: one build, one process).
+void expectTracedValuesAtNodes(const ErpLookup& lookup) {
   const auto& t = lookup.table();
   TraceSettings s = coarse();
   s.flux_Wpm2 = 1.0;
@@ -55,11 +56,12 @@ TEST(ErpLookup, ReturnsTheTracedValuesAtTheNodes) {
   }
 }
 
-TEST(ErpLookup, MatchesTheDirectTraceAtRandomGeometries) {
+TEST(ErpLookup, MatchesTheDirectTraceAtNodesAndRandomGeometries) {
+  const ErpLookup lookup(gnssResponse());
+  expectTracedValuesAtNodes(lookup);
   // Random Suns, altitudes from the table's lowest to 24 000 km, both Earths: within 1e-3 of the
   // direct trace of the same cap nodes (the response between the grid's directions and array
   // angles is interpolated).
-  const ErpLookup lookup(gnssResponse());
   std::mt19937_64 rng(20);
   std::uniform_real_distribution<double> uni(-1.0, 1.0), alt(19'000e3, 24'000e3);
   double worst = 0.0;

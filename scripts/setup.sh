@@ -23,10 +23,6 @@ fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$(nproc)"
 
-# The Python package: `pip install .` into a virtual environment of its own,
-# build-py/venv, with the test extras (pytest); scikit-build-core keeps its build tree in build-py/,
-# so that a second run rebuilds only what changed. The main test run runs its tests (python.pytest).
-# PIXSRP_PYTHON=0 skips it.
 # The Orekit adapter (java/, docs/orekit.md): built with Maven in build/java, its JUnit tests run
 # once here (which also fetches what the offline test run needs), when a JDK and Maven are here.
 # The Python package then carries its jar, and the extra `orekit` (orekit-jpype) is installed.
@@ -37,6 +33,11 @@ if command -v javac >/dev/null && command -v mvn >/dev/null; then
 else
   echo "setup: no JDK or no Maven: the Orekit adapter (java/, pixsrp.orekit) is not built; its tests will skip"
 fi
+
+# The Python package: `pip install .` into a virtual environment of its own,
+# build-py/venv, with the test extras (pytest); scikit-build-core keeps its build tree in build-py/,
+# so that a second run rebuilds only what changed. The main test run runs its tests (python.pytest).
+# PIXSRP_PYTHON=0 skips it.
 if [ "${PIXSRP_PYTHON:-1}" != 0 ]; then
   [ -x build-py/venv/bin/python ] || python3 -m venv build-py/venv
   build-py/venv/bin/python -m pip install -q --disable-pip-version-check ".[$extras]"

@@ -116,12 +116,9 @@ def TableRadiationSensitive(table, nominal: Optional[Mapping[str, float]] = None
     y exceeds this fraction of its length is refused."""
     Java = _java("org.pixsrp.orekit.TableRadiationSensitive")
     t = table if _is_java_table(table) else load_table(table)
-    if nominal is None:
-        return Java(t)
-    HashMap = _java("java.util.HashMap")
-    m = HashMap()
+    m = _java("java.util.HashMap")()
     Double = _java("java.lang.Double")
-    for k, v in nominal.items():
+    for k, v in (nominal or {}).items():
         m.put(str(k), Double(float(v)))
     return Java(t, m, float(max_sun_y))
 

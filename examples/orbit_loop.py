@@ -8,6 +8,8 @@ Without a table it first computes a coarse grid of the bundled GNSS box-wing. Th
 (z to the Earth, y normal to the Sun), the Sun fixed in inertial space at 1 AU for the day. It prints how far the SRP
 moves the spacecraft against the same orbit without it, and how fast the table is evaluated one vector at a time and
 in bulk.
+
+Its functions (`propagate`, `srp_displacement`) are importable: python/tests/orekit checks Orekit against them.
 """
 
 import os

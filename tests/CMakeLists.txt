@@ -65,7 +65,13 @@ if(TARGET pixsrp_cli)
   add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:pixsrp_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   add_test(NAME cli.sweeps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
   add_test(NAME cli.spin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_spin.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
-  add_test(NAME cli.checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+  if(PIXSRP_SANITIZE)
+    set(PIXSRP_CHECKPOINT_PITCH 3cm)  # eight sweeps under the sanitizers: 1 cm took 8.6 min there
+  else()
+    set(PIXSRP_CHECKPOINT_PITCH 1cm)
+  endif()
+  add_test(NAME cli.checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_checkpoint.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models
+                                       ${PIXSRP_CHECKPOINT_PITCH})
   # Distributed sweeps under mpirun: the main build only (OpenMPI's own allocations would be
   # reported by the checking build's leak checker).
   if(PIXSRP_WITH_MPI AND NOT PIXSRP_SANITIZE)

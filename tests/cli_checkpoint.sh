@@ -3,14 +3,18 @@
 # in one line, exits 128 + the signal, writes no table and keeps what it traced; one killed by
 # SIGKILL leaves a checkpoint that resumes; every resumed table equals the uninterrupted one
 # (metadata lines aside); checkpoints that cannot be used are refused with exit status 2.
+# cli_checkpoint.sh PIXSRP MODELS [PITCH]: PITCH 1cm (default), or 3cm in the checking build, where
+# the sanitizers make each of its eight sweeps about 13 times slower.
 set -u
 pixsrp=$1
 models=$2
+pitch=${3:-1cm}
+pitch_m=$(awk -v p="${pitch%cm}" 'BEGIN { print p / 100 }')
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
 model="$models/gnss_boxwing.yaml"
-base=(grid "$model" --step 10 --pitch 1cm)  # 703 rows, 631 directions (the poles once each)
+base=(grid "$model" --step 10 --pitch "$pitch")  # 703 rows, 631 directions (the poles once each)
 args=("${base[@]}" --quiet)
 run() { "$@" >"$work/out" 2>"$work/err" || { echo "FAIL: $*"; cat "$work/err"; fail=1; }; }
 # The table without its metadata lines (command line, time: they differ between runs).
@@ -77,10 +81,10 @@ pid=$!
 wait_for_records 5
 kill -TERM "$pid"
 wait "$pid"
-expect_bad "a checkpoint of another pitch" "run.ckpt: error: the checkpoint is of another run: its pitch_m is '0.01', this run's is '0.02'" \
+expect_bad "a checkpoint of another pitch" "run.ckpt: error: the checkpoint is of another run: its pitch_m is '$pitch_m', this run's is '0.02'" \
   "$work/y.csv" grid "$model" --step 10 --pitch 2cm --quiet -o "$work/y.csv" --checkpoint "$work/run.ckpt" --resume
 expect_bad "a checkpoint of another grid" "the checkpoint is of another run: its sweep is 'latlon_grid step_deg=10'" \
-  "$work/y.csv" grid "$model" --step 15 --pitch 1cm --quiet -o "$work/y.csv" --checkpoint "$work/run.ckpt" --resume
+  "$work/y.csv" grid "$model" --step 15 --pitch "$pitch" --quiet -o "$work/y.csv" --checkpoint "$work/run.ckpt" --resume
 expect_bad "a table in a directory that is not there" "-o: error: cannot write '.*/nowhere/t.csv': the directory '.*/nowhere' does not exist" \
   "" "${args[@]}" -o "$work/nowhere/t.csv"
 expect_bad "a checkpoint in a directory that is not there" "--checkpoint: error: cannot write .*the directory .* does not exist" \

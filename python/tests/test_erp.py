@@ -20,10 +20,13 @@ def test_erp_equals_the_command_line(cli):
     assert got["directions"] == want["quadrature"]["directions"]
 
 
-def test_lookup_within_1e3_of_the_trace(tmp_path):
+def test_lookup_follows_the_trace(tmp_path):
+    # A small response table (5 x 12 directions, 30 deg array steps): within 2e-2 of the direct trace, which a
+    # wrong frame or a mixed-up part would miss by far. The default grid's 1e-3 is the C++ test's
+    # (ErpLookup.MatchesTheDirectTraceAtNodesAndRandomGeometries, label long), which takes a minute to trace it.
     model = pixsrp.Model(MODEL)
     path = tmp_path / "response.csv"
-    model.erp_response(path, 20000, rings=15, azimuths=48, array_step_deg=10, edge_on_step_deg=2, pitch="8cm")
+    model.erp_response(path, 20000, rings=5, azimuths=12, array_step_deg=30, edge_on_step_deg=10, pitch="8cm")
     lookup = pixsrp.ErpLookup(path)
     assert lookup.min_altitude_km == pytest.approx(20000)
     rng = np.random.default_rng(3)
@@ -32,7 +35,7 @@ def test_lookup_within_1e3_of_the_trace(tmp_path):
     values = lookup.at_body(suns, 20200.0)
     for sun, f in zip(suns, values["force_N"]):
         direct = model.erp(20200, sun, pitch="8cm")["force_N"]
-        assert np.linalg.norm(f - direct) < 1e-3 * np.linalg.norm(direct)
+        assert np.linalg.norm(f - direct) < 2e-2 * np.linalg.norm(direct)
     # From an orbit state: the same as at_body in the state's frame; yaw turns the Sun about +Z_B.
     r = np.array([[16e6, -19e6, 10e6]])
     sun_pos = pixsrp.AU_m * np.array([0.2, 0.95, 0.24]) / np.linalg.norm([0.2, 0.95, 0.24])

@@ -124,10 +124,15 @@ def test_the_pixsrp_plot_command_draws_every_kind_of_file(boxwing, grid, models,
     boxwing.force(sun=[0, 0.3, 1], pitch="3cm", hits=True).write_hits_ply(tmp_path / "hits.ply")
     cases = [(["grid.csv"], 1000, 750), (["grid.csv", "--quantity", "ay"], 1000, 750), (["eps.csv"], 1000, 750),
              (["dirs.csv"], 1000, 750), (["spin.csv"], 1000, 750), (["hits.ply"], 1000, 750), (["eps.csv", "--parts"], 1000, 750)]
-    for args, width, height in cases:
-        out = tmp_path / (args[0] + ".png")
-        done = run_plot(*[tmp_path / a if a.endswith((".csv", ".ply")) else a for a in args], "-o", out)
-        assert done.returncode == 0, done.stderr
+    # The installed command once (a process of its own starts matplotlib anew: 3-4 s), its entry point for the rest.
+    for n, (args, width, height) in enumerate(cases):
+        out = tmp_path / (args[0] + f"{n}.png")
+        argv = [str(tmp_path / a) if a.endswith((".csv", ".ply")) else a for a in args] + ["-o", str(out)]
+        if n == 0:
+            done = run_plot(*argv)
+            assert done.returncode == 0, done.stderr
+        else:
+            assert pixsrp.plot.main(argv) == 0
         expect_picture(mpimg.imread(out), width, height)
 
 

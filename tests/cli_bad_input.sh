@@ -106,6 +106,8 @@ cp "$work/again.partials.csv" "$work/kept.partials.csv"
 "$pixsrp" eps "$work/warm.yaml" --step 90 --pitch 4cm --quiet -o "$work/again.csv" >/dev/null 2>&1  # traced again, without
 cp "$work/kept.partials.csv" "$work/again.partials.csv"
 expect_bad "partials of another run" "partials are of another run: their pitch_m is '0.05', the table's '0.04'" "" eval "$work/again.csv" --eps 45 --partials
+grep -v '^90,' "$work/plain.csv" | grep -v '^180,' >"$work/onerow.csv"  # the EPS 0 row alone
+expect_bad "an eps table of one row" "^$work/onerow.csv: error: an eps table needs at least two rows, not 1" "" eval "$work/onerow.csv" --eps 0
 
 # Earth radiation: every material needs an emissivity; the rule, the table and the Earth model's
 # options are checked before anything is traced.

@@ -90,6 +90,8 @@ SrpLookup SrpLookup::fromTable(const SrpTable& t, const std::string& fileName, d
     }
   } else if (t.kind == SweepKind::Eps) {
     l.kind_ = Kind::Eps;
+    // Interpolation needs a pair of rows: one row alone left the stencil's lower row at -1.
+    if (t.rows.size() < 2) throw InputError(fileName, 0, fmt::format("an eps table needs at least two rows, not {}", t.rows.size()));
     for (const SweepRow& r : t.rows) {
       if (!l.eps_deg_.empty() && !(r.direction.eps_deg > l.eps_deg_.back()))
         throw InputError(fileName, 0, "the EPS angles of an eps table must increase down the table");

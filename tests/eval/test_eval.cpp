@@ -214,6 +214,13 @@ TEST(Eval, BadTables) {
   t = syntheticGrid(30.0);
   std::swap(t.rows[0], t.rows[1]);
   EXPECT_THROW(eval::SrpLookup::fromCsv(csvOf(t), "x.csv"), InputError);  // out of order
+  // An EPS table of one row cannot be interpolated (its stencil once read the row before the first).
+  SrpTable e;
+  e.kind = SweepKind::Eps;
+  e.step_deg = 5.0;
+  e.metadata.mass_kg = 10.0;
+  e.rows.push_back(rowOf(epsSweep(5.0)[0], Vec3::UnitX(), Vec3::UnitX() / 10.0, Vec3::Zero()));
+  EXPECT_THROW(eval::SrpLookup::fromCsv(csvOf(e), "one.csv"), InputError);
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN(), kInf = std::numeric_limits<double>::infinity();

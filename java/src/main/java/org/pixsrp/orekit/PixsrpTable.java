@@ -147,6 +147,9 @@ public final class PixsrpTable {
                 }
             }
         } else {
+            if (rows < 2) {
+                throw new TableFormatException(fileName, 0, "an eps table needs at least two rows, not " + rows);
+            }
             eps = new double[rows];
             for (int k = 0; k < rows; ++k) {
                 eps[k] = table.rows.get(k)[0];

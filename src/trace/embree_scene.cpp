@@ -125,6 +125,9 @@ std::vector<TrianglePlane> planesOf(const Shape& shape) {
   return planes;
 }
 
+/// The most triangles an articulated group of meshes may have to be flattened into the top scene.
+constexpr std::size_t kFlattenTriangles = 4096;
+
 void commit(RTCScene scene, bool robust) {
   rtcSetSceneFlags(scene, robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
@@ -160,20 +163,45 @@ RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<Outli
       addGeometry(top_.get(), c);
       staticBounds_.extend(bounds(craft.components[c].shape));
     }
+  flatInstance_.assign(static_cast<std::size_t>(nComponents), RTC_INVALID_GEOMETRY_ID);
   for (std::size_t k = 0; k < craft.articulations.size(); ++k) {
-    EmbreeScene group(device_.get());
+    const std::vector<int>& members = craft.articulations[k].components;
     Bounds3 b;
-    for (int c : craft.articulations[k].components) {
-      addGeometry(group.get(), c);
-      b.extend(bounds(craft.components[c].shape));
+    for (int c : members) b.extend(bounds(craft.components[c].shape));
+    groupBounds_.push_back(b);
+    flatOf_.emplace_back();
+    // Flattened, its meshes are rebuilt into the top scene's BVH at every pose: worth it for the
+    // few triangles of a solar array (an instance would cost every ray of the pass), not for a
+    // large mesh (about 2 us a triangle to build here: kFlattenTriangles costs at most ~8 ms).
+    std::size_t triangles = 0;
+    bool meshesOnly = true;
+    for (int c : members) {
+      const auto* mesh = std::get_if<TriangleMesh>(&craft.components[c].shape);
+      meshesOnly = meshesOnly && mesh;
+      if (mesh) triangles += mesh->size();
     }
+    if (meshesOnly && triangles <= kFlattenTriangles) {
+      for (int c : members) {
+        RTCGeometry geom = makeTriangles(device_.get(), std::get<TriangleMesh>(craft.components[c].shape), sceneOrigin_B_);
+        rtcCommitGeometry(geom);
+        rtcAttachGeometryByID(top_.get(), geom, static_cast<unsigned>(c));
+        auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, 0));
+        flatOf_.back().push_back(flat_.size());
+        flat_.push_back({c, geom, vertices});
+        flatInstance_[static_cast<std::size_t>(c)] = static_cast<unsigned>(static_cast<std::size_t>(nComponents) + k);
+      }
+      instances_.push_back(nullptr);
+      groups_.emplace_back();
+      continue;
+    }
+    EmbreeScene group(device_.get());
+    for (int c : members) addGeometry(group.get(), c);
     commit(group.get(), robust_);
     RTCGeometry inst = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, group.get());
     rtcAttachGeometryByID(top_.get(), inst, static_cast<unsigned>(nComponents + k));
     instances_.push_back(inst);
     groups_.push_back(std::move(group));
-    groupBounds_.push_back(b);
   }
   device_.check("building the scene");
   // Eight float ulps of the model's largest coordinate in the recentred frame: Embree's float test
@@ -185,7 +213,20 @@ RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<Outli
 }
 
 RayScene::~RayScene() {
-  for (RTCGeometry inst : instances_) rtcReleaseGeometry(inst);
+  for (RTCGeometry inst : instances_)
+    if (inst) rtcReleaseGeometry(inst);
+  for (const FlatComponent& f : flat_) rtcReleaseGeometry(f.geometry);
+}
+
+void RayScene::poseFlat(std::size_t flat, const Rigid3& sceneFromGroup) {
+  const FlatComponent& f = flat_[flat];
+  const TriangleMesh& mesh = std::get<TriangleMesh>(craft_.components[static_cast<std::size_t>(f.component)].shape);
+  for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
+    const Vec3 v = sceneFromGroup * mesh.vertices_m[i];
+    for (int k = 0; k < 3; ++k) f.vertices[3 * i + k] = static_cast<float>(v[k]);
+  }
+  rtcUpdateGeometryBuffer(f.geometry, RTC_BUFFER_TYPE_VERTEX, 0);
+  rtcCommitGeometry(f.geometry);
 }
 
 void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
@@ -195,6 +236,12 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   for (const auto& xf : bodyFromGroup) groupFromBody_.push_back(xf.inverse());
   posedBounds_ = staticBounds_;
   for (std::size_t k = 0; k < instances_.size(); ++k) {
+    posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
+    if (!instances_[k]) {  // flattened: its meshes' vertices, posed in double, in the recentred frame
+      const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k];
+      for (std::size_t flat : flatOf_[k]) poseFlat(flat, sceneFromGroup);
+      continue;
+    }
     // In the recentred frame: shift out of it, place the group, shift back.
     const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k] * Eigen::Translation3d(sceneOrigin_B_);
     const Eigen::Matrix<float, 3, 4> m = sceneFromGroup.matrix().topRows<3>().cast<float>();
@@ -203,7 +250,6 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
       for (int row = 0; row < 3; ++row) columnMajor[3 * col + row] = m(row, col);
     rtcSetGeometryTransform(instances_[k], 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, columnMajor);
     rtcCommitGeometry(instances_[k]);
-    posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
   }
   commit(top_.get(), robust_);
   device_.check("committing the scene");

@@ -73,9 +73,13 @@ struct UserGeometry {
   Vec3 sceneOrigin_B;
 };
 
-/// The spacecraft as Embree sees it. Embree geometry ID = component index, in the top scene for
-/// components fixed to the body and in the group's child scene for articulated ones; articulation
-/// k is instance `components.size() + k` of the top scene.
+/// The spacecraft as Embree sees it. Embree geometry ID = component index. Components fixed to the
+/// body are in the top scene. An articulated group of triangle meshes only is flattened: its
+/// meshes are in the top scene too, their vertices posed in double by setPose, so that Embree
+/// traverses one level (an instance costs its rays a transform and a second traversal). A group
+/// with a curved part stays a child scene, instance `components.size() + k` of the top scene for
+/// articulation k. Either way a hit on an articulated component is reported as that instance
+/// (hitInstance), so that the tracer's bookkeeping does not depend on which it was.
 class RayScene {
  public:
   /// `outlines` (one per component, outlineOf), when given, supply the smooth surfaces' corner
@@ -91,6 +95,12 @@ class RayScene {
   void setPose(const std::vector<Rigid3>& bodyFromGroup);
 
   RTCScene top() const { return top_.get(); }
+  /// The instance ID a hit on component `geomID` stands for: `components.size() + k` for a
+  /// component of articulation k, whether flattened or instanced; `embreeInstID` (invalid) for
+  /// one fixed to the body.
+  unsigned hitInstance(unsigned embreeInstID, unsigned geomID) const {
+    return embreeInstID != RTC_INVALID_GEOMETRY_ID ? embreeInstID : flatInstance_[geomID];
+  }
   const Spacecraft& craft() const { return craft_; }
   /// Where each component's own frame is in B for the present pose.
   const std::vector<Rigid3>& bodyFromComponent() const { return bodyFromComponent_; }
@@ -110,6 +120,15 @@ class RayScene {
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);
+  /// Writes flattened component c's vertices, posed by `sceneFromGroup`, into its Embree buffer.
+  void poseFlat(std::size_t flat, const Rigid3& sceneFromGroup);
+
+  /// An articulated mesh in the top scene: its Embree geometry and vertex buffer.
+  struct FlatComponent {
+    int component;
+    RTCGeometry geometry;
+    float* vertices;
+  };
   /// refine() in the frame the component is written in.
   SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
 
@@ -118,7 +137,10 @@ class RayScene {
   EmbreeDevice device_;
   EmbreeScene top_;
   std::vector<EmbreeScene> groups_;
-  std::vector<RTCGeometry> instances_;
+  std::vector<RTCGeometry> instances_;             // per articulation; null where flattened
+  std::vector<std::vector<std::size_t>> flatOf_;    // per articulation: its entries of flat_
+  std::vector<FlatComponent> flat_;
+  std::vector<unsigned> flatInstance_;              // per component: hitInstance of a flattened one, else invalid
   std::vector<Rigid3> bodyFromGroup_;
   std::vector<Rigid3> groupFromBody_;
   std::vector<Rigid3> bodyFromComponent_;

@@ -377,8 +377,9 @@ class PathTracer {
     return packet.dW.empty() ? nullptr : packet.dW.data() + static_cast<std::size_t>(lane) * partialRoom_;
   }
 
-  static EmbreeHit hitOf(const RTCRayHit16& rh, int lane) {
-    return {rh.hit.instID[0][lane], rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
+  EmbreeHit hitOf(const RTCRayHit16& rh, int lane) const {
+    const unsigned geomID = rh.hit.geomID[lane];
+    return {scene_.hitInstance(rh.hit.instID[0][lane], geomID), geomID, rh.hit.primID[lane], rh.ray.tfar[lane]};
   }
 
   /// Books the hit of flight f and sets up its next ray; false when the path ends here.

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
+#include "pixsrp/geometry/articulation.h"
 #include "pixsrp/geometry/silhouette.h"
 #include "test_util.h"
 
@@ -109,6 +111,46 @@ TEST(EdgeCases, RaysThroughSharedEdgesAndVerticesNeitherLeakNorDoubleCount) {
   const Spacecraft closed = craftOf({cube}, {kBlack}, {{0, 0}});
   const Vec3 s = Vec3(0.2, -0.5, 0.7).normalized();
   EXPECT_LT(relErr(traced(closed, s, 2.5e-3, false), -kP * (0.2 + 0.5 + 0.7) / Vec3(0.2, -0.5, 0.7).norm() * s), 1e-3);
+}
+
+TEST(EdgeCases, ArticulatedMeshFlattenedIntoTheSceneNeitherLeaksNorDoubleCounts) {
+  // A sun-tracking plate is a mesh the scene flattens into its top level, posed in double for
+  // each direction (embree_scene.h). Its pixels are those of the same plate baked in the body
+  // where the Sun turns it, one for one; cut finely or in two, its pixels meet exactly one
+  // triangle each; and it faces the Sun, F = -P A cos(beta) s with cos(beta) the Sun's length
+  // in the plane the plate turns in (X-Z).
+  //
+  // Turned out of the axes, the fine plate's rim is its edge vertices each rounded to float on
+  // its own: no longer one straight line, it takes up to a few pixels of 156 000 more or fewer
+  // than the coarse plate's four corners do (the baked plate the same, so no ray leaks
+  // through an edge; shared edges are watertight in Embree's robust mode).
+  const auto tracking = [](TriangleMesh plate) {
+    Spacecraft craft = craftOf({std::move(plate)}, {kBlack}, {{0, 0}});
+    Articulation a;
+    a.name = "wing";
+    a.components = {0};
+    a.axis = Vec3::UnitY();
+    a.normal = Vec3::UnitZ();
+    craft.articulations.push_back(a);
+    craft.components[0].articulation = 0;
+    return craft;
+  };
+  const Spacecraft coarse = tracking(squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0)), fine = tracking(finelyCutPlate(40));
+  for (const Vec3& s : {Vec3(Vec3(0.3, 0.0, 1.0).normalized()), Vec3(Vec3(0.3, 0.4, 1.0).normalized()), Vec3(Vec3(-0.6, 0.2, -0.7).normalized()),
+                        Vec3(Vec3(0.5, -0.3, -0.8).normalized())}) {
+    TraceSettings st;
+    st.pitch_m = 2.5e-3;
+    st.adaptive = false;
+    TriangleMesh baked = finelyCutPlate(40);
+    for (Vec3& v : baked.vertices_m) v = poseFor(fine, s)[0] * v;
+    const SrpResult a = SrpModel(coarse).compute(s, st), b = SrpModel(fine).compute(s, st),
+                    c = SrpModel(craftOf({baked}, {kBlack}, {{0, 0}})).compute(s, st);
+    EXPECT_EQ(b.hitsPerBounce[0], c.hitsPerBounce[0]) << s.transpose();
+    EXPECT_LT(relErr(b.force_N, c.force_N), 1e-12) << s.transpose();
+    EXPECT_LE(std::llabs(static_cast<long long>(a.hitsPerBounce[0]) - static_cast<long long>(b.hitsPerBounce[0])), 4) << s.transpose();
+    const double cosBeta = std::hypot(s.x(), s.z());
+    EXPECT_LT(relErr(b.force_N, -kP * cosBeta * s), 2e-3) << s.transpose();
+  }
 }
 
 TEST(EdgeCases, TinyPartAtATenthOfAMillimetre) {

@@ -26,13 +26,20 @@ struct PathStep {
   bool thermal = false;                // the thermal fields are set: a re-radiating hit, or infrared
   bool emitterRay = false;             // infrared of an emitter: its momentum is the emitters' part
   bool smoothMesh = false;             // a smooth surface of a mesh (curved too)
-  // The infrared response (TraceSettings::infraredResponse): the same hit of infrared light of the
-  // same power, the side's infrared optics in the kernel; its momentum and the recoil of the heat
-  // it leaves, and the heat an isothermal component pools of it.
-  bool infraredLit = false;
-  Vec3 infraredForce_N = Vec3::Zero();
-  Vec3 infraredTorque_Nm = Vec3::Zero();
-  double infraredPooled_W = 0.0;
+  /// Where a recorded step's InfraredHit is in its recorder's pool (PathRecorder), else kNoInfrared.
+  std::uint32_t infrared = kNoInfrared;
+  static constexpr std::uint32_t kNoInfrared = ~std::uint32_t{0};
+};
+
+/// The infrared response of one hit (TraceSettings::infraredResponse): the same hit of infrared
+/// light of the same power, the side's infrared optics in the kernel; its momentum and the recoil
+/// of the heat it leaves, and the heat an isothermal component pools of it. Booked beside its
+/// PathStep (sink.infrared() right after sink.hit()), and only when the response is traced, so
+/// that a step stays small on the ordinary trace's hot path.
+struct InfraredHit {
+  unsigned geomID;
+  Vec3 force_N, torque_Nm;
+  double pooled_W;
 };
 
 /// Aligned to a cache line so that threads filling neighbouring partial sums do not share one.
@@ -122,7 +129,6 @@ struct alignas(64) Accumulator {
     c.absorbed_W += s.absorbed_W;
     ++c.hits;
     if (s.thermal) addThermal(c, s, 1.0);
-    if (s.infraredLit) addInfrared(c, s, 1.0);
   }
 
   /// `count` pixels' worth of the same hit, when an adaptive block adds a sample in with `weight`.
@@ -138,18 +144,19 @@ struct alignas(64) Accumulator {
     c.absorbed_W += weight * s.absorbed_W;
     c.hits += count;
     if (s.thermal) addThermal(c, s, weight);
-    if (s.infraredLit) addInfrared(c, s, weight);
   }
 
-  void addInfrared(PerComponent& c, const PathStep& s, double weight) {
-    infraredForce_N += weight * s.infraredForce_N;
-    infraredTorque_Nm += weight * s.infraredTorque_Nm;
-    c.infraredPooled_W += weight * s.infraredPooled_W;
+  /// The infrared response of a hit, `weight` pixels' worth (1 on the uniform array).
+  void addInfrared(const InfraredHit& h, double weight) {
+    infraredForce_N += weight * h.force_N;
+    infraredTorque_Nm += weight * h.torque_Nm;
+    components[h.geomID].infraredPooled_W += weight * h.pooled_W;
   }
 
   // The sink interface of the path tracer (as PathRecorder): hits summed straight in.
   static constexpr bool kRecordsHits = true;
   void hit(const PathStep& s) { addHit(s); }
+  void infrared(const InfraredHit& h) { addInfrared(h, 1.0); }
   void escaped(double w) { escaped_W += w; }
   void untraced(double w) { untraced_W += w; }
   void ray(bool primary) {

@@ -28,6 +28,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
   bu_ = bu, bv_ = bv;
   pool_.clear();
   terms_.clear();
+  infrared_.clear();
   samples_.clear();
   slot_.fill(-1);
   squares_.assign(1, {0, 0, Footprint::kBlock, false});
@@ -45,7 +46,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
     }
     for (std::size_t k = 0; k < pendingX_.size(); k += 16) {
       const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
-      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_);
+      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_, infrared_);
     }
     for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
 
@@ -59,8 +60,8 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
         if (stands(centre, corners)) {
           const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
           const double m = static_cast<double>(pixels);
-          addPath(pool_, terms_, centre, 2.0 * m / 3.0, pixels, acc);
-          for (const SamplePath* p : corners) addPath(pool_, terms_, *p, m / 12.0, 0, acc);
+          addPath(pool_, terms_, infrared_, centre, 2.0 * m / 3.0, pixels, acc);
+          for (const SamplePath* p : corners) addPath(pool_, terms_, infrared_, *p, m / 12.0, 0, acc);
           continue;
         }
       }

@@ -59,6 +59,7 @@ class BlockTracer {
   std::vector<PathStep> pool_;
   std::vector<PartialTerm> terms_;                   // the samples' derivative terms (partials on)
   std::array<std::vector<PartialTerm>, 16> laneTerms_;  // a packet's, lane by lane, while it is traced
+  std::vector<InfraredHit> infrared_;                 // the samples' infrared responses (TraceSettings::infraredResponse)
   std::vector<SamplePath> samples_;
   FacetTally tally_;  // the uniform array's primary hits on flat triangles (facet_tally.h)
   std::array<int, kSlots * kSlots> slot_{};

@@ -152,11 +152,13 @@ class PathTracer {
   }
 
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
-  /// k is recorded into paths[k], its steps appended to `pool` in lane order, and its derivative
-  /// terms (partials on) to `termPool`, by way of `laneTerms`. Samples scatter no diffuse rays:
+  /// k is recorded into paths[k], its steps appended to `pool` in lane order, its derivative
+  /// terms (partials on) to `termPool`, by way of `laneTerms`, and its steps' infrared responses
+  /// (TraceSettings::infraredResponse) to `infraredPool`. Samples scatter no diffuse rays:
   /// refinement is used with diffuse rays off.
   void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths,
-                    std::vector<PartialTerm>& termPool, std::array<std::vector<PartialTerm>, 16>& laneTerms) const {
+                    std::vector<PartialTerm>& termPool, std::array<std::vector<PartialTerm>, 16>& laneTerms,
+                    std::vector<InfraredHit>& infraredPool) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -179,7 +181,7 @@ class PathTracer {
     for (int lane = 0; lane < n; ++lane) {
       laneTerms[static_cast<std::size_t>(lane)].clear();
       recorders[static_cast<std::size_t>(lane)] =
-          PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane], &laneTerms[static_cast<std::size_t>(lane)]);
+          PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane], &laneTerms[static_cast<std::size_t>(lane)], &infraredPool);
     }
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
@@ -218,6 +220,7 @@ class PathTracer {
     std::uint64_t count;
     static constexpr bool kRecordsHits = false;
     void hit(const PathStep& s) { acc.addHit(s, 1.0, count); }
+    void infrared(const InfraredHit& h) { acc.addInfrared(h, 1.0); }  // (tallies() is off with the response: never called)
     void partial(const PartialTerm& t) { acc.partial(t); }  // a term of the summed power: already N pixels' worth
     void escaped(double w) { acc.escaped(w); }              // the summed power too
     void untraced(double w) { acc.untraced(w); }
@@ -278,12 +281,9 @@ class PathTracer {
         pooledIR_W = heat.pooled_W;
       }
     }
-    const auto withInfrared = [&](PathStep& step) {
-      if (powerIR_W == 0.0) return;
-      step.infraredLit = true;
-      step.infraredForce_N = forceIR_N;
-      step.infraredTorque_Nm = arm.cross(forceIR_N);
-      step.infraredPooled_W = pooledIR_W;
+    // Booked right after the hit's own step, so that a recorder knows which step it belongs to.
+    const auto bookInfrared = [&]() {
+      if (powerIR_W != 0.0) sink.infrared(InfraredHit{hit.geomID, forceIR_N, arm.cross(forceIR_N), pooledIR_W});
     };
     const OutlineMesh& outline = outlines_[hit.geomID];
     const bool curved = outline.facetOf.empty() || h.smooth;
@@ -301,8 +301,8 @@ class PathTracer {
       const Vec3 torque = arm.cross(out.force_N);
       PathStep step{hit.instID, hit.geomID, surface, hit.primID, front, curved, bounce, out.force_N, torque, power_W, absorbed_W};
       step.smoothMesh = h.smooth;
-      withInfrared(step);
       sink.hit(step);
+      bookInfrared();
       if constexpr (Sink::kRecordsHits)
         if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, out.force_N, bounce, static_cast<int>(hit.geomID)});
       return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, outIR.reflectedPower_W, Reemission{}, material};
@@ -326,8 +326,8 @@ class PathTracer {
       step.pooled_W = heat.pooled_W;
     }
     step.thermal = true;
-    withInfrared(step);
     sink.hit(step);
+    bookInfrared();
     if constexpr (Sink::kRecordsHits)
       if (recordHits_) sink.hits.push_back({h.point_B, kernelNormal, Vec3(step.force_N + step.thermalForce_N), bounce, static_cast<int>(hit.geomID)});
     return {h.point_B + scene_.launchOffset_m() * normalLit, normalLit, &optics, out, outIR.reflectedPower_W, heat, material};

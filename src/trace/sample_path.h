@@ -24,8 +24,10 @@ struct SamplePath {
 class PathRecorder {
  public:
   PathRecorder() = default;
-  /// `terms`: where the path's derivative terms go (partials on), or null.
-  PathRecorder(PathStep* slots, SamplePath& path, std::vector<PartialTerm>* terms = nullptr) : slots_(slots), path_(&path), terms_(terms) {}
+  /// `terms`: where the path's derivative terms go (partials on), or null; `infrared`: where its
+  /// steps' infrared responses go (TraceSettings::infraredResponse), or null.
+  PathRecorder(PathStep* slots, SamplePath& path, std::vector<PartialTerm>* terms = nullptr, std::vector<InfraredHit>* infrared = nullptr)
+      : slots_(slots), path_(&path), terms_(terms), infrared_(infrared) {}
   void hit(const PathStep& step) {
     slots_[path_->count++] = step;
     path_->force_N += step.force_N;
@@ -34,12 +36,15 @@ class PathRecorder {
       path_->force_N += step.thermalForce_N;
       path_->torque_Nm += step.thermalTorque_Nm;
     }
-    if (step.infraredLit) {  // refinement follows the infrared response too
-      path_->force_N += step.infraredForce_N;
-      path_->torque_Nm += step.infraredTorque_Nm;
-    }
     path_->curved = path_->curved || step.curved;
     path_->smoothMesh = path_->smoothMesh || step.smoothMesh;
+  }
+  /// The infrared response of the step just recorded. Refinement follows it too.
+  void infrared(const InfraredHit& h) {
+    slots_[path_->count - 1].infrared = static_cast<std::uint32_t>(infrared_->size());
+    infrared_->push_back(h);
+    path_->force_N += h.force_N;
+    path_->torque_Nm += h.torque_Nm;
   }
   void escaped(double w) { path_->escaped_W += w; }
   void untraced(double w) { path_->untraced_W += w; }
@@ -54,6 +59,7 @@ class PathRecorder {
   PathStep* slots_ = nullptr;
   SamplePath* path_ = nullptr;
   std::vector<PartialTerm>* terms_ = nullptr;
+  std::vector<InfraredHit>* infrared_ = nullptr;
 };
 
 /// Whether two paths strike the same surfaces, on the same sides, in the same order, and end
@@ -70,11 +76,14 @@ inline bool sameSurfaces(const std::vector<PathStep>& pool, const SamplePath& a,
 
 /// Adds a recorded path into the sums, its force, torque and power scaled by `weight` (in pixels)
 /// and its hits counted `count` times.
-/// Its derivative terms (partials on) come from `terms`, with the same weight.
-inline void addPath(const std::vector<PathStep>& pool, const std::vector<PartialTerm>& terms, const SamplePath& p, double weight,
-                    std::uint64_t count, Accumulator& acc) {
+/// Its derivative terms (partials on) come from `terms`, and its steps' infrared responses from
+/// `infrared`, with the same weight.
+inline void addPath(const std::vector<PathStep>& pool, const std::vector<PartialTerm>& terms, const std::vector<InfraredHit>& infrared,
+                    const SamplePath& p, double weight, std::uint64_t count, Accumulator& acc) {
   for (std::uint32_t k = 0; k < p.count; ++k) {
-    acc.addHit(pool[p.first + k], weight, count);
+    const PathStep& step = pool[p.first + k];
+    acc.addHit(step, weight, count);
+    if (step.infrared != PathStep::kNoInfrared) acc.addInfrared(infrared[step.infrared], weight);
   }
   for (std::uint32_t k = 0; k < p.termCount; ++k) acc.addPartial(terms[p.termFirst + k], weight);
   acc.escaped_W += weight * p.escaped_W;

@@ -46,7 +46,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
     }
     for (std::size_t k = 0; k < pendingX_.size(); k += 16) {
       const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
-      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_, infrared_);
+      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_, infrared_, slots_);
     }
     for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
 

@@ -57,6 +57,7 @@ class BlockTracer {
   double torqueScale_m_;
   int bu_ = 0, bv_ = 0;
   std::vector<PathStep> pool_;
+  std::vector<PathStep> slots_;  // traceSamples' scratch room for a packet's paths
   std::vector<PartialTerm> terms_;                   // the samples' derivative terms (partials on)
   std::array<std::vector<PartialTerm>, 16> laneTerms_;  // a packet's, lane by lane, while it is traced
   std::vector<InfraredHit> infrared_;                 // the samples' infrared responses (TraceSettings::infraredResponse)

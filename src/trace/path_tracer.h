@@ -154,11 +154,12 @@ class PathTracer {
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
   /// k is recorded into paths[k], its steps appended to `pool` in lane order, its derivative
   /// terms (partials on) to `termPool`, by way of `laneTerms`, and its steps' infrared responses
-  /// (TraceSettings::infraredResponse) to `infraredPool`. Samples scatter no diffuse rays:
-  /// refinement is used with diffuse rays off.
+  /// (TraceSettings::infraredResponse) to `infraredPool`. `slots` is the caller's scratch room
+  /// for the paths while they are traced (grown once, never cleared). Samples scatter no diffuse
+  /// rays: refinement is used with diffuse rays off.
   void traceSamples(const double* x, const double* y, int n, std::vector<PathStep>& pool, SamplePath* paths,
                     std::vector<PartialTerm>& termPool, std::array<std::vector<PartialTerm>, 16>& laneTerms,
-                    std::vector<InfraredHit>& infraredPool) const {
+                    std::vector<InfraredHit>& infraredPool, std::vector<PathStep>& slots) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -173,15 +174,16 @@ class PathTracer {
     fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
     for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
-    // Lane k records into its own run of bounces + 1 steps of the pool (a sample path has no
-    // more), and the runs are closed up in lane order afterwards.
-    const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1, base = pool.size();
-    pool.resize(base + run * static_cast<std::size_t>(n));
+    // Lane k records into its own run of bounces + 1 slots (a sample path has no more steps),
+    // and the steps it took are appended to the pool in lane order afterwards. (The slots are
+    // scratch: setting aside and zeroing runs of the pool itself was half of this function's time.)
+    const std::size_t run = static_cast<std::size_t>(settings_.bounces) + 1;
+    if (slots.size() < 16 * run) slots.resize(16 * run);
     std::array<PathRecorder, 16> recorders;
     for (int lane = 0; lane < n; ++lane) {
       laneTerms[static_cast<std::size_t>(lane)].clear();
       recorders[static_cast<std::size_t>(lane)] =
-          PathRecorder(&pool[base + run * static_cast<std::size_t>(lane)], paths[lane], &laneTerms[static_cast<std::size_t>(lane)], &infraredPool);
+          PathRecorder(&slots[run * static_cast<std::size_t>(lane)], paths[lane], &laneTerms[static_cast<std::size_t>(lane)], &infraredPool);
     }
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
@@ -194,17 +196,14 @@ class PathTracer {
       packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
-    std::size_t end = base;
     for (int lane = 0; lane < n; ++lane) {
       SamplePath& p = paths[lane];
-      std::copy_n(pool.begin() + static_cast<std::ptrdiff_t>(base + run * static_cast<std::size_t>(lane)), p.count,
-                  pool.begin() + static_cast<std::ptrdiff_t>(end));
-      p.first = static_cast<std::uint32_t>(end);
-      end += p.count;
+      p.first = static_cast<std::uint32_t>(pool.size());
+      const auto from = slots.begin() + static_cast<std::ptrdiff_t>(run * static_cast<std::size_t>(lane));
+      pool.insert(pool.end(), from, from + p.count);
       p.termFirst = static_cast<std::uint32_t>(termPool.size());
       termPool.insert(termPool.end(), laneTerms[static_cast<std::size_t>(lane)].begin(), laneTerms[static_cast<std::size_t>(lane)].end());
     }
-    pool.resize(end);
   }
 
  private:

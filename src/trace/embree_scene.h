@@ -77,7 +77,8 @@ struct UserGeometry {
 /// body are in the top scene. An articulated group of triangle meshes only is flattened: its
 /// meshes are in the top scene too, their vertices posed in double by setPose, so that Embree
 /// traverses one level (an instance costs its rays a transform and a second traversal). A group
-/// with a curved part stays a child scene, instance `components.size() + k` of the top scene for
+/// with a curved part, or of more than 4 096 triangles (rebuilt at every pose), stays a child
+/// scene, instance `components.size() + k` of the top scene for
 /// articulation k. Either way a hit on an articulated component is reported as that instance
 /// (hitInstance), so that the tracer's bookkeeping does not depend on which it was.
 class RayScene {
@@ -120,7 +121,7 @@ class RayScene {
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);
-  /// Writes flattened component c's vertices, posed by `sceneFromGroup`, into its Embree buffer.
+  /// Writes the vertices of flat_[flat], posed by `sceneFromGroup`, into its Embree buffer.
   void poseFlat(std::size_t flat, const Rigid3& sceneFromGroup);
 
   /// An articulated mesh in the top scene: its Embree geometry and vertex buffer.

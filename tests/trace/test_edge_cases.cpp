@@ -142,7 +142,8 @@ TEST(EdgeCases, ArticulatedMeshFlattenedIntoTheSceneNeitherLeaksNorDoubleCounts)
     st.pitch_m = 2.5e-3;
     st.adaptive = false;
     TriangleMesh baked = finelyCutPlate(40);
-    for (Vec3& v : baked.vertices_m) v = poseFor(fine, s)[0] * v;
+    const Rigid3 wingPose = poseFor(fine, s)[0];
+    for (Vec3& v : baked.vertices_m) v = wingPose * v;
     const SrpResult a = SrpModel(coarse).compute(s, st), b = SrpModel(fine).compute(s, st),
                     c = SrpModel(craftOf({baked}, {kBlack}, {{0, 0}})).compute(s, st);
     EXPECT_EQ(b.hitsPerBounce[0], c.hitsPerBounce[0]) << s.transpose();

@@ -169,7 +169,6 @@ RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<Outli
     Bounds3 b;
     for (int c : members) b.extend(bounds(craft.components[c].shape));
     groupBounds_.push_back(b);
-    flatOf_.emplace_back();
     // Flattened, its meshes are rebuilt into the top scene's BVH at every pose: worth it for the
     // few triangles of a solar array (an instance would cost every ray of the pass), not for a
     // large mesh (about 2 us a triangle to build here: kFlattenTriangles costs at most ~8 ms).
@@ -186,7 +185,6 @@ RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<Outli
         rtcCommitGeometry(geom);
         rtcAttachGeometryByID(top_.get(), geom, static_cast<unsigned>(c));
         auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, 0));
-        flatOf_.back().push_back(flat_.size());
         flat_.push_back({c, geom, vertices});
         flatInstance_[static_cast<std::size_t>(c)] = static_cast<unsigned>(static_cast<std::size_t>(nComponents) + k);
       }
@@ -218,8 +216,7 @@ RayScene::~RayScene() {
   for (const FlatComponent& f : flat_) rtcReleaseGeometry(f.geometry);
 }
 
-void RayScene::poseFlat(std::size_t flat, const Rigid3& sceneFromGroup) {
-  const FlatComponent& f = flat_[flat];
+void RayScene::poseFlat(const FlatComponent& f, const Rigid3& sceneFromGroup) {
   const TriangleMesh& mesh = std::get<TriangleMesh>(craft_.components[static_cast<std::size_t>(f.component)].shape);
   for (std::size_t i = 0; i < mesh.vertices_m.size(); ++i) {
     const Vec3 v = sceneFromGroup * mesh.vertices_m[i];
@@ -235,13 +232,14 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
   groupFromBody_.clear();
   for (const auto& xf : bodyFromGroup) groupFromBody_.push_back(xf.inverse());
   posedBounds_ = staticBounds_;
+  // Flattened meshes: their vertices, posed in double, in the recentred frame.
+  for (const FlatComponent& f : flat_) {
+    const int k = craft_.components[static_cast<std::size_t>(f.component)].articulation;
+    poseFlat(f, Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[static_cast<std::size_t>(k)]);
+  }
   for (std::size_t k = 0; k < instances_.size(); ++k) {
     posedBounds_.extend(groupBounds_[k].transformed(bodyFromGroup[k]));
-    if (!instances_[k]) {  // flattened: its meshes' vertices, posed in double, in the recentred frame
-      const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k];
-      for (std::size_t flat : flatOf_[k]) poseFlat(flat, sceneFromGroup);
-      continue;
-    }
+    if (!instances_[k]) continue;  // flattened, posed above
     // In the recentred frame: shift out of it, place the group, shift back.
     const Rigid3 sceneFromGroup = Eigen::Translation3d(-sceneOrigin_B_) * bodyFromGroup[k] * Eigen::Translation3d(sceneOrigin_B_);
     const Eigen::Matrix<float, 3, 4> m = sceneFromGroup.matrix().topRows<3>().cast<float>();

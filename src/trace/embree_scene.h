@@ -121,15 +121,14 @@ class RayScene {
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);
-  /// Writes the vertices of flat_[flat], posed by `sceneFromGroup`, into its Embree buffer.
-  void poseFlat(std::size_t flat, const Rigid3& sceneFromGroup);
-
   /// An articulated mesh in the top scene: its Embree geometry and vertex buffer.
   struct FlatComponent {
     int component;
     RTCGeometry geometry;
     float* vertices;
   };
+  /// Writes the vertices of `f`, posed by `sceneFromGroup`, into its Embree buffer.
+  void poseFlat(const FlatComponent& f, const Rigid3& sceneFromGroup);
   /// refine() in the frame the component is written in.
   SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
 
@@ -139,7 +138,6 @@ class RayScene {
   EmbreeScene top_;
   std::vector<EmbreeScene> groups_;
   std::vector<RTCGeometry> instances_;             // per articulation; null where flattened
-  std::vector<std::vector<std::size_t>> flatOf_;    // per articulation: its entries of flat_
   std::vector<FlatComponent> flat_;
   std::vector<unsigned> flatInstance_;              // per component: hitInstance of a flattened one, else invalid
   std::vector<Rigid3> bodyFromGroup_;

@@ -47,6 +47,18 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   units.cpp
 )
 add_library(pixsrp::pixsrp ALIAS pixsrp)
+# The tracer's hot loops (a hit's refinement, the kernel, the sums) are written with Eigen's
+# fixed-size vectors. GCC declines to inline some of their small expressions (o + t d) into the
+# large functions that use them, and calls them out of line at every hit: 5 % of the instructions
+# of a 1 cm grid (docs/speed.md). Eigen lets its STRONG_INLINE be set; in the trace stage and the
+# curved shapes' intersections it is forced. The arithmetic is the same (no FMA in this target),
+# so are the results, to the bit.
+set_source_files_properties(
+  trace/block_tracer.cpp trace/embree_scene.cpp trace/footprint.cpp trace/mirror_escape.cpp trace/emitted_parts.cpp
+  trace/optics.cpp trace/outline.cpp trace/pixel_array.cpp trace/srp_model.cpp trace/surface_emission.cpp
+  trace/surface_sampler.cpp geometry/shapes/cone.cpp geometry/shapes/cylinder.cpp geometry/shapes/disc.cpp
+  geometry/shapes/paraboloid.cpp geometry/shapes/sphere.cpp geometry/shapes/triangle_mesh.cpp
+  PROPERTIES COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
 target_include_directories(pixsrp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

@@ -14,8 +14,6 @@ void BlockTracer::tracePixels(int ou, int ov, int s, Accumulator& acc, FacetTall
 
 void BlockTracer::traceUniform(int bu, int bv, Accumulator& acc) {
   bu_ = bu, bv_ = bv;
-  // The adaptive array's 4 x 4 squares (tracePixels) book hit by hit, as before: only the uniform
-  // array's sums are re-associated by the tally.
   FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
   tracePixels(0, 0, Footprint::kBlock, acc, tally);
   if (tally) {
@@ -32,6 +30,9 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
   samples_.clear();
   slot_.fill(-1);
   squares_.assign(1, {0, 0, Footprint::kBlock, false});
+  // The 4 x 4 squares traced pixel by pixel count their primary hits on flat triangles into the
+  // block's tally, booked once at the end, as the uniform array does.
+  FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
   // Breadth first, one level of the quadtree at a time, so that the sample rays of a level go to
   // Embree in packets of 16.
   while (!squares_.empty()) {
@@ -66,7 +67,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
         }
       }
       if (q.s <= kFinest) {
-        tracePixels(q.ou, q.ov, q.s, acc);
+        tracePixels(q.ou, q.ov, q.s, acc, tally);
         continue;
       }
       next_.push_back({q.ou, q.ov, h, false});
@@ -75,6 +76,10 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
       next_.push_back({q.ou + h, q.ov + h, h, false});
     }
     std::swap(squares_, next_);
+  }
+  if (tally) {
+    tracer_.bookTally(*tally, acc);
+    tally->clear();
   }
 }
 

@@ -41,10 +41,10 @@ class PathTracer {
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes, const PixelArray& pa,
-             const TraceSettings& settings, bool recordHits, const ParameterIndex* partials = nullptr,
+             const TraceSettings& settings, bool recordHits, bool tallyFacets, const ParameterIndex* partials = nullptr,
              const DerivativeEscapes* derivativeEscapes = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
-        settings_(settings), recordHits_(recordHits), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
+        settings_(settings), recordHits_(recordHits), tallyFacets_(tallyFacets), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
         infraredPixelPower_W_(settings.infraredResponse ? pixelPower_W_ : 0.0), partials_(partials),
         derivativeEscapes_(derivativeEscapes),
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {}
@@ -79,10 +79,13 @@ class PathTracer {
     follow(packet, [&](int) -> Sink& { return sink; });
   }
 
-  /// Whether the uniform array may tally its primary hits on flat triangles (facet_tally.h): no
-  /// diffuse or thermal rays, or hit cloud, which need each pixel's own hit. (Partials are
-  /// tallied too, so that carrying them changes no bit of the force.)
-  bool tallies() const { return settings_.diffuseRays == 0 && settings_.thermalRays == 0 && !recordHits_ && !settings_.infraredResponse; }
+  /// Whether the pixels traced one by one (the uniform array, the adaptive array's 4 x 4 squares)
+  /// may tally their primary hits on flat triangles (facet_tally.h): no diffuse or thermal rays,
+  /// hit cloud or infrared response, which need each pixel's own hit. (Partials are tallied too,
+  /// so that carrying them changes no bit of the force.)
+  bool tallies() const {
+    return tallyFacets_ && settings_.diffuseRays == 0 && settings_.thermalRays == 0 && !recordHits_ && !settings_.infraredResponse;
+  }
 
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
   /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too. With
@@ -587,6 +590,7 @@ class PathTracer {
   const PixelArray& pa_;
   const TraceSettings& settings_;
   bool recordHits_;
+  bool tallyFacets_;  // TraceExecution::tallyFacets
   double pixelPower_W_;
   double infraredPixelPower_W_;  // of the infrared response's pixel paths (TraceSettings::infraredResponse), else 0
   const ParameterIndex* partials_;

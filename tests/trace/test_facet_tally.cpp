@@ -1,7 +1,8 @@
-// The uniform array tallies its primary hits on flat triangles (src/trace/facet_tally.h): each
-// triangle booked once at its pixels' mean, with their summed power. That is the per-pixel sum
-// re-associated: the same rays, hits and ledger, and force, torque and power equal to rounding.
-// A run that records the hit cloud books every pixel itself, so it is the per-pixel reference.
+// The pixels traced one by one (the uniform array, the adaptive array's 4 x 4 squares) tally their
+// primary hits on flat triangles (src/trace/facet_tally.h): each triangle booked once at its
+// pixels' mean, with their summed power. That is the per-pixel sum re-associated: the same rays,
+// hits and ledger, and force, torque and power equal to rounding. A run that records the hit
+// cloud, or one with TraceExecution::tallyFacets off, books every pixel itself: the reference.
 #include <fmt/format.h>
 
 #include "pixsrp/geometry/spacecraft_loader.h"
@@ -42,6 +43,56 @@ TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
       EXPECT_NEAR(tallied.escapedPower_W, reference.escapedPower_W, 1e-12 * p);
       EXPECT_NEAR(tallied.untracedPower_W, reference.untracedPower_W, 1e-12 * p);
       EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
+    }
+  }
+}
+
+void expectSameTrace(const SrpResult& tallied, const SrpResult& reference) {
+  EXPECT_EQ(tallied.rays, reference.rays);
+  EXPECT_EQ(tallied.primaryRays, reference.primaryRays);
+  EXPECT_EQ(tallied.hitsPerBounce, reference.hitsPerBounce);
+  const double f = reference.force_N.norm(), t = reference.torque_Nm.norm() + f;
+  expectClose(tallied.force_N, reference.force_N, f, "force");
+  expectClose(tallied.torque_Nm, reference.torque_Nm, t, "torque");
+  for (std::size_t c = 0; c < reference.components.size(); ++c) {
+    EXPECT_EQ(tallied.components[c].hits, reference.components[c].hits);
+    expectClose(tallied.components[c].force_N, reference.components[c].force_N, f, reference.components[c].name);
+    expectClose(tallied.components[c].torque_Nm, reference.components[c].torque_Nm, t, reference.components[c].name);
+  }
+  const double p = reference.incidentPower_W;
+  EXPECT_NEAR(tallied.absorbedPower_W, reference.absorbedPower_W, 1e-12 * p);
+  EXPECT_NEAR(tallied.escapedPower_W, reference.escapedPower_W, 1e-12 * p);
+  EXPECT_NEAR(tallied.untracedPower_W, reference.untracedPower_W, 1e-12 * p);
+  EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
+}
+
+TEST(FacetTally, AdaptiveArrayEqualsPixelByPixelBooking) {
+  // The adaptive array's 4 x 4 squares along outline edges tally too: the same samples, squares and
+  // rays as booking each pixel, the sums equal to rounding. (At 5 mm three quarters of these
+  // models' primary rays are pixels of such squares, the rest samples.)
+  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
+    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
+      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
+      for (const bool partials : {false, true}) {
+        TraceSettings s;
+        s.pitch_m = 5e-3;
+        s.partials = partials;
+        TraceExecution perPixel;
+        perPixel.tallyFacets = false;
+        const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+        ASSERT_TRUE(tallied.adaptive && reference.adaptive);
+        EXPECT_GT(tallied.samples, 0u);
+        EXPECT_EQ(tallied.samples, reference.samples);
+        expectSameTrace(tallied, reference);
+        ASSERT_EQ(tallied.partials.size(), reference.partials.size());
+        for (std::size_t i = 0; i < reference.partials.size(); ++i) {
+          const double scale = reference.force_N.norm() + reference.partials[i].force_N.norm();
+          expectClose(tallied.partials[i].force_N, reference.partials[i].force_N, scale, reference.partials[i].parameter);
+          expectClose(tallied.partials[i].torque_Nm, reference.partials[i].torque_Nm, scale + reference.torque_Nm.norm(),
+                      reference.partials[i].parameter);
+        }
+      }
     }
   }
 }

@@ -59,6 +59,11 @@ struct TraceSettings {
 struct TraceExecution {
   int threads = 0;          // 0 = every core
   bool recordHits = false;  // fill SrpResult::hits
+  /// Primary hits on flat triangles, in the uniform array and the adaptive array's 4 x 4 squares,
+  /// are counted per triangle and booked once (docs/how-it-works.md): the per-pixel sum
+  /// re-associated. false books every pixel's hit itself, which equals it to rounding (the
+  /// reference the tally is tested against; slower).
+  bool tallyFacets = true;
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   /// When it turns true, a direction being traced is given up between blocks (TraceCancelled).

@@ -17,36 +17,6 @@ void expectClose(const Vec3& a, const Vec3& b, double scale, const std::string& 
   EXPECT_LE((a - b).norm(), 1e-12 * scale) << what << ": " << a.transpose() << " vs " << b.transpose();
 }
 
-TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
-  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
-    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
-    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
-      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
-      TraceSettings s;
-      s.pitch_m = 1e-2;
-      s.adaptive = false;
-      TraceExecution perPixel;
-      perPixel.recordHits = true;
-      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
-      EXPECT_EQ(tallied.rays, reference.rays);
-      EXPECT_EQ(tallied.hitsPerBounce, reference.hitsPerBounce);
-      const double f = reference.force_N.norm(), t = reference.torque_Nm.norm() + f;
-      expectClose(tallied.force_N, reference.force_N, f, "force");
-      expectClose(tallied.torque_Nm, reference.torque_Nm, t, "torque");
-      for (std::size_t c = 0; c < reference.components.size(); ++c) {
-        EXPECT_EQ(tallied.components[c].hits, reference.components[c].hits);
-        expectClose(tallied.components[c].force_N, reference.components[c].force_N, f, reference.components[c].name);
-        expectClose(tallied.components[c].torque_Nm, reference.components[c].torque_Nm, t, reference.components[c].name);
-      }
-      const double p = reference.incidentPower_W;
-      EXPECT_NEAR(tallied.absorbedPower_W, reference.absorbedPower_W, 1e-12 * p);
-      EXPECT_NEAR(tallied.escapedPower_W, reference.escapedPower_W, 1e-12 * p);
-      EXPECT_NEAR(tallied.untracedPower_W, reference.untracedPower_W, 1e-12 * p);
-      EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
-    }
-  }
-}
-
 void expectSameTrace(const SrpResult& tallied, const SrpResult& reference) {
   EXPECT_EQ(tallied.rays, reference.rays);
   EXPECT_EQ(tallied.primaryRays, reference.primaryRays);
@@ -64,6 +34,22 @@ void expectSameTrace(const SrpResult& tallied, const SrpResult& reference) {
   EXPECT_NEAR(tallied.escapedPower_W, reference.escapedPower_W, 1e-12 * p);
   EXPECT_NEAR(tallied.untracedPower_W, reference.untracedPower_W, 1e-12 * p);
   EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
+}
+
+TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
+  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
+    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
+      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
+      TraceSettings s;
+      s.pitch_m = 1e-2;
+      s.adaptive = false;
+      TraceExecution perPixel;
+      perPixel.recordHits = true;
+      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+      expectSameTrace(tallied, reference);
+    }
+  }
 }
 
 TEST(FacetTally, AdaptiveArrayEqualsPixelByPixelBooking) {

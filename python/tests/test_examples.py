@@ -43,7 +43,11 @@ def test_estimate_optics(tmp_path):
     out = run_example("estimate_optics.py", cwd=tmp_path)
     recovered = {l.split()[0]: (float(l.split()[1]), float(l.split()[3])) for l in out.split("recovered:")[1].splitlines() if l.strip()}
     assert set(recovered) == {"cells.specular", "radiator.specular", "radiator.diffuse", "mli.specular"}
-    assert "mli.diffuse                    0.000e+00" in out  # insulated MLI: diffuse and absorbed recoil alike
+    # Insulated MLI: diffuse reflection and absorbed recoil push alike, so its diffuse reflectance shows in no force.
+    # Its partial is zero to rounding (the tallied hits book a triangle's pixels at their summed power, where the two
+    # terms cancel to 1e-16 of it rather than exactly).
+    norms = {l.split()[0]: float(l.split()[1]) for l in out.split("over the sweep")[1].split("estimating")[0].splitlines()[1:] if l.strip()}
+    assert norms["mli.diffuse"] <= 1e-12 * max(norms.values())
     for name, (value, truth) in recovered.items():
         assert abs(value - truth) < 1e-10, name  # the same pixel array as the observations: recovered to rounding
 

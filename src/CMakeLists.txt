@@ -1,21 +1,14 @@
-add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
-  # geometry: the spacecraft file, its shapes, meshes, articulations, model checks, silhouette
-  geometry/articulation.cpp
-  geometry/mesh_checks.cpp
-  geometry/mesh_import.cpp
-  geometry/model_check.cpp
-  geometry/optical_parameters.cpp
-  geometry/polygon.cpp
+# The curved shapes (their intersections are the traversal's callbacks) and the trace stage: the
+# sources whose Eigen is forced inline below.
+set(PIXSRP_SHAPE_SOURCES
   geometry/shapes/cone.cpp
   geometry/shapes/cylinder.cpp
   geometry/shapes/disc.cpp
   geometry/shapes/paraboloid.cpp
   geometry/shapes/sphere.cpp
   geometry/shapes/triangle_mesh.cpp
-  geometry/silhouette.cpp
-  geometry/spacecraft.cpp
-  geometry/spacecraft_loader.cpp
-  # trace: scene, pixel array, footprint, outline, mirror escape, block and path tracers, optics, model
+)
+set(PIXSRP_TRACE_SOURCES
   trace/block_tracer.cpp
   trace/embree_scene.cpp
   trace/footprint.cpp
@@ -27,6 +20,21 @@ add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
   trace/srp_model.cpp
   trace/surface_emission.cpp
   trace/surface_sampler.cpp
+)
+add_library(pixsrp ${PIXSRP_LIBRARY_TYPE}
+  # geometry: the spacecraft file, its shapes, meshes, articulations, model checks, silhouette
+  geometry/articulation.cpp
+  geometry/mesh_checks.cpp
+  geometry/mesh_import.cpp
+  geometry/model_check.cpp
+  geometry/optical_parameters.cpp
+  geometry/polygon.cpp
+  ${PIXSRP_SHAPE_SOURCES}
+  geometry/silhouette.cpp
+  geometry/spacecraft.cpp
+  geometry/spacecraft_loader.cpp
+  # trace: scene, pixel array, footprint, outline, mirror escape, block and path tracers, optics, model
+  ${PIXSRP_TRACE_SOURCES}
   # sweep: directions, sweeps, spin averages, the Fourier fit, checkpoints
   sweep/checkpoint.cpp
   sweep/fourier.cpp
@@ -53,12 +61,7 @@ add_library(pixsrp::pixsrp ALIAS pixsrp)
 # of a 1 cm grid (docs/speed.md). Eigen lets its STRONG_INLINE be set; in the trace stage and the
 # curved shapes' intersections it is forced. The arithmetic is the same (no FMA in this target),
 # so are the results, to the bit.
-set_source_files_properties(
-  trace/block_tracer.cpp trace/embree_scene.cpp trace/footprint.cpp trace/mirror_escape.cpp trace/emitted_parts.cpp
-  trace/optics.cpp trace/outline.cpp trace/pixel_array.cpp trace/srp_model.cpp trace/surface_emission.cpp
-  trace/surface_sampler.cpp geometry/shapes/cone.cpp geometry/shapes/cylinder.cpp geometry/shapes/disc.cpp
-  geometry/shapes/paraboloid.cpp geometry/shapes/sphere.cpp geometry/shapes/triangle_mesh.cpp
-  PROPERTIES COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
+set_source_files_properties(${PIXSRP_TRACE_SOURCES} ${PIXSRP_SHAPE_SOURCES} PROPERTIES COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
 target_include_directories(pixsrp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

@@ -16,10 +16,7 @@ void BlockTracer::traceUniform(int bu, int bv, Accumulator& acc) {
   bu_ = bu, bv_ = bv;
   FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
   tracePixels(0, 0, Footprint::kBlock, acc, tally);
-  if (tally) {
-    tracer_.bookTally(*tally, acc);
-    tally->clear();
-  }
+  if (tally) tracer_.bookTally(*tally, acc);
 }
 
 void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
@@ -77,10 +74,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
     }
     std::swap(squares_, next_);
   }
-  if (tally) {
-    tracer_.bookTally(*tally, acc);
-    tally->clear();
-  }
+  if (tally) tracer_.bookTally(*tally, acc);
 }
 
 void BlockTracer::request(int x, int y) {

@@ -137,7 +137,8 @@ class PathTracer {
   /// Books every triangle of `tally` as its pixels' hits: arrive() once, at the mean pixel, with
   /// their summed power, which books the kernel and what leaves untraced or escaping. Reflections
   /// it would follow are not followed here: each pixel's was cast from its own hit (tallyHit).
-  void bookTally(const FacetTally& tally, Accumulator& acc) const {
+  /// The tally is left empty.
+  void bookTally(FacetTally& tally, Accumulator& acc) const {
     std::vector<ScatterSource> none;  // (no diffuse or thermal rays when tallying)
     for (const FacetTally::Entry& e : tally.entries()) {
       const double n = static_cast<double>(e.count);
@@ -152,6 +153,7 @@ class PathTracer {
       f.sink = 0;
       (void)arrive(f, EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, sink, none, nullptr);
     }
+    tally.clear();
   }
 
   /// Primary rays from up to 16 points (x[k], y[k]) of the array (PixelArray::at_m), as one packet, each carrying one pixel's power; path
@@ -520,10 +522,7 @@ class PathTracer {
     if (outline.facetOf.empty() || (!outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0)) return false;
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
-      if (tally.full()) {
-        bookTally(tally, acc);
-        tally.clear();
-      }
+      if (tally.full()) bookTally(tally, acc);
       const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
       const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
       FacetTally::Entry fresh;

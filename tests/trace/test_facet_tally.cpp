@@ -36,51 +36,59 @@ void expectSameTrace(const SrpResult& tallied, const SrpResult& reference) {
   EXPECT_NEAR(tallied.emittedPower_W, reference.emittedPower_W, 1e-12 * p);
 }
 
-TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
+void expectSamePartials(const SrpResult& tallied, const SrpResult& reference) {
+  ASSERT_EQ(tallied.partials.size(), reference.partials.size());
+  for (std::size_t i = 0; i < reference.partials.size(); ++i) {
+    const double scale = reference.force_N.norm() + reference.partials[i].force_N.norm();
+    expectClose(tallied.partials[i].force_N, reference.partials[i].force_N, scale, reference.partials[i].parameter);
+    expectClose(tallied.partials[i].torque_Nm, reference.partials[i].torque_Nm, scale + reference.torque_Nm.norm(),
+                reference.partials[i].parameter);
+  }
+}
+
+/// Calls check(model, sun) for three bundled models at three Suns.
+template <class Check>
+void forEachModelAndSun(Check check) {
   for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
     const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
     for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
       SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
-      TraceSettings s;
-      s.pitch_m = 1e-2;
-      s.adaptive = false;
-      TraceExecution perPixel;
-      perPixel.recordHits = true;
-      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
-      expectSameTrace(tallied, reference);
+      check(model, sun);
     }
   }
+}
+
+TEST(FacetTally, UniformArrayEqualsPixelByPixelBooking) {
+  forEachModelAndSun([](const SrpModel& model, const Vec3& sun) {
+    TraceSettings s;
+    s.pitch_m = 1e-2;
+    s.adaptive = false;
+    TraceExecution perPixel;
+    perPixel.recordHits = true;
+    const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+    expectSameTrace(tallied, reference);
+  });
 }
 
 TEST(FacetTally, AdaptiveArrayEqualsPixelByPixelBooking) {
   // The adaptive array's 4 x 4 squares along outline edges tally too: the same samples, squares and
   // rays as booking each pixel, the sums equal to rounding. (At 5 mm three quarters of these
   // models' primary rays are pixels of such squares, the rest samples.)
-  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
-    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
-    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
-      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
-      for (const bool partials : {false, true}) {
-        TraceSettings s;
-        s.pitch_m = 5e-3;
-        s.partials = partials;
-        TraceExecution perPixel;
-        perPixel.tallyFacets = false;
-        const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
-        ASSERT_TRUE(tallied.adaptive && reference.adaptive);
-        EXPECT_GT(tallied.samples, 0u);
-        EXPECT_EQ(tallied.samples, reference.samples);
-        expectSameTrace(tallied, reference);
-        ASSERT_EQ(tallied.partials.size(), reference.partials.size());
-        for (std::size_t i = 0; i < reference.partials.size(); ++i) {
-          const double scale = reference.force_N.norm() + reference.partials[i].force_N.norm();
-          expectClose(tallied.partials[i].force_N, reference.partials[i].force_N, scale, reference.partials[i].parameter);
-          expectClose(tallied.partials[i].torque_Nm, reference.partials[i].torque_Nm, scale + reference.torque_Nm.norm(),
-                      reference.partials[i].parameter);
-        }
-      }
+  forEachModelAndSun([](const SrpModel& model, const Vec3& sun) {
+    for (const bool partials : {false, true}) {
+      TraceSettings s;
+      s.pitch_m = 5e-3;
+      s.partials = partials;
+      TraceExecution perPixel;
+      perPixel.tallyFacets = false;
+      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+      ASSERT_TRUE(tallied.adaptive && reference.adaptive);
+      EXPECT_GT(tallied.samples, 0u);
+      EXPECT_EQ(tallied.samples, reference.samples);
+      expectSameTrace(tallied, reference);
+      expectSamePartials(tallied, reference);
     }
-  }
+  });
 }
 
 TEST(FacetTally, PartialsEqualPixelByPixelBooking) {
@@ -95,14 +103,8 @@ TEST(FacetTally, PartialsEqualPixelByPixelBooking) {
     TraceExecution perPixel;
     perPixel.recordHits = true;
     const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
-    ASSERT_EQ(tallied.partials.size(), reference.partials.size());
     EXPECT_EQ(tallied.rays, reference.rays);
-    for (std::size_t i = 0; i < reference.partials.size(); ++i) {
-      const double scale = reference.force_N.norm() + reference.partials[i].force_N.norm();
-      expectClose(tallied.partials[i].force_N, reference.partials[i].force_N, scale, reference.partials[i].parameter);
-      expectClose(tallied.partials[i].torque_Nm, reference.partials[i].torque_Nm, scale + reference.torque_Nm.norm(),
-                  reference.partials[i].parameter);
-    }
+    expectSamePartials(tallied, reference);
   }
 }
 

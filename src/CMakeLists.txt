@@ -12,6 +12,7 @@ set(PIXSRP_TRACE_SOURCES
   trace/block_tracer.cpp
   trace/embree_scene.cpp
   trace/footprint.cpp
+  trace/kink_rule.cpp
   trace/mirror_escape.cpp
   trace/emitted_parts.cpp
   trace/optics.cpp

@@ -9,6 +9,7 @@ add_executable(pixsrp_tests
   geometry/test_check.cpp
   geometry/test_silhouette.cpp
   trace/test_optics.cpp
+  trace/test_kink_rule.cpp
   trace/test_plate.cpp
   trace/test_thermal.cpp
   trace/test_partials.cpp

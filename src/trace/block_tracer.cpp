@@ -55,11 +55,17 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
         const SamplePath& centre = samples_[slotAt(q.ou + h, q.ov + h)];
         const std::array<const SamplePath*, 4> corners{&samples_[slotAt(q.ou, q.ov)], &samples_[slotAt(q.ou + q.s, q.ov)],
                                                        &samples_[slotAt(q.ou, q.ov + q.s)], &samples_[slotAt(q.ou + q.s, q.ov + q.s)]};
-        if (stands(centre, corners)) {
+        std::optional<KinkRule> kink;
+        if (stands(q, centre, corners, kink)) {
           const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
           const double m = static_cast<double>(pixels);
-          addPath(pool_, terms_, infrared_, centre, 2.0 * m / 3.0, pixels, acc);
-          for (const SamplePath* p : corners) addPath(pool_, terms_, infrared_, *p, m / 12.0, 0, acc);
+          if (kink) {
+            addPath(pool_, terms_, infrared_, centre, kink->weights[0] * m, pixels, acc);
+            for (std::size_t k = 0; k < 4; ++k) addPath(pool_, terms_, infrared_, *corners[k], kink->weights[k + 1] * m, 0, acc);
+          } else {
+            addPath(pool_, terms_, infrared_, centre, 2.0 * m / 3.0, pixels, acc);
+            for (const SamplePath* p : corners) addPath(pool_, terms_, infrared_, *p, m / 12.0, 0, acc);
+          }
           continue;
         }
       }
@@ -86,7 +92,9 @@ void BlockTracer::request(int x, int y) {
   pendingY_.push_back(bv_ * Footprint::kBlock + y);
 }
 
-bool BlockTracer::stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const {
+bool BlockTracer::stands(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners,
+                         std::optional<KinkRule>& kink) const {
+  kink.reset();
   for (const SamplePath* c : corners)
     if (!sameSurfaces(pool_, centre, *c)) return false;
   if (!centre.curved) return true;
@@ -96,15 +104,90 @@ bool BlockTracer::stands(const SamplePath& centre, const std::array<const Sample
   // On a smooth surface of a mesh the interpolated normal is smooth inside each triangle but only
   // continuous across its edges: where the samples straddle an edge, the five-point rule's error
   // is of the order of the centre-to-corners difference itself (not far below it, as on a smooth
-  // shape), so such a square stands only on the tighter tolerance.
+  // shape), so such a square stands only on the tighter tolerance, unless the kink-corrected rule
+  // applies and explains the samples to the native one.
   bool acrossTriangles = false;
   if (centre.smoothMesh)
     for (const SamplePath* c : corners)
       for (std::uint32_t k = 0; k < centre.count; ++k)
         if (pool_[centre.first + k].smoothMesh && pool_[centre.first + k].primID != pool_[c->first + k].primID) acrossTriangles = true;
+  if (acrossTriangles) {
+    kink = kinkCorrection(q, centre, corners);
+    if (kink) {
+      // What the kinked affine model leaves unexplained in the five samples.
+      const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
+      Vec3 missedForce = Vec3::Zero(), missedTorque = Vec3::Zero();
+      for (std::size_t k = 0; k < 5; ++k) missedForce += kink->residual[k] * paths[k]->force_N, missedTorque += kink->residual[k] * paths[k]->torque_Nm;
+      if (missedForce.norm() <= kSmoothness * f && missedTorque.norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_)) return true;
+      kink.reset();
+    }
+  }
   const double tol = acrossTriangles ? kSmoothnessAcrossTriangles : kSmoothness;
   return (meanForce - centre.force_N).norm() <= tol * f &&
          (meanTorque - centre.torque_Nm).norm() <= tol * (centre.torque_Nm.norm() + f * torqueScale_m_);
+}
+
+std::optional<KinkRule> BlockTracer::kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const {
+  if (!smooth_) return std::nullopt;
+  const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
+  // One step each (a reflection that struck something could hide a part between the samples), on
+  // exactly two triangles of one smooth surface (sameSurfaces held).
+  bool reflects = false;
+  for (const SamplePath* p : paths) {
+    if (p->count != 1) return std::nullopt;
+    reflects = reflects || p->escaped_W > 0.0;
+  }
+  const PathStep& first = pool_[centre.first];
+  if (!first.smoothMesh) return std::nullopt;
+  constexpr unsigned kNone = ~0u;
+  const unsigned tA = first.primID;
+  unsigned tB = kNone;
+  for (const SamplePath* p : paths) {
+    const unsigned t = pool_[p->first].primID;
+    if (t == tA || t == tB) continue;
+    if (tB != kNone) return std::nullopt;
+    tB = t;
+  }
+  if (tB == kNone) return std::nullopt;
+  const std::size_t component = first.geomID;
+  if (reflects) {
+    const auto& leave = smooth_->reflectionsLeave[component];
+    if (leave.empty() || !leave[tA] || !leave[tB]) return std::nullopt;
+  }
+  // Their shared edge, and both triangles, in the square's coordinates.
+  const OutlineMesh& outline = smooth_->outlines[component];
+  const auto& triA = outline.triangles[tA];
+  const auto& triB = outline.triangles[tB];
+  std::array<std::uint32_t, 2> edge{};
+  int shared = 0;
+  for (std::uint32_t i : triA)
+    if (std::find(triB.begin(), triB.end(), i) != triB.end()) {
+      if (shared < 2) edge[static_cast<std::size_t>(shared)] = i;
+      ++shared;
+    }
+  if (shared != 2) return std::nullopt;
+  const double width = static_cast<double>(q.s);  // in pixels
+  const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
+  const auto& posed = smooth_->posed[component];
+  const auto inSquare = [&](std::uint32_t vertex) {
+    const Vec3 p = footprint_.project(posed[vertex]);
+    return Eigen::Vector2d((p.x() - middle.x()) / width, (p.y() - middle.y()) / width);
+  };
+  // The two triangles must cover the square: a third one inside it would bring kinks of its own.
+  const double covered = areaInSquare(inSquare(triA[0]), inSquare(triA[1]), inSquare(triA[2])) +
+                         areaInSquare(inSquare(triB[0]), inSquare(triB[1]), inSquare(triB[2]));
+  if (covered < 1.0 - 1e-9) return std::nullopt;
+  std::optional<KinkRule> rule = kinkRule(inSquare(edge[0]), inSquare(edge[1]));
+  if (!rule) return std::nullopt;
+  // Each sample on its own triangle's side of the edge.
+  double orientation = 0.0;
+  for (std::size_t k = 0; k < 5 && orientation == 0.0; ++k)
+    if (pool_[paths[k]->first].primID == tB && rule->side[k] != 0.0) orientation = rule->side[k] > 0.0 ? 1.0 : -1.0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double g = orientation * rule->side[k];
+    if (pool_[paths[k]->first].primID == tA ? g > 1e-9 : g < -1e-9) return std::nullopt;
+  }
+  return rule;
 }
 
 }  // namespace pixsrp::detail

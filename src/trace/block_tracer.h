@@ -8,21 +8,34 @@
 // (force constant, torque affine) and to third order on a curved one. Otherwise it splits into
 // four; a 4 x 4 square that does not stand is traced pixel by pixel, exactly as the uniform array
 // traces it. Refinement thus reproduces the uniform array wherever anything changes inside a
-// square, and costs five samples where nothing does.
+// square, and costs five samples where nothing does. Where the samples strike two triangles of a
+// smooth surface across one edge, the rule's weights are those of kink_rule.h instead.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "trace/footprint.h"
+#include "trace/kink_rule.h"
 #include "trace/path_tracer.h"
 #include "trace/sample_path.h"
 
 namespace pixsrp::detail {
 
+/// What the kink-corrected rule needs of one direction: the outlines' triangles and their vertices
+/// in B (posedVertices), and which smooth triangles' first reflections leave the spacecraft
+/// (smoothReflectionsLeave).
+struct SmoothSurfaces {
+  const std::vector<OutlineMesh>& outlines;
+  const std::vector<std::vector<Vec3>>& posed;
+  const std::vector<std::vector<char>>& reflectionsLeave;
+};
+
 class BlockTracer {
  public:
-  /// `torqueScale_m`: a length of the model's size, to compare torque variation with force.
-  BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m)
-      : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m) {}
+  /// `torqueScale_m`: a length of the model's size, to compare torque variation with force;
+  /// `smooth`: for the kink-corrected rule (none: the plain rule everywhere).
+  BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m, const SmoothSurfaces* smooth = nullptr)
+      : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m), smooth_(smooth) {}
 
   void traceUniform(int bu, int bv, Accumulator& acc);
   void traceAdaptive(int bu, int bv, Accumulator& acc);
@@ -49,12 +62,19 @@ class BlockTracer {
   void request(int x, int y);
   static std::size_t slotIndex(int x, int y) { return static_cast<std::size_t>((y / 2) * kSlots + x / 2); }
   std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
-  bool stands(const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
+  /// Whether the square stands; `kink` is set when it stands on the kink-corrected rule.
+  bool stands(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners, std::optional<KinkRule>& kink) const;
+  /// The kink-corrected rule for a square whose five one-step paths strike two triangles of a smooth
+  /// surface that share an edge and together cover the square, reflecting nothing or only what
+  /// is proven to leave (a part seen in a curved mirror could otherwise hide between the samples
+  /// of a larger square); else nothing.
+  std::optional<KinkRule> kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
   void tracePixels(int ou, int ov, int s, Accumulator& acc, FacetTally* tally = nullptr) const;
 
   const PathTracer& tracer_;
   const Footprint& footprint_;
   double torqueScale_m_;
+  const SmoothSurfaces* smooth_;
   int bu_ = 0, bv_ = 0;
   std::vector<PathStep> pool_;
   std::vector<PathStep> slots_;  // traceSamples' scratch room for a packet's paths

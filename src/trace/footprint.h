@@ -36,13 +36,15 @@ class Footprint {
   }
   /// Pixels marked near an edge, for the bench and tests.
   std::size_t edgePixels() const;
+  /// A point of B seen along the Sun line: x, y in pixels from the array's corner (PixelArray::at_m's
+  /// coordinates), z = 0.
+  Vec3 project(const Vec3& p_B) const;
 
  private:
   std::size_t index(int bu, int bv) const { return static_cast<std::size_t>(bv) * static_cast<std::size_t>(blocksU_) + static_cast<std::size_t>(bu); }
   /// Most (mirror facets x outline edges) whose mirror images are marked for one direction.
   static constexpr double kMirrorWork = 4e6;
 
-  Vec3 project(const Vec3& p_B) const;
   void markTriangle(const Vec3& a, const Vec3& b, const Vec3& d, double margin);
   void markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vector<Vec3>& projected, const Vec3& toward, double margin,
                  const std::array<double, 4>* clip, const std::vector<char>* inFront);

@@ -61,4 +61,73 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
   return escapes;
 }
 
+std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B) {
+  std::vector<std::vector<char>> leave(outlines.size());
+  struct Ball {
+    Vec3 centre_B;
+    double radius_m;
+  };
+  std::vector<Ball> balls(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    Bounds3 box;
+    for (const Vec3& p : posed[c]) box.extend(p);
+    if (box.empty()) {
+      balls[c] = {Vec3::Zero(), INFINITY};  // (nothing to bound: nothing is proven)
+      continue;
+    }
+    // The outline of a curved shape lies within margin_m of its surface.
+    balls[c] = {box.center(), outlines[c].margin_m};
+    for (const Vec3& p : posed[c]) balls[c].radius_m = std::max(balls[c].radius_m, (p - balls[c].centre_B).norm() + outlines[c].margin_m);
+  }
+  const Vec3 dir = -sun_B;
+  const auto angle = [](const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); };
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    const OutlineMesh& o = outlines[c];
+    if (o.smoothOf.empty()) continue;
+    leave[c].assign(o.triangles.size(), 0);
+    const Eigen::Matrix3d R = bodyFromComponent[c].linear();
+    for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+      if (o.smoothOf[t] < 0) continue;
+      const Vec3 flat = R * o.normals[t];
+      const double facing = dir.dot(flat);
+      if (facing == 0.0) continue;
+      const double side = facing < 0.0 ? 1.0 : -1.0;  // the lit side's normals
+      std::array<Vec3, 3> corner, shading;
+      for (std::size_t k = 0; k < 3; ++k) {
+        corner[k] = posed[c][o.triangles[t][k]];
+        shading[k] = side * (R * o.shadingNormals[o.cornerNormalOf[t][k]]);
+      }
+      Vec3 mean = shading[0] + shading[1] + shading[2];
+      if (!(mean.norm() > 1e-6)) continue;
+      mean.normalize();
+      // (the kernel turns to the triangle's own normal near a contour: its reflections count too)
+      double spread = angle(side * flat, mean);
+      for (const Vec3& n : shading) spread = std::max(spread, angle(n, mean));
+      const double cone = 2.0 * spread;
+      const Vec3 axis = (dir - 2.0 * dir.dot(mean) * mean).normalized();
+      const Vec3 centre = (corner[0] + corner[1] + corner[2]) / 3.0;
+      double radius = 0.0;
+      for (const Vec3& p : corner) radius = std::max(radius, (p - centre).norm());
+      bool clear = true;
+      for (std::size_t c2 = 0; c2 < outlines.size() && clear; ++c2) {
+        if (c2 == c && o.convex) continue;
+        const Vec3 toBall = balls[c2].centre_B - centre;
+        const double distance = toBall.norm();
+        if (distance <= balls[c2].radius_m + radius) {
+          clear = false;
+          break;
+        }
+        // A ray from within `radius` of the centre, within `cone` of the axis, reaches the ball only
+        // if the ball's centre is within cone + the ball's angular radius from where the ray starts
+        // + the start's parallax, of the axis.
+        const double reach = cone + std::asin(std::min(1.0, balls[c2].radius_m / (distance - radius))) + std::asin(std::min(1.0, radius / distance));
+        clear = angle(toBall / distance, axis) > reach * (1.0 + 1e-9) + 1e-12;
+      }
+      leave[c][t] = clear ? 1 : 0;
+    }
+  }
+  return leave;
+}
+
 }  // namespace pixsrp::detail

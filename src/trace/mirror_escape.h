@@ -18,4 +18,14 @@ inline constexpr double kMirrorEscapeWork = 4e6;
 std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
                                                       const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
 
+/// [component][triangle]: a triangle of a smooth surface of a mesh (OutlineMesh::smoothOf) whose
+/// first reflections of sunlight arriving along -sun_B all leave the spacecraft. Its reflected
+/// directions lie within twice the largest angle its corner normals and its own normal make with
+/// their mean, around the mean's reflection (a reflection turns by at most twice the turn of the
+/// normal); they leave when every component's bounding sphere, its own closed convex mesh aside,
+/// lies outside that cone widened by the two spheres' angular radii. Empty for a component
+/// without smooth surfaces.
+std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
+
 }  // namespace pixsrp::detail

@@ -67,7 +67,7 @@ struct OutlineMesh {
   bool convex = false;
 };
 
-inline constexpr std::size_t kConvexCheckTriangles = 2000;
+inline constexpr std::size_t kConvexCheckTriangles = 8192;
 
 /// Segments around each circle of the tessellation a curved shape's outline is taken from.
 inline constexpr int kOutlineSegments = 128;

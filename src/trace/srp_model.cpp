@@ -200,6 +200,9 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  const auto smoothLeave = adaptive ? detail::smoothReflectionsLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B)
+                                    : std::vector<std::vector<char>>{};
+  const detail::SmoothSurfaces smooth{impl_->outlines, posed, smoothLeave};
   std::optional<detail::DerivativeEscapes> derivativeEscapes;
   if (settings.partials) {
     const auto& outlines = impl_->derivativeOutlines();
@@ -226,7 +229,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
       // Each thread sums a block into its own accumulator and hands the result over once: the
       // per-hit updates never touch memory another thread is writing (no false sharing).
       Accumulator local;
-      BlockTracer blocks(tracer, footprint, torqueScale_m);
+      BlockTracer blocks(tracer, footprint, torqueScale_m, adaptive ? &smooth : nullptr);
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t k = 0; k < count; ++k) {
         if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;

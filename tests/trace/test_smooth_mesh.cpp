@@ -66,12 +66,12 @@ TEST(SmoothMesh, CreasesUpToTheAngleAreSmoothAndTheRestSharp) {
 TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
   // The native sphere and its N = 64 tessellation, smooth: each refines to its own uniform
   // array's accuracy (against a uniform array at a quarter of the pitch), at several pitches, and
-  // the tessellation costs a few times the native sphere's rays. Issue 19 asked for at most 2x:
-  // that holds with the native tolerance across triangles (1.05x), which is not accurate enough on
-  // the CAD-like orbiter's thin tubes; with the tighter one across triangle edges
-  // (BlockTracer::kSmoothnessAcrossTriangles) it is 2.6x at 4 mm and 3.9x at 2 mm (docs/speed.md),
-  // no better than flat facets with every crease marked (2.1x and 3.9x). The bound below holds
-  // that figure; the gain of smooth surfaces is pinned on the CAD-like orbiter (next test).
+  // the tessellation costs about twice the native sphere's rays. Issue 19 asked for at most 2x.
+  // With the native tolerance across triangles it was 1.05x, but not accurate enough on the
+  // CAD-like orbiter's thin tubes; with the tighter one across triangle edges
+  // (BlockTracer::kSmoothnessAcrossTriangles) 2.6x at 4 mm and 3.9x at 2 mm. Where a square
+  // crosses one edge, the kink-corrected rule (kink_rule.h) brings it to 2.10x and 2.19x
+  // (docs/speed.md). The bound below holds that figure.
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   const SrpModel native(craftOf({testSphere()}, {o}, {{0, 0}}));
@@ -97,7 +97,7 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
                              n.rays, n.adaptiveError, n.uniformError, t.rays, t.adaptiveError, t.uniformError));
     printErrors(fmt::format("sphere at {} m: native adaptive / uniform, tessellated adaptive / uniform", pitch),
                 {n.adaptiveError, n.uniformError, t.adaptiveError, t.uniformError});
-    EXPECT_LE(t.rays, 9 * n.rays / 2);
+    EXPECT_LE(t.rays, 12 * n.rays / 5);
     EXPECT_LT(t.adaptiveError, 1.5 * t.uniformError + 1e-6);
     EXPECT_LT(n.adaptiveError, 1.5 * n.uniformError + 1e-6);
   }

@@ -39,7 +39,8 @@ TEST(KinkRule, ExactForAKinkedAffineIntegrand) {
   const std::vector<std::pair<Point, Point>> lines{
       {Point(-1, -0.3), Point(1, 0.4)},  {Point(0.3, -1), Point(0.1, 1)},   {Point(0.2, 0.6), Point(0.6, 0.2)},
       {Point(-0.6, -0.3), Point(-0.3, -0.6)}, {Point(-1, 0.45), Point(1, 0.43)}, {Point(0.0, 0.0), Point(0.7, 1.0)}};
-  for (const auto& [a, b] : lines) {
+  for (const auto& line : lines) {
+    const Point a = line.first, b = line.second;  // (not a structured binding: the lambdas capture them)
     const auto rule = detail::kinkRule(a, b);
     ASSERT_TRUE(rule.has_value());
     const Point normal = Point(-(b - a).y(), (b - a).x()).normalized();
@@ -85,8 +86,11 @@ TEST(SmoothReflections, ALoneConvexSphereReflectsEverythingAway) {
   const auto posed = detail::posedVertices(outlines, pose);
   const auto leave = detail::smoothReflectionsLeave(outlines, pose, posed, Vec3(0.3, -0.2, 0.9).normalized());
   ASSERT_EQ(leave[0].size(), outlines[0].triangles.size());
-  for (std::size_t t = 0; t < leave[0].size(); ++t)
-    if (outlines[0].smoothOf[t] >= 0) EXPECT_TRUE(leave[0][t]) << t;
+  for (std::size_t t = 0; t < leave[0].size(); ++t) {
+    if (outlines[0].smoothOf[t] >= 0) {
+      EXPECT_TRUE(leave[0][t]) << t;
+    }
+  }
 }
 
 TEST(SmoothReflections, APartInTheReflectedLightIsNotProvenAway) {

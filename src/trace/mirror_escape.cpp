@@ -64,6 +64,9 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
 std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
                                                       const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B) {
   std::vector<std::vector<char>> leave(outlines.size());
+  std::size_t smooth = 0;
+  for (const auto& o : outlines) smooth += o.smoothOf.size();
+  if (static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork) return leave;  // none proven: all cast
   struct Ball {
     Vec3 centre_B;
     double radius_m;

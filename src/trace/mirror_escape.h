@@ -24,7 +24,9 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
 /// their mean, around the mean's reflection (a reflection turns by at most twice the turn of the
 /// normal); they leave when every component's bounding sphere, its own closed convex mesh aside,
 /// lies outside that cone widened by the two spheres' angular radii. Empty for a component
-/// without smooth surfaces.
+/// without smooth surfaces, and for all when (smooth triangles x components) exceeds
+/// kMirrorEscapeWork. The tracer books such reflections as escaped without casting them, as
+/// for flat mirrors, and the adaptive array's kink-corrected rule relies on them.
 std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
                                                       const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
 

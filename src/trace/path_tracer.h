@@ -37,13 +37,15 @@ class PathTracer {
  public:
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
-  /// (mirror_escape.h); `partials`: the model's parameters when their partials are carried
+  /// (mirror_escape.h); `smoothEscapes[c][t]`: the same for triangle t of a smooth surface
+  /// (smoothReflectionsLeave; empty: none proven); `partials`: the model's parameters when their partials are carried
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
-             const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes, const PixelArray& pa,
+             const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes,
+             const std::vector<std::vector<char>>& smoothEscapes, const PixelArray& pa,
              const TraceSettings& settings, bool recordHits, bool tallyFacets, const ParameterIndex* partials = nullptr,
              const DerivativeEscapes* derivativeEscapes = nullptr)
-      : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), pa_(pa),
+      : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), smoothEscapes_(smoothEscapes), pa_(pa),
         settings_(settings), recordHits_(recordHits), tallyFacets_(tallyFacets), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
         infraredPixelPower_W_(settings.infraredResponse ? pixelPower_W_ : 0.0), partials_(partials),
         derivativeEscapes_(derivativeEscapes),
@@ -574,6 +576,8 @@ class PathTracer {
   }
 
   bool firstReflectionEscapes(const EmbreeHit& hit) const {
+    const auto& smooth = smoothEscapes_;
+    if (hit.geomID < smooth.size() && !smooth[hit.geomID].empty() && smooth[hit.geomID][hit.primID]) return true;
     const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
     const std::int32_t m = mirrors[hit.primID];
@@ -586,6 +590,7 @@ class PathTracer {
   const InfraredTables& infrared_;
   const std::vector<OutlineMesh>& outlines_;
   const std::vector<std::vector<char>>& escapes_;
+  const std::vector<std::vector<char>>& smoothEscapes_;
   const PixelArray& pa_;
   const TraceSettings& settings_;
   bool recordHits_;

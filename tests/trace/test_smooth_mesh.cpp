@@ -66,12 +66,14 @@ TEST(SmoothMesh, CreasesUpToTheAngleAreSmoothAndTheRestSharp) {
 TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
   // The native sphere and its N = 64 tessellation, smooth: each refines to its own uniform
   // array's accuracy (against a uniform array at a quarter of the pitch), at several pitches, and
-  // the tessellation costs about twice the native sphere's rays. Issue 19 asked for at most 2x.
-  // With the native tolerance across triangles it was 1.05x, but not accurate enough on the
-  // CAD-like orbiter's thin tubes; with the tighter one across triangle edges
-  // (BlockTracer::kSmoothnessAcrossTriangles) 2.6x at 4 mm and 3.9x at 2 mm. Where a square
-  // crosses one edge, the kink-corrected rule (kink_rule.h) brings it to 2.10x and 2.19x
-  // (docs/speed.md). The bound below holds that figure.
+  // the tessellation costs about twice the native sphere's primary rays. Issue 19 asked for at
+  // most 2x. With the native tolerance across triangles it was 1.05x, but not accurate enough on
+  // the CAD-like orbiter's thin tubes; with the tighter one across triangle edges
+  // (BlockTracer::kSmoothnessAcrossTriangles) 2.6x at 4 mm and 3.9x at 2 mm in all rays. Where a
+  // square crosses one edge, the kink-corrected rule (kink_rule.h) brings the primary rays to
+  // 2.03x and 2.09x. In all rays it is 1.08x and 1.13x, because the tessellated sphere's
+  // reflections are proven to leave (smoothReflectionsLeave) and not cast, while the native
+  // sphere's are cast (docs/speed.md). The bounds below hold those figures.
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   const SrpModel native(craftOf({testSphere()}, {o}, {{0, 0}}));
@@ -79,7 +81,7 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
   for (double pitch : {4e-3, 2e-3}) {
     struct Figures {
       double adaptiveError, uniformError;
-      std::uint64_t rays;
+      std::uint64_t rays, primaryRays;
     };
     auto run = [&](const SrpModel& m) {
       TraceSettings s;
@@ -90,14 +92,15 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
       const Vec3 uniform = m.compute(sun, s).force_N;
       s.adaptive = true;
       const SrpResult adaptive = m.compute(sun, s);
-      return Figures{relErr(adaptive.force_N, reference), relErr(uniform, reference), adaptive.rays};
+      return Figures{relErr(adaptive.force_N, reference), relErr(uniform, reference), adaptive.rays, adaptive.primaryRays};
     };
     const Figures n = run(native), t = run(tessellated);
     SCOPED_TRACE(fmt::format("pitch {}: native rays {} error {:.2e} (uniform {:.2e}); tessellated rays {} error {:.2e} (uniform {:.2e})", pitch,
                              n.rays, n.adaptiveError, n.uniformError, t.rays, t.adaptiveError, t.uniformError));
     printErrors(fmt::format("sphere at {} m: native adaptive / uniform, tessellated adaptive / uniform", pitch),
                 {n.adaptiveError, n.uniformError, t.adaptiveError, t.uniformError});
-    EXPECT_LE(t.rays, 12 * n.rays / 5);
+    EXPECT_LE(t.primaryRays, 11 * n.primaryRays / 5);
+    EXPECT_LE(t.rays, 13 * n.rays / 10);
     EXPECT_LT(t.adaptiveError, 1.5 * t.uniformError + 1e-6);
     EXPECT_LT(n.adaptiveError, 1.5 * n.uniformError + 1e-6);
   }
@@ -114,7 +117,7 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 143258;  // 2026-12-17
+  constexpr double kPinned = 140551;  // 2026-12-17 (143 258 before smooth reflections were proven to leave)
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);
   EXPECT_LT(static_cast<double>(adaptive.rays), 1.1 * kPinned);
   EXPECT_GT(uniform.rays, 4 * adaptive.rays);

@@ -38,7 +38,7 @@ class PathTracer {
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
   /// (mirror_escape.h); `smoothEscapes[c][t]`: the same for triangle t of a smooth surface
-  /// (smoothReflectionsLeave; empty: none proven); `partials`: the model's parameters when their partials are carried
+  /// (smoothReflectionsLeave: one entry a component, empty where none is proven); `partials`: the model's parameters when their partials are carried
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes,
@@ -576,8 +576,8 @@ class PathTracer {
   }
 
   bool firstReflectionEscapes(const EmbreeHit& hit) const {
-    const auto& smooth = smoothEscapes_;
-    if (hit.geomID < smooth.size() && !smooth[hit.geomID].empty() && smooth[hit.geomID][hit.primID]) return true;
+    const auto& smooth = smoothEscapes_[hit.geomID];  // (one entry a component, empty where none is proven)
+    if (!smooth.empty() && smooth[hit.primID]) return true;
     const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
     const std::int32_t m = mirrors[hit.primID];

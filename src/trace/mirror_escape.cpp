@@ -1,6 +1,7 @@
 #include "trace/mirror_escape.h"
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <cmath>
 
@@ -67,22 +68,54 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
   std::size_t smooth = 0;
   for (const auto& o : outlines) smooth += o.smoothOf.size();
   if (static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork) return leave;  // none proven: all cast
+  // Each component's bounding sphere, and those of its triangles kChunk at a time (with their
+  // vertices), for where the whole component's is too coarse.
+  constexpr std::size_t kChunk = 8;
+  // Most groups of chunks looked at in one direction; beyond, the triangles left are not proven.
+  constexpr std::size_t kChunkWork = 1'000'000;
   struct Ball {
     Vec3 centre_B;
     double radius_m;
+    std::vector<std::uint32_t> vertices;  // of a chunk
+  };
+  const auto ballOf = [&](std::size_t c, const std::vector<std::uint32_t>& vertices) {
+    Bounds3 box;
+    for (std::uint32_t i : vertices) box.extend(posed[c][i]);
+    // The outline of a curved shape lies within margin_m of its surface.
+    Ball b{box.center(), outlines[c].margin_m, vertices};
+    for (std::uint32_t i : vertices) b.radius_m = std::max(b.radius_m, (posed[c][i] - b.centre_B).norm() + outlines[c].margin_m);
+    return b;
   };
   std::vector<Ball> balls(outlines.size());
+  std::vector<std::vector<Ball>> chunks(outlines.size()), groups(outlines.size());  // groups: of kChunk chunks
+  double size_m = 0.0;
   for (std::size_t c = 0; c < outlines.size(); ++c) {
-    Bounds3 box;
-    for (const Vec3& p : posed[c]) box.extend(p);
-    if (box.empty()) {
-      balls[c] = {Vec3::Zero(), INFINITY};  // (nothing to bound: nothing is proven)
+    if (posed[c].empty()) {
+      balls[c] = {Vec3::Zero(), INFINITY, {}};  // (nothing to bound: nothing is proven)
       continue;
     }
-    // The outline of a curved shape lies within margin_m of its surface.
-    balls[c] = {box.center(), outlines[c].margin_m};
-    for (const Vec3& p : posed[c]) balls[c].radius_m = std::max(balls[c].radius_m, (p - balls[c].centre_B).norm() + outlines[c].margin_m);
+    std::vector<std::uint32_t> all(posed[c].size());
+    std::iota(all.begin(), all.end(), 0u);
+    balls[c] = ballOf(c, all);
+    balls[c].vertices.clear();
+    size_m = std::max(size_m, balls[c].centre_B.norm() + balls[c].radius_m);
+    const auto& tris = outlines[c].triangles;
+    for (std::size_t t0 = 0; t0 < tris.size(); t0 += kChunk) {
+      std::vector<std::uint32_t> vertices;
+      for (std::size_t t = t0; t < std::min(tris.size(), t0 + kChunk); ++t) vertices.insert(vertices.end(), tris[t].begin(), tris[t].end());
+      chunks[c].push_back(ballOf(c, vertices));
+    }
+    for (std::size_t t0 = 0; t0 < tris.size(); t0 += kChunk * kChunk) {
+      std::vector<std::uint32_t> vertices;
+      for (std::size_t t = t0; t < std::min(tris.size(), t0 + kChunk * kChunk); ++t) vertices.insert(vertices.end(), tris[t].begin(), tris[t].end());
+      groups[c].push_back(ballOf(c, vertices));
+      groups[c].back().vertices.clear();
+    }
   }
+  // Slack on the plane test: above the offset a reflected ray is launched at, and rounding.
+  const double slack_m = 1e-5 * (size_m + 1e-9);
+  constexpr double kRight = 0.5 * 3.14159265358979323846;
+  std::size_t work = 0;  // groups of chunks looked at
   const Vec3 dir = -sun_B;
   const auto angle = [](const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); };
   for (std::size_t c = 0; c < outlines.size(); ++c) {
@@ -112,20 +145,65 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
       const Vec3 centre = (corner[0] + corner[1] + corner[2]) / 3.0;
       double radius = 0.0;
       for (const Vec3& p : corner) radius = std::max(radius, (p - centre).norm());
+      // A ray from within `radius` of the centre, within `cone` of the axis, reaches a ball only if
+      // the ball's centre is within cone + the ball's angular radius from where the ray starts + the
+      // start's parallax, of the axis.
+      const auto ballClear = [&](const Ball& b) {
+        const Vec3 toBall = b.centre_B - centre;
+        const double distance = toBall.norm();
+        if (distance <= b.radius_m + radius) return false;
+        const double reach = cone + std::asin(std::min(1.0, b.radius_m / (distance - radius))) + std::asin(std::min(1.0, radius / distance));
+        return angle(toBall / distance, axis) > reach * (1.0 + 1e-9) + 1e-12;
+      };
+      // Or a plane separates them: every reflected direction d has d . m > 0, and every vertex of
+      // the chunk lies below the triangle's lowest corner along m. m leans from the axis away from
+      // the chunk as far as the cone allows.
+      const auto planeClear = [&](std::size_t c2, const Ball& b) {
+        const double lean = kRight - cone - 1e-3;
+        if (!(lean > 0.0)) return false;
+        Vec3 away = centre - b.centre_B;
+        away -= away.dot(axis) * axis;
+        const Vec3 m = away.norm() > 0.0 ? Vec3(std::cos(lean) * axis + std::sin(lean) * away.normalized()) : axis;
+        double lowest = INFINITY, highest = -INFINITY;
+        for (const Vec3& p : corner) lowest = std::min(lowest, p.dot(m));
+        for (std::uint32_t i : b.vertices) highest = std::max(highest, posed[c2][i].dot(m));
+        if (highest + outlines[c2].margin_m + slack_m < lowest) return true;
+        lowest = INFINITY, highest = -INFINITY;
+        for (const Vec3& p : corner) lowest = std::min(lowest, p.dot(axis));
+        for (std::uint32_t i : b.vertices) highest = std::max(highest, posed[c2][i].dot(axis));
+        return highest + outlines[c2].margin_m + slack_m < lowest;
+      };
+      // Its own mesh cannot be struck when it is a closed convex one; when it lies wholly behind the
+      // lit side's plane and every reflected direction points strictly away from that plane (the
+      // outside of a dish or an open tube); or when it is a height field and every reflected
+      // direction climbs away from it on the lit side more steeply than it does (inside a dish).
+      const std::uint8_t litSide = side > 0.0 ? OutlineMesh::kSupportsFront : OutlineMesh::kSupportsBack;
+      bool ownAside = o.convex || (!o.supports.empty() && (o.supports[t] & litSide) && angle(axis, side * flat) + cone < kRight - 1e-6);
+      if (!ownAside && o.heightField.valid) {
+        Vec3 up = R * o.heightField.axis;
+        if (up.dot(side * flat) < 0.0) up = -up;
+        ownAside = angle(axis, up) + cone < kRight - std::atan(o.heightField.slope) - 1e-6;
+      }
       bool clear = true;
       for (std::size_t c2 = 0; c2 < outlines.size() && clear; ++c2) {
-        if (c2 == c && o.convex) continue;
-        const Vec3 toBall = balls[c2].centre_B - centre;
-        const double distance = toBall.norm();
-        if (distance <= balls[c2].radius_m + radius) {
+        if (c2 == c) {
+          clear = ownAside;
+          continue;
+        }
+        if (ballClear(balls[c2])) continue;
+        work += groups[c2].size();
+        if (work > kChunkWork) {
           clear = false;
           break;
         }
-        // A ray from within `radius` of the centre, within `cone` of the axis, reaches the ball only
-        // if the ball's centre is within cone + the ball's angular radius from where the ray starts
-        // + the start's parallax, of the axis.
-        const double reach = cone + std::asin(std::min(1.0, balls[c2].radius_m / (distance - radius))) + std::asin(std::min(1.0, radius / distance));
-        clear = angle(toBall / distance, axis) > reach * (1.0 + 1e-9) + 1e-12;
+        for (std::size_t g = 0; g < groups[c2].size() && clear; ++g) {
+          if (ballClear(groups[c2][g])) continue;
+          for (std::size_t k = g * kChunk; k < std::min(chunks[c2].size(), (g + 1) * kChunk); ++k)
+            if (!ballClear(chunks[c2][k]) && !planeClear(c2, chunks[c2][k])) {
+              clear = false;
+              break;
+            }
+        }
       }
       leave[c][t] = clear ? 1 : 0;
     }

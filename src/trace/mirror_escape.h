@@ -22,8 +22,11 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
 /// first reflections of sunlight arriving along -sun_B all leave the spacecraft. Its reflected
 /// directions lie within twice the largest angle its corner normals and its own normal make with
 /// their mean, around the mean's reflection (a reflection turns by at most twice the turn of the
-/// normal); they leave when every component's bounding sphere, its own closed convex mesh aside,
-/// lies outside that cone widened by the two spheres' angular radii. Empty for a component
+/// normal); they leave when nothing lies along that cone: every other component's bounding
+/// sphere lies outside it (widened by the two spheres' angular radii), or else each of its
+/// triangles, a few at a time, does or lies behind a plane the cone points away from; and its own
+/// mesh is closed and convex, lies behind the lit side's plane (OutlineMesh::supports), or is a
+/// height field the reflections climb away from (OutlineMesh::heightField). Empty for a component
 /// without smooth surfaces, and for all when (smooth triangles x components) exceeds
 /// kMirrorEscapeWork. The tracer books such reflections as escaped without casting them, as
 /// for flat mirrors, and the adaptive array's kink-corrected rule relies on them.

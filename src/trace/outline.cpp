@@ -336,6 +336,94 @@ void findConvexity(OutlineMesh& out) {
   out.convex = true;
 }
 
+/// Which sides of each smooth triangle's plane have the whole mesh on or behind them.
+void findSupportingSides(OutlineMesh& out) {
+  if (out.smoothOf.empty() || out.triangles.size() > kConvexCheckTriangles) return;
+  double scale = 0.0;
+  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  const double tolerance = 1e-9 * (scale + 1e-9);
+  out.supports.assign(out.triangles.size(), 0);
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    if (out.smoothOf[t] < 0) continue;
+    const Vec3& n = out.normals[t];
+    const Vec3& p = out.vertices_m[out.triangles[t][0]];
+    bool inFront = false, behind = false;
+    for (const auto& v : out.vertices_m) {
+      const double h = n.dot(v - p);
+      inFront = inFront || h > tolerance;
+      behind = behind || h < -tolerance;
+      if (inFront && behind) break;
+    }
+    out.supports[t] = static_cast<std::uint8_t>((inFront ? 0 : OutlineMesh::kSupportsFront) | (behind ? 0 : OutlineMesh::kSupportsBack));
+  }
+}
+
+/// Whether the mesh is a graph over a plane, on a convex domain, and how steep it is. If every
+/// triangle projects onto the plane with the same orientation and the mesh's one boundary loop
+/// projects to a convex polygon, each point inside that polygon is the image of exactly one point
+/// of the surface (the degree of the projection is the loop's winding number, 1, and every
+/// triangle counts +1), and none outside it; between two of its points the surface then rises by
+/// at most `slope` times their distance in the plane, the polygon being convex.
+void findHeightField(OutlineMesh& out) {
+  if (out.smoothOf.empty() || out.triangles.empty()) return;
+  Vec3 axis = Vec3::Zero();
+  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
+    const auto& tri = out.triangles[t];
+    axis += (out.vertices_m[tri[1]] - out.vertices_m[tri[0]]).cross(out.vertices_m[tri[2]] - out.vertices_m[tri[0]]);
+  }
+  if (!(axis.norm() > 0.0)) return;
+  axis.normalize();
+  double slope = 0.0;
+  for (const Vec3& n : out.normals) {
+    const double along = n.dot(axis);
+    if (!(along > 1e-3)) return;  // a triangle facing across or against the axis
+    slope = std::max(slope, (n - along * axis).norm() / along);
+  }
+  // The boundary: one closed loop, each of its vertices on two of its edges.
+  std::unordered_map<std::uint32_t, std::array<std::uint32_t, 2>> next;
+  std::unordered_map<std::uint32_t, int> degree;
+  for (const auto& e : out.edges) {
+    if (e.t1 >= 0) continue;
+    for (auto [v, w] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}}) {
+      const int d = degree[v]++;
+      if (d >= 2) return;
+      next[v][static_cast<std::size_t>(d)] = w;
+    }
+  }
+  if (degree.size() < 3) return;
+  for (const auto& [v, d] : degree)
+    if (d != 2) return;
+  std::vector<std::uint32_t> loop{degree.begin()->first};
+  std::uint32_t previous = loop.front(), current = next[loop.front()][0];
+  while (current != loop.front()) {
+    if (loop.size() > degree.size()) return;
+    loop.push_back(current);
+    const auto& n = next[current];
+    const std::uint32_t following = n[0] == previous ? n[1] : n[0];
+    previous = current, current = following;
+  }
+  if (loop.size() != degree.size()) return;  // more than one loop
+  // Convex: every turn the same way, and one turn in all.
+  const Vec3 e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  const auto at = [&](std::size_t k) {
+    const Vec3& p = out.vertices_m[loop[k % loop.size()]];
+    return Eigen::Vector2d(p.dot(e1), p.dot(e2));
+  };
+  double turning = 0.0, sign = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Eigen::Vector2d a = at(k + 1) - at(k), b = at(k + 2) - at(k + 1);
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    const double turn = std::atan2(cross, a.dot(b));
+    if (std::abs(turn) > 1e-9) {
+      if (sign == 0.0) sign = turn > 0.0 ? 1.0 : -1.0;
+      if (turn * sign < 0.0) return;
+    }
+    turning += turn;
+  }
+  if (std::abs(std::abs(turning) - 2.0 * 3.14159265358979323846) > 1e-6) return;
+  out.heightField = {true, axis, slope};
+}
+
 }  // namespace
 
 std::vector<std::vector<Vec3>> posedVertices(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent) {
@@ -357,6 +445,8 @@ OutlineMesh outlineOf(const Component& component, const std::vector<Optics>& opt
     findSmoothSurfaces(component, out);
     findClosure(out);
     findConvexity(out);
+    findSupportingSides(out);
+    findHeightField(out);
     findMirrors(component, optics, out);
     return out;
   }

@@ -65,6 +65,23 @@ struct OutlineMesh {
   /// A closed convex mesh cannot be struck by light it reflects itself (checked up to
   /// kConvexCheckTriangles triangles; larger meshes count as not convex).
   bool convex = false;
+  /// Per triangle of a smooth surface (empty when there is none, or when the mesh has more than
+  /// kConvexCheckTriangles triangles): bit 0 when no vertex of the mesh lies in front of the
+  /// triangle's plane, bit 1 when none lies behind it. Light that side reflects strictly away from
+  /// that plane cannot strike the mesh again: the outer side of a dish, a nozzle or an open tube.
+  std::vector<std::uint8_t> supports;
+  static constexpr std::uint8_t kSupportsFront = 1, kSupportsBack = 2;
+  /// A mesh with smooth surfaces that is the graph of a function over the plane normal to `axis`,
+  /// on a convex domain: every triangle faces along `axis`, and its one boundary loop projects to
+  /// a convex polygon. `slope` bounds the rise of the surface over the plane per unit of distance
+  /// in it (the tangent of its steepest triangle's tilt). A ray leaving the surface that rises (or
+  /// falls) over the plane faster than `slope` cannot strike it again: the inside of a dish.
+  struct HeightField {
+    bool valid = false;
+    Vec3 axis = Vec3::UnitZ();  // unit, in the component's own frame
+    double slope = 0.0;
+  };
+  HeightField heightField;
 };
 
 inline constexpr std::size_t kConvexCheckTriangles = 8192;

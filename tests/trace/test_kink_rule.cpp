@@ -130,5 +130,69 @@ TEST(SmoothReflections, APartInTheReflectedLightIsNotProvenAway) {
   EXPECT_EQ(topAway, top);
 }
 
+TEST(SmoothReflections, ADishReflectsItsOwnLightAway) {
+  // A paraboloid dish (rim radius 1 m, depth 0.25 m: its rim climbs at atan 0.5 = 26.6 deg) lit
+  // down its axis from the front: a height field, so its own inside is set aside where the light
+  // it reflects climbs more steeply than that, which it does everywhere here (at the rim the light
+  // heads for the focus, 53 deg from the axis). Alone, every triangle is proven away. A strut below
+  // the dish, along its back from the bus up to 6 cm under the rim, lies below nearly every
+  // triangle along a plane leaning away from it (the triangles just above its top end are left
+  // to be cast). A ball at the focus blocks them all.
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  Paraboloid dish;
+  dish.vertex_m = Vec3(0.0, 0.0, 1.1);
+  dish.rimCenter_m = Vec3(0.0, 0.0, 1.35);
+  dish.radius_m = 1.0;
+  const Shape dishMesh = tessellate(Shape(dish), 32);
+  Cylinder strut;
+  strut.base_m = Vec3(0.3, 0.0, 0.2);
+  strut.top_m = Vec3(0.95, 0.0, 1.25);
+  strut.radius_m = 0.02;
+  Sphere feed;
+  feed.center_m = Vec3(0.0, 0.0, 2.1);
+  feed.radius_m = 0.05;
+  const auto fractionAway = [&](const std::vector<Shape>& others) {
+    std::vector<Shape> shapes{dishMesh};
+    for (const Shape& s : others) shapes.push_back(tessellate(s, 16));
+    const Spacecraft craft = craftOf(shapes, optics, std::vector<std::pair<int, int>>(shapes.size(), {0, 0}));
+    std::vector<detail::OutlineMesh> outlines;
+    for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+    const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+    EXPECT_TRUE(outlines[0].heightField.valid);
+    EXPECT_FALSE(outlines[0].convex);
+    EXPECT_NEAR(outlines[0].heightField.slope, 0.5, 0.05);
+    std::size_t smooth = 0, away = 0;
+    const auto leave = detail::smoothReflectionsLeave(outlines, pose, detail::posedVertices(outlines, pose), Vec3::UnitZ());
+    for (std::size_t t = 0; t < outlines[0].triangles.size(); ++t)
+      if (outlines[0].smoothOf[t] >= 0) ++smooth, away += leave[0][t];
+    EXPECT_GT(smooth, 0u);
+    return static_cast<double>(away) / static_cast<double>(smooth);
+  };
+  EXPECT_EQ(fractionAway({}), 1.0);
+  EXPECT_GT(fractionAway({Shape(strut)}), 0.95);
+  EXPECT_EQ(fractionAway({Shape(feed)}), 0.0);
+}
+
+TEST(SmoothReflections, ABowlDeeperThanItsLightIsNotAHeightFieldProof) {
+  // Lit from 80 deg off its axis, a dish's far side sends light low across its own inside: those
+  // triangles are not proven away, though the near side's steep reflections are.
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  Paraboloid dish;
+  dish.vertex_m = Vec3::Zero();
+  dish.rimCenter_m = Vec3(0.0, 0.0, 0.5);
+  dish.radius_m = 1.0;
+  const Spacecraft craft = craftOf({tessellate(Shape(dish), 32)}, optics, {{0, 0}});
+  const std::vector<detail::OutlineMesh> outlines{detail::outlineOf(craft.components[0], optics)};
+  ASSERT_TRUE(outlines[0].heightField.valid);
+  ASSERT_FALSE(outlines[0].convex);
+  const std::vector<Rigid3> pose{Rigid3::Identity()};
+  const double tilt = 80.0 * 3.14159265358979323846 / 180.0;
+  const auto leave = detail::smoothReflectionsLeave(outlines, pose, detail::posedVertices(outlines, pose), Vec3(std::sin(tilt), 0.0, std::cos(tilt)));
+  std::size_t proven = 0, unproven = 0;
+  for (std::size_t t = 0; t < outlines[0].triangles.size(); ++t)
+    if (outlines[0].smoothOf[t] >= 0) (leave[0][t] ? proven : unproven) += 1;
+  EXPECT_GT(unproven, 0u);
+}
+
 }  // namespace
 }  // namespace pixsrp::test

@@ -117,7 +117,7 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 140551;  // 2026-12-17 (143 258 before smooth reflections were proven to leave)
+  constexpr double kPinned = 129421;  // 2026-12-17 (143 258 before smooth reflections were proven to leave, 140 551 before the dish and the plane tests)
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);
   EXPECT_LT(static_cast<double>(adaptive.rays), 1.1 * kPinned);
   EXPECT_GT(uniform.rays, 4 * adaptive.rays);

@@ -98,14 +98,14 @@ bool BlockTracer::stands(const Square& q, const SamplePath& centre, const std::a
   for (const SamplePath* c : corners)
     if (!sameSurfaces(pool_, centre, *c)) return false;
   if (!centre.curved) return true;
+  const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
+  if (q.s > kFinest && centre.smoothMesh && reflectionsMayHide(paths)) return false;
   Vec3 meanForce = Vec3::Zero(), meanTorque = Vec3::Zero();
   for (const SamplePath* c : corners) meanForce += 0.25 * c->force_N, meanTorque += 0.25 * c->torque_Nm;
   const double f = centre.force_N.norm();
   // On a smooth surface of a mesh the interpolated normal is smooth inside each triangle but only
-  // continuous across its edges: where the samples straddle an edge, the five-point rule's error
-  // is of the order of the centre-to-corners difference itself (not far below it, as on a smooth
-  // shape), so such a square stands only on the tighter tolerance, unless the kink-corrected rule
-  // applies and explains the samples to the native one.
+  // continuous across its edges: where the samples straddle one edge, the kink-corrected rule
+  // explains them if it applies; else the plain rule and its test decide.
   bool acrossTriangles = false;
   if (centre.smoothMesh)
     for (const SamplePath* c : corners)
@@ -115,28 +115,37 @@ bool BlockTracer::stands(const Square& q, const SamplePath& centre, const std::a
     kink = kinkCorrection(q, centre, corners);
     if (kink) {
       // What the kinked affine model leaves unexplained in the five samples.
-      const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
       Vec3 missedForce = Vec3::Zero(), missedTorque = Vec3::Zero();
       for (std::size_t k = 0; k < 5; ++k) missedForce += kink->residual[k] * paths[k]->force_N, missedTorque += kink->residual[k] * paths[k]->torque_Nm;
       if (missedForce.norm() <= kSmoothness * f && missedTorque.norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_)) return true;
       kink.reset();
     }
   }
-  const double tol = acrossTriangles ? kSmoothnessAcrossTriangles : kSmoothness;
-  return (meanForce - centre.force_N).norm() <= tol * f &&
-         (meanTorque - centre.torque_Nm).norm() <= tol * (centre.torque_Nm.norm() + f * torqueScale_m_);
+  return (meanForce - centre.force_N).norm() <= kSmoothness * f &&
+         (meanTorque - centre.torque_Nm).norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_);
+}
+
+bool BlockTracer::reflectionsMayHide(const std::array<const SamplePath*, 5>& paths) const {
+  for (const SamplePath* p : paths)
+    for (std::uint32_t k = 0; k < p->count; ++k) {
+      const PathStep& step = pool_[p->first + k];
+      if (!step.smoothMesh) continue;
+      // A last step whose path left nothing to escape had no reflection followed.
+      if (k + 1 == p->count && !(p->escaped_W > 0.0)) continue;
+      if (k > 0 || !smooth_) return true;
+      const auto& leave = smooth_->reflectionsLeave[step.geomID];
+      if (leave.empty() || !leave[step.primID]) return true;
+    }
+  return false;
 }
 
 std::optional<KinkRule> BlockTracer::kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const {
   if (!smooth_) return std::nullopt;
   const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
-  // One step each (a reflection that struck something could hide a part between the samples), on
-  // exactly two triangles of one smooth surface (sameSurfaces held).
-  bool reflects = false;
-  for (const SamplePath* p : paths) {
+  // One step each (the rule models the force of one surface), on exactly two triangles of one
+  // smooth surface (sameSurfaces held).
+  for (const SamplePath* p : paths)
     if (p->count != 1) return std::nullopt;
-    reflects = reflects || p->escaped_W > 0.0;
-  }
   const PathStep& first = pool_[centre.first];
   if (!first.smoothMesh) return std::nullopt;
   constexpr unsigned kNone = ~0u;
@@ -150,10 +159,6 @@ std::optional<KinkRule> BlockTracer::kinkCorrection(const Square& q, const Sampl
   }
   if (tB == kNone) return std::nullopt;
   const std::size_t component = first.geomID;
-  if (reflects) {
-    const auto& leave = smooth_->reflectionsLeave[component];
-    if (leave.empty() || !leave[tA] || !leave[tB]) return std::nullopt;
-  }
   // Their shared edge, and both triangles, in the square's coordinates.
   const OutlineMesh& outline = smooth_->outlines[component];
   const auto& triA = outline.triangles[tA];

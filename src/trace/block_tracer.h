@@ -9,7 +9,9 @@
 // four; a 4 x 4 square that does not stand is traced pixel by pixel, exactly as the uniform array
 // traces it. Refinement thus reproduces the uniform array wherever anything changes inside a
 // square, and costs five samples where nothing does. Where the samples strike two triangles of a
-// smooth surface across one edge, the rule's weights are those of kink_rule.h instead.
+// smooth surface across one edge, the rule's weights are those of kink_rule.h instead. Curved
+// mirrors' images of edges are not in the footprint: a square larger than 4 x 4 whose samples
+// reflect off a smooth surface of a mesh stands only where those reflections are proven to leave.
 #include <array>
 #include <optional>
 #include <vector>
@@ -21,9 +23,9 @@
 
 namespace pixsrp::detail {
 
-/// What the kink-corrected rule needs of one direction: the outlines' triangles and their vertices
-/// in B (posedVertices), and which smooth triangles' first reflections leave the spacecraft
-/// (smoothReflectionsLeave).
+/// What the adaptive array needs of one direction's smooth surfaces: the outlines' triangles and
+/// their vertices in B (posedVertices), for the kink-corrected rule, and which smooth triangles'
+/// first reflections leave the spacecraft (smoothReflectionsLeave), for reflectionsMayHide.
 struct SmoothSurfaces {
   const std::vector<OutlineMesh>& outlines;
   const std::vector<std::vector<Vec3>>& posed;
@@ -33,7 +35,8 @@ struct SmoothSurfaces {
 class BlockTracer {
  public:
   /// `torqueScale_m`: a length of the model's size, to compare torque variation with force;
-  /// `smooth`: for the kink-corrected rule (none: the plain rule everywhere).
+  /// `smooth`: for the kink-corrected rule and reflectionsMayHide (none: the plain rule everywhere,
+  /// and no square larger than 4 x 4 stands where a smooth surface's reflection is followed).
   BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m, const SmoothSurfaces* smooth = nullptr)
       : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m), smooth_(smooth) {}
 
@@ -43,12 +46,6 @@ class BlockTracer {
   /// Relative variation of force (and torque) between a square's centre and its corners' mean
   /// above which a square of curved surface is split.
   static constexpr double kSmoothness = 1e-3;
-  /// The same where the samples of a square strike different triangles of a smooth surface of a
-  /// mesh (its normal has a kink at each edge). Chosen on the CAD-like orbiter at 1 mm, 50
-  /// directions: with 1e-3 its adaptive RMS error was 4.7x the uniform array's (2.1e-5 against
-  /// 4.4e-6); with 1e-4 it is 1.1x. Keeping 1e-3 where only two triangles are struck cast 14 %
-  /// fewer rays but left 1.5x, and 13x in single directions (docs/speed.md).
-  static constexpr double kSmoothnessAcrossTriangles = 1e-4;
   static constexpr int kFinest = 4;  // squares of 4 x 4 pixels are traced pixel by pixel
 
  private:
@@ -64,10 +61,12 @@ class BlockTracer {
   std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
   /// Whether the square stands; `kink` is set when it stands on the kink-corrected rule.
   bool stands(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners, std::optional<KinkRule>& kink) const;
+  /// Whether a part seen in a curved mirror could hide between the samples' reflected rays: some
+  /// step on a smooth surface of a mesh has its reflection followed, and it is not a first
+  /// reflection proven to leave (smoothReflectionsLeave).
+  bool reflectionsMayHide(const std::array<const SamplePath*, 5>& paths) const;
   /// The kink-corrected rule for a square whose five one-step paths strike two triangles of a smooth
-  /// surface that share an edge and together cover the square, reflecting nothing or only what
-  /// is proven to leave (a part seen in a curved mirror could otherwise hide between the samples
-  /// of a larger square); else nothing.
+  /// surface that share an edge and together cover the square; else nothing.
   std::optional<KinkRule> kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;
   void tracePixels(int ou, int ov, int s, Accumulator& acc, FacetTally* tally = nullptr) const;
 

@@ -115,6 +115,10 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
   // Slack on the plane test: above the offset a reflected ray is launched at, and rounding.
   const double slack_m = 1e-5 * (size_m + 1e-9);
   constexpr double kRight = 0.5 * 3.14159265358979323846;
+  // How far above grazing its own surface every reflected direction must leave, in radians: the
+  // ray then clears the float mesh Embree traces (1e-7 of the model's size off the double one)
+  // within 1e-4 of the model's size, and the launch offset covers the start.
+  constexpr double kGraze = 1e-3;
   std::size_t work = 0;  // groups of chunks looked at
   const Vec3 dir = -sun_B;
   const auto angle = [](const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); };
@@ -178,19 +182,29 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
       // outside of a dish or an open tube); or when it is a height field and every reflected
       // direction climbs away from it on the lit side more steeply than it does (inside a dish).
       const std::uint8_t litSide = side > 0.0 ? OutlineMesh::kSupportsFront : OutlineMesh::kSupportsBack;
-      bool ownAside = o.convex || (!o.supports.empty() && (o.supports[t] & litSide) && angle(axis, side * flat) + cone < kRight - 1e-6);
+      bool ownAside = o.convex || (!o.supports.empty() && (o.supports[t] & litSide) && angle(axis, side * flat) + cone < kRight - kGraze);
       if (!ownAside && o.heightField.valid) {
         Vec3 up = R * o.heightField.axis;
         if (up.dot(side * flat) < 0.0) up = -up;
-        ownAside = angle(axis, up) + cone < kRight - std::atan(o.heightField.slope) - 1e-6;
+        ownAside = angle(axis, up) + cone < kRight - std::atan(o.heightField.slope) - kGraze;
       }
-      bool clear = true;
-      for (std::size_t c2 = 0; c2 < outlines.size() && clear; ++c2) {
-        if (c2 == c) {
-          clear = ownAside;
-          continue;
+      // Or, for a closed convex component, one of its own faces' planes has it wholly behind and the
+      // triangle ahead, and every reflected direction points away from it.
+      const auto faceClear = [&](std::size_t c2) {
+        const OutlineMesh& o2 = outlines[c2];
+        const Eigen::Matrix3d R2 = bodyFromComponent[c2].linear();
+        for (std::size_t f = 0; f < o2.triangles.size(); ++f) {
+          const Vec3 n = R2 * (o2.outwardSign * o2.normals[f]);
+          if (!(angle(axis, n) + cone < kRight - kGraze)) continue;
+          const double offset = n.dot(posed[c2][o2.triangles[f][0]]) + o2.margin_m + slack_m;
+          if (n.dot(corner[0]) > offset && n.dot(corner[1]) > offset && n.dot(corner[2]) > offset) return true;
         }
-        if (ballClear(balls[c2])) continue;
+        return false;
+      };
+      bool clear = true;  // of every other component
+      for (std::size_t c2 = 0; c2 < outlines.size() && clear; ++c2) {
+        if (c2 == c || ballClear(balls[c2])) continue;
+        if (outlines[c2].convex && faceClear(c2)) continue;
         work += groups[c2].size();
         if (work > kChunkWork) {
           clear = false;
@@ -205,7 +219,7 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
             }
         }
       }
-      leave[c][t] = clear ? 1 : 0;
+      leave[c][t] = clear && ownAside ? 1 : 0;
     }
   }
   return leave;

@@ -29,7 +29,7 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
 /// height field the reflections climb away from (OutlineMesh::heightField). Empty for a component
 /// without smooth surfaces, and for all when (smooth triangles x components) exceeds
 /// kMirrorEscapeWork. The tracer books such reflections as escaped without casting them, as
-/// for flat mirrors, and the adaptive array's kink-corrected rule relies on them.
+/// for flat mirrors, and the adaptive array lets squares larger than 4 x 4 stand on them.
 std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
                                                       const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
 

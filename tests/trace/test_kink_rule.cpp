@@ -137,7 +137,8 @@ TEST(SmoothReflections, ADishReflectsItsOwnLightAway) {
   // heads for the focus, 53 deg from the axis). Alone, every triangle is proven away. A strut below
   // the dish, along its back from the bus up to 6 cm under the rim, lies below nearly every
   // triangle along a plane leaning away from it (the triangles just above its top end are left
-  // to be cast). A ball at the focus blocks them all.
+  // to be cast). A closed bus under the dish lies behind the plane of its own top, which every
+  // reflection leaves. A ball at the focus blocks them all.
   const std::vector<Optics> optics{{0.7, 0.5}};
   Paraboloid dish;
   dish.vertex_m = Vec3(0.0, 0.0, 1.1);
@@ -148,6 +149,11 @@ TEST(SmoothReflections, ADishReflectsItsOwnLightAway) {
   strut.base_m = Vec3(0.3, 0.0, 0.2);
   strut.top_m = Vec3(0.95, 0.0, 1.25);
   strut.radius_m = 0.02;
+  Cylinder bus;  // closed and convex, its top 10 cm under the dish's vertex: behind the top's plane
+  bus.base_m = Vec3(0.0, 0.0, -0.8);
+  bus.top_m = Vec3(0.0, 0.0, 1.0);
+  bus.radius_m = 0.9;
+  bus.caps = true;
   Sphere feed;
   feed.center_m = Vec3(0.0, 0.0, 2.1);
   feed.radius_m = 0.05;
@@ -170,6 +176,7 @@ TEST(SmoothReflections, ADishReflectsItsOwnLightAway) {
   };
   EXPECT_EQ(fractionAway({}), 1.0);
   EXPECT_GT(fractionAway({Shape(strut)}), 0.95);
+  EXPECT_EQ(fractionAway({Shape(bus)}), 1.0);
   EXPECT_EQ(fractionAway({Shape(feed)}), 0.0);
 }
 

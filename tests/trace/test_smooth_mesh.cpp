@@ -66,14 +66,13 @@ TEST(SmoothMesh, CreasesUpToTheAngleAreSmoothAndTheRestSharp) {
 TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
   // The native sphere and its N = 64 tessellation, smooth: each refines to its own uniform
   // array's accuracy (against a uniform array at a quarter of the pitch), at several pitches, and
-  // the tessellation costs about twice the native sphere's primary rays. Issue 19 asked for at
-  // most 2x. With the native tolerance across triangles it was 1.05x, but not accurate enough on
-  // the CAD-like orbiter's thin tubes; with the tighter one across triangle edges
-  // (BlockTracer::kSmoothnessAcrossTriangles) 2.6x at 4 mm and 3.9x at 2 mm in all rays. Where a
-  // square crosses one edge, the kink-corrected rule (kink_rule.h) brings the primary rays to
-  // 2.03x and 2.09x. In all rays it is 1.08x and 1.13x, because the tessellated sphere's
-  // reflections are proven to leave (smoothReflectionsLeave) and not cast, while the native
-  // sphere's are cast (docs/speed.md). The bounds below hold those figures.
+  // the tessellation costs no more primary rays than the native sphere. Issue 19 asked for at most
+  // 2x. History (docs/speed.md): with a tighter tolerance across triangle edges it was 2.6x at
+  // 4 mm and 3.9x at 2 mm in all rays; the kink-corrected rule (kink_rule.h) brought the primary
+  // rays to 2.03x and 2.09x; with the native tolerance everywhere, now that a square's reflections
+  // must be proven to leave before it grows past 4 x 4 (BlockTracer::reflectionsMayHide), they are
+  // 0.99x and 0.94x. In all rays it is about 0.5x, because the tessellated sphere's reflections are
+  // proven to leave (smoothReflectionsLeave) and not cast, while the native sphere's are cast.
   const Optics o{0.7, 0.5};
   const Vec3 sun = Vec3(0.5, -0.3, 0.8).normalized();
   const SrpModel native(craftOf({testSphere()}, {o}, {{0, 0}}));
@@ -97,10 +96,12 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
     const Figures n = run(native), t = run(tessellated);
     SCOPED_TRACE(fmt::format("pitch {}: native rays {} error {:.2e} (uniform {:.2e}); tessellated rays {} error {:.2e} (uniform {:.2e})", pitch,
                              n.rays, n.adaptiveError, n.uniformError, t.rays, t.adaptiveError, t.uniformError));
-    printErrors(fmt::format("sphere at {} m: native adaptive / uniform, tessellated adaptive / uniform", pitch),
+    printErrors(fmt::format("sphere at {} m (tessellated / native rays: primary {:.2f}, all {:.2f}): native adaptive / uniform, tessellated adaptive / uniform",
+                            pitch, static_cast<double>(t.primaryRays) / static_cast<double>(n.primaryRays),
+                            static_cast<double>(t.rays) / static_cast<double>(n.rays)),
                 {n.adaptiveError, n.uniformError, t.adaptiveError, t.uniformError});
-    EXPECT_LE(t.primaryRays, 11 * n.primaryRays / 5);
-    EXPECT_LE(t.rays, 13 * n.rays / 10);
+    EXPECT_LE(t.primaryRays, 6 * n.primaryRays / 5);
+    EXPECT_LE(t.rays, n.rays);
     EXPECT_LT(t.adaptiveError, 1.5 * t.uniformError + 1e-6);
     EXPECT_LT(n.adaptiveError, 1.5 * n.uniformError + 1e-6);
   }
@@ -109,7 +110,7 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
 TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   // One direction of the CAD-like orbiter at 5 mm: its smooth parts refine by the force, not
   // along each of their creases. (When every crease was marked, before smooth surfaces, adaptive
-  // cast 4.2x fewer rays than uniform at 1 mm; 9.0x now, 4.8x at this pitch.)
+  // cast 4.2x fewer rays than uniform at 1 mm; 11.5x now (docs/speed.md), 6.4x at this pitch.)
   const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/cad_orbiter.yaml"));
   TraceSettings s;
   const Vec3 sun = sunFromLatLon(20.0, -35.0);
@@ -117,7 +118,8 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 129421;  // 2026-12-17 (143 258 before smooth reflections were proven to leave, 140 551 before the dish and the plane tests)
+  constexpr double kPinned = 100851;  // 2026-12-17 (143 258 before smooth reflections were proven to leave, 140 551 before the dish
+                                      // and the plane tests, 129 421 before the native tolerance across triangle edges)
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);
   EXPECT_LT(static_cast<double>(adaptive.rays), 1.1 * kPinned);
   EXPECT_GT(uniform.rays, 4 * adaptive.rays);

@@ -1,9 +1,9 @@
 #include "trace/mirror_escape.h"
 
 #include <algorithm>
-#include <numeric>
 #include <array>
 #include <cmath>
+#include <numeric>
 
 namespace pixsrp::detail {
 
@@ -119,6 +119,21 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
   // ray then clears the float mesh Embree traces (1e-7 of the model's size off the double one)
   // within 1e-4 of the model's size, and the launch offset covers the start.
   constexpr double kGraze = 1e-3;
+  // The outward face planes of each closed convex component, in B: normal and offset (slack in).
+  struct Plane {
+    Vec3 normal;
+    double offset_m;
+  };
+  std::vector<std::vector<Plane>> faces(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    const OutlineMesh& o = outlines[c];
+    if (!o.convex) continue;
+    const Eigen::Matrix3d R = bodyFromComponent[c].linear();
+    for (std::size_t f = 0; f < o.triangles.size(); ++f) {
+      const Vec3 n = R * (o.outwardSign * o.normals[f]);
+      faces[c].push_back({n, n.dot(posed[c][o.triangles[f][0]]) + o.margin_m + slack_m});
+    }
+  }
   std::size_t work = 0;  // groups of chunks looked at
   const Vec3 dir = -sun_B;
   const auto angle = [](const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); };
@@ -163,19 +178,18 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
       // the chunk lies below the triangle's lowest corner along m. m leans from the axis away from
       // the chunk as far as the cone allows.
       const auto planeClear = [&](std::size_t c2, const Ball& b) {
-        const double lean = kRight - cone - 1e-3;
+        const double lean = kRight - cone - kGraze;
         if (!(lean > 0.0)) return false;
         Vec3 away = centre - b.centre_B;
         away -= away.dot(axis) * axis;
-        const Vec3 m = away.norm() > 0.0 ? Vec3(std::cos(lean) * axis + std::sin(lean) * away.normalized()) : axis;
-        double lowest = INFINITY, highest = -INFINITY;
-        for (const Vec3& p : corner) lowest = std::min(lowest, p.dot(m));
-        for (std::uint32_t i : b.vertices) highest = std::max(highest, posed[c2][i].dot(m));
-        if (highest + outlines[c2].margin_m + slack_m < lowest) return true;
-        lowest = INFINITY, highest = -INFINITY;
-        for (const Vec3& p : corner) lowest = std::min(lowest, p.dot(axis));
-        for (std::uint32_t i : b.vertices) highest = std::max(highest, posed[c2][i].dot(axis));
-        return highest + outlines[c2].margin_m + slack_m < lowest;
+        const Vec3 leaned = away.norm() > 0.0 ? Vec3(std::cos(lean) * axis + std::sin(lean) * away.normalized()) : axis;
+        for (const Vec3& m : {leaned, axis}) {
+          double lowest = INFINITY, highest = -INFINITY;
+          for (const Vec3& p : corner) lowest = std::min(lowest, p.dot(m));
+          for (std::uint32_t i : b.vertices) highest = std::max(highest, posed[c2][i].dot(m));
+          if (highest + outlines[c2].margin_m + slack_m < lowest) return true;
+        }
+        return false;
       };
       // Its own mesh cannot be struck when it is a closed convex one; when it lies wholly behind the
       // lit side's plane and every reflected direction points strictly away from that plane (the
@@ -191,20 +205,16 @@ std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineM
       // Or, for a closed convex component, one of its own faces' planes has it wholly behind and the
       // triangle ahead, and every reflected direction points away from it.
       const auto faceClear = [&](std::size_t c2) {
-        const OutlineMesh& o2 = outlines[c2];
-        const Eigen::Matrix3d R2 = bodyFromComponent[c2].linear();
-        for (std::size_t f = 0; f < o2.triangles.size(); ++f) {
-          const Vec3 n = R2 * (o2.outwardSign * o2.normals[f]);
-          if (!(angle(axis, n) + cone < kRight - kGraze)) continue;
-          const double offset = n.dot(posed[c2][o2.triangles[f][0]]) + o2.margin_m + slack_m;
-          if (n.dot(corner[0]) > offset && n.dot(corner[1]) > offset && n.dot(corner[2]) > offset) return true;
+        for (const Plane& f : faces[c2]) {
+          if (!(angle(axis, f.normal) + cone < kRight - kGraze)) continue;
+          if (f.normal.dot(corner[0]) > f.offset_m && f.normal.dot(corner[1]) > f.offset_m && f.normal.dot(corner[2]) > f.offset_m) return true;
         }
         return false;
       };
       bool clear = true;  // of every other component
       for (std::size_t c2 = 0; c2 < outlines.size() && clear; ++c2) {
         if (c2 == c || ballClear(balls[c2])) continue;
-        if (outlines[c2].convex && faceClear(c2)) continue;
+        if (faceClear(c2)) continue;
         work += groups[c2].size();
         if (work > kChunkWork) {
           clear = false;

@@ -321,41 +321,45 @@ void findMirrors(const Component& component, const std::vector<Optics>& optics, 
   }
 }
 
+/// How far a vertex may lie off a plane of the mesh and count as on it: rounding, at the mesh's size.
+double planeTolerance(const OutlineMesh& out) {
+  double scale = 0.0;
+  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+  return 1e-9 * (scale + 1e-9);
+}
+
+/// Which sides of triangle t's plane have no vertex of the mesh in front of them
+/// (OutlineMesh::kSupportsFront, kSupportsBack).
+std::uint8_t supportingSides(const OutlineMesh& out, std::size_t t, double tolerance) {
+  const Vec3& n = out.normals[t];
+  const Vec3& p = out.vertices_m[out.triangles[t][0]];
+  bool inFront = false, behind = false;
+  for (const auto& v : out.vertices_m) {
+    const double h = n.dot(v - p);
+    inFront = inFront || h > tolerance;
+    behind = behind || h < -tolerance;
+    if (inFront && behind) break;
+  }
+  return static_cast<std::uint8_t>((inFront ? 0 : OutlineMesh::kSupportsFront) | (behind ? 0 : OutlineMesh::kSupportsBack));
+}
+
 /// Every vertex on or behind every triangle's outward plane.
 void findConvexity(OutlineMesh& out) {
   if (!out.closed || out.triangles.size() > kConvexCheckTriangles) return;
-  double scale = 0.0;
-  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
-  const double tolerance = 1e-9 * (scale + 1e-9);
-  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-    const Vec3 n = out.outwardSign * out.normals[t];
-    const Vec3& p = out.vertices_m[out.triangles[t][0]];
-    for (const auto& v : out.vertices_m)
-      if (n.dot(v - p) > tolerance) return;
-  }
+  const double tolerance = planeTolerance(out);
+  const std::uint8_t outward = out.outwardSign > 0.0 ? OutlineMesh::kSupportsFront : OutlineMesh::kSupportsBack;
+  for (std::size_t t = 0; t < out.triangles.size(); ++t)
+    if (!(supportingSides(out, t, tolerance) & outward)) return;
   out.convex = true;
 }
 
 /// Which sides of each smooth triangle's plane have the whole mesh on or behind them.
 void findSupportingSides(OutlineMesh& out) {
   if (out.smoothOf.empty() || out.triangles.size() > kConvexCheckTriangles) return;
-  double scale = 0.0;
-  for (const auto& v : out.vertices_m) scale = std::max(scale, v.cwiseAbs().maxCoeff());
-  const double tolerance = 1e-9 * (scale + 1e-9);
+  const double tolerance = planeTolerance(out);
   out.supports.assign(out.triangles.size(), 0);
-  for (std::size_t t = 0; t < out.triangles.size(); ++t) {
-    if (out.smoothOf[t] < 0) continue;
-    const Vec3& n = out.normals[t];
-    const Vec3& p = out.vertices_m[out.triangles[t][0]];
-    bool inFront = false, behind = false;
-    for (const auto& v : out.vertices_m) {
-      const double h = n.dot(v - p);
-      inFront = inFront || h > tolerance;
-      behind = behind || h < -tolerance;
-      if (inFront && behind) break;
-    }
-    out.supports[t] = static_cast<std::uint8_t>((inFront ? 0 : OutlineMesh::kSupportsFront) | (behind ? 0 : OutlineMesh::kSupportsBack));
-  }
+  for (std::size_t t = 0; t < out.triangles.size(); ++t)
+    if (out.smoothOf[t] >= 0) out.supports[t] = supportingSides(out, t, tolerance);
 }
 
 /// Whether the mesh is a graph over a plane, on a convex domain, and how steep it is. If every

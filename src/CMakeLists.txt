@@ -14,6 +14,7 @@ set(PIXSRP_TRACE_SOURCES
   trace/footprint.cpp
   trace/kink_rule.cpp
   trace/mirror_escape.cpp
+  trace/smooth_leave.cpp
   trace/emitted_parts.cpp
   trace/optics.cpp
   trace/outline.cpp

@@ -99,7 +99,7 @@ bool BlockTracer::stands(const Square& q, const SamplePath& centre, const std::a
     if (!sameSurfaces(pool_, centre, *c)) return false;
   if (!centre.curved) return true;
   const std::array<const SamplePath*, 5> paths{&centre, corners[0], corners[1], corners[2], corners[3]};
-  if (q.s > kFinest && centre.smoothMesh && reflectionsMayHide(paths)) return false;
+  if (q.s > kFinest && centre.smoothMesh && reflectionsMayHide(q, paths)) return false;
   Vec3 meanForce = Vec3::Zero(), meanTorque = Vec3::Zero();
   for (const SamplePath* c : corners) meanForce += 0.25 * c->force_N, meanTorque += 0.25 * c->torque_Nm;
   const double f = centre.force_N.norm();
@@ -125,7 +125,8 @@ bool BlockTracer::stands(const Square& q, const SamplePath& centre, const std::a
          (meanTorque - centre.torque_Nm).norm() <= kSmoothness * (centre.torque_Nm.norm() + f * torqueScale_m_);
 }
 
-bool BlockTracer::reflectionsMayHide(const std::array<const SamplePath*, 5>& paths) const {
+bool BlockTracer::reflectionsMayHide(const Square& q, const std::array<const SamplePath*, 5>& paths) const {
+  bool unproven = false;  // a first reflection its triangle's proof does not cover
   for (const SamplePath* p : paths)
     for (std::uint32_t k = 0; k < p->count; ++k) {
       const PathStep& step = pool_[p->first + k];
@@ -133,10 +134,56 @@ bool BlockTracer::reflectionsMayHide(const std::array<const SamplePath*, 5>& pat
       // A last step whose path left nothing to escape had no reflection followed.
       if (k + 1 == p->count && !(p->escaped_W > 0.0)) continue;
       if (k > 0 || !smooth_) return true;
-      const auto& leave = smooth_->reflectionsLeave[step.geomID];
-      if (leave.empty() || !leave[step.primID]) return true;
+      const auto& leave = smooth_->leave.triangles()[step.geomID];
+      if (leave.empty() || !leave[step.primID]) unproven = true;
     }
-  return false;
+  return unproven && !squareReflectionsLeave(q, paths);
+}
+
+bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const SamplePath*, 5>& paths) const {
+  // One step each (a reflection that struck something did not leave), all on one component's
+  // smooth surface, on at most three triangles.
+  const PathStep& first = pool_[paths[0]->first];
+  std::array<unsigned, 3> struck{};
+  std::size_t count = 0;
+  for (const SamplePath* p : paths) {
+    const PathStep& step = pool_[p->first];
+    if (p->count != 1 || !step.smoothMesh || step.geomID != first.geomID) return false;
+    if (std::find(struck.begin(), struck.begin() + static_cast<std::ptrdiff_t>(count), step.primID) != struck.begin() + static_cast<std::ptrdiff_t>(count)) continue;
+    if (count == struck.size()) return false;
+    struck[count++] = step.primID;
+  }
+  // The square's part in each triangle, as seen along the Sun line (which keeps barycentric
+  // weights); together they must cover the square.
+  const std::size_t component = first.geomID;
+  const OutlineMesh& outline = smooth_->outlines[component];
+  const auto& posed = smooth_->posed[component];
+  const double width = static_cast<double>(q.s);  // in pixels
+  const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
+  std::array<std::vector<std::array<double, 3>>, 3> parts;
+  double covered = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& tri = outline.triangles[struck[i]];
+    std::array<Eigen::Vector2d, 3> corner;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Vec3 p = footprint_.project(posed[tri[k]]);
+      corner[k] = Eigen::Vector2d((p.x() - middle.x()) / width, (p.y() - middle.y()) / width);
+    }
+    const std::vector<Eigen::Vector2d> part = squareInTriangle(corner[0], corner[1], corner[2]);
+    if (part.empty()) return false;
+    covered += polygonArea(part);
+    const Eigen::Vector2d e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    for (const Eigen::Vector2d& x : part) {
+      const Eigen::Vector2d r = x - corner[0];
+      const double w1 = (r.x() * e2.y() - r.y() * e2.x()) / det, w2 = (e1.x() * r.y() - e1.y() * r.x()) / det;
+      parts[i].push_back({1.0 - w1 - w2, w1, w2});
+    }
+  }
+  if (covered < 1.0 - 1e-9) return false;
+  for (std::size_t i = 0; i < count; ++i)
+    if (!smooth_->leave.patchLeaves(component, struck[i], parts[i])) return false;
+  return true;
 }
 
 std::optional<KinkRule> BlockTracer::kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const {

@@ -20,16 +20,17 @@
 #include "trace/kink_rule.h"
 #include "trace/path_tracer.h"
 #include "trace/sample_path.h"
+#include "trace/smooth_leave.h"
 
 namespace pixsrp::detail {
 
 /// What the adaptive array needs of one direction's smooth surfaces: the outlines' triangles and
-/// their vertices in B (posedVertices), for the kink-corrected rule, and which smooth triangles'
-/// first reflections leave the spacecraft (smoothReflectionsLeave), for reflectionsMayHide.
+/// their vertices in B (posedVertices), for the kink-corrected rule, and which first reflections
+/// off them leave the spacecraft (smooth_leave.h), for reflectionsMayHide.
 struct SmoothSurfaces {
   const std::vector<OutlineMesh>& outlines;
   const std::vector<std::vector<Vec3>>& posed;
-  const std::vector<std::vector<char>>& reflectionsLeave;
+  const SmoothLeaveProof& leave;
 };
 
 class BlockTracer {
@@ -63,8 +64,12 @@ class BlockTracer {
   bool stands(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners, std::optional<KinkRule>& kink) const;
   /// Whether a part seen in a curved mirror could hide between the samples' reflected rays: some
   /// step on a smooth surface of a mesh has its reflection followed, and it is not a first
-  /// reflection proven to leave (smoothReflectionsLeave).
-  bool reflectionsMayHide(const std::array<const SamplePath*, 5>& paths) const;
+  /// reflection proven to leave, by its triangle (SmoothLeaveProof::triangles) or by the part of
+  /// the surface under the square (squareReflectionsLeave).
+  bool reflectionsMayHide(const Square& q, const std::array<const SamplePath*, 5>& paths) const;
+  /// Whether every first reflection off the smooth surface under square q leaves, proven for the
+  /// parts of at most three triangles that the five one-step paths strike and that cover it.
+  bool squareReflectionsLeave(const Square& q, const std::array<const SamplePath*, 5>& paths) const;
   /// The kink-corrected rule for a square whose five one-step paths strike two triangles of a smooth
   /// surface that share an edge and together cover the square; else nothing.
   std::optional<KinkRule> kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;

@@ -93,9 +93,9 @@ std::optional<KinkRule> kinkRule(const Point& a, const Point& b) {
   return rule;
 }
 
-double areaInSquare(const Point& p0, const Point& p1, const Point& p2) {
+std::vector<Point> squareInTriangle(const Point& p0, const Point& p1, const Point& p2) {
   const double orient = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
-  if (orient == 0.0) return 0.0;
+  if (orient == 0.0) return {};
   std::vector<Point> poly = unitSquare();
   const std::array<const Point*, 3> corner{&p0, &p1, &p2};
   for (std::size_t k = 0; k < 3 && !poly.empty(); ++k) {
@@ -103,7 +103,12 @@ double areaInSquare(const Point& p0, const Point& p1, const Point& p2) {
     const Point& v = *corner[(k + 1) % 3];
     poly = clip(poly, [&](const Point& x) { return ((v - u).x() * (x - u).y() - (v - u).y() * (x - u).x()) * (orient > 0.0 ? 1.0 : -1.0); });
   }
-  return poly.size() < 3 ? 0.0 : std::abs(areaAndCentroid(poly).first);
+  if (poly.size() < 3) poly.clear();
+  return poly;
 }
+
+double polygonArea(const std::vector<Point>& poly) { return poly.size() < 3 ? 0.0 : std::abs(areaAndCentroid(poly).first); }
+
+double areaInSquare(const Point& p0, const Point& p1, const Point& p2) { return polygonArea(squareInTriangle(p0, p1, p2)); }
 
 }  // namespace pixsrp::detail

@@ -9,6 +9,7 @@
 // measure what that model misses. Derivation: docs/how-it-works.md.
 #include <array>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,6 +31,13 @@ struct KinkRule {
 /// coordinates), or nothing when the line leaves all five samples on one side or the system is
 /// degenerate.
 std::optional<KinkRule> kinkRule(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+/// The part of the square [-1/2, 1/2]^2 inside the triangle (p0, p1, p2): a convex polygon (its
+/// corners in order), empty when they do not overlap.
+std::vector<Eigen::Vector2d> squareInTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);
+
+/// The area of a convex polygon (its corners in order).
+double polygonArea(const std::vector<Eigen::Vector2d>& poly);
 
 /// The part of the square [-1/2, 1/2]^2 inside the triangle (p0, p1, p2), as an area: to check that
 /// two triangles cover a square.

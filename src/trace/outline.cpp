@@ -425,7 +425,38 @@ void findHeightField(OutlineMesh& out) {
     turning += turn;
   }
   if (std::abs(std::abs(turning) - 2.0 * 3.14159265358979323846) > 1e-6) return;
-  out.heightField = {true, axis, slope};
+  OutlineMesh::HeightField field{true, axis, slope, 0, {}};
+  // A bowl: every triangle's plane has the whole mesh on one side, the same side for all.
+  if (out.triangles.size() <= kConvexCheckTriangles) {
+    const double tolerance = planeTolerance(out);
+    std::uint8_t common = OutlineMesh::kSupportsFront | OutlineMesh::kSupportsBack;
+    for (std::size_t t = 0; t < out.triangles.size() && common; ++t) common &= supportingSides(out, t, tolerance);
+    // (front normals face along the axis: nothing behind them is a bowl opening along it)
+    field.bowl = common == OutlineMesh::kSupportsBack ? 1 : common == OutlineMesh::kSupportsFront ? -1 : 0;
+  }
+  // The rim's edges, each with the outward normal of its projection and its triangle's slope.
+  Vec3 middle = Vec3::Zero();
+  for (std::uint32_t v : loop) middle += out.vertices_m[v];
+  middle /= static_cast<double>(loop.size());
+  std::unordered_map<std::uint64_t, std::int32_t> boundaryTriangle;
+  for (const auto& e : out.edges)
+    if (e.t1 < 0) boundaryTriangle[(std::uint64_t{std::min(e.a, e.b)} << 32) | std::max(e.a, e.b)] = e.t0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const std::uint32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+    Vec3 along = out.vertices_m[b] - out.vertices_m[a];
+    along -= along.dot(axis) * axis;
+    Vec3 outward = along.cross(axis);
+    if (!(outward.norm() > 0.0)) {  // (a rim edge along the axis: no bowl test)
+      field.bowl = 0, field.rim.clear();
+      break;
+    }
+    outward.normalize();
+    if (outward.dot(middle - out.vertices_m[a]) > 0.0) outward = -outward;
+    const Vec3& n = out.normals[static_cast<std::size_t>(boundaryTriangle.at((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b)))];
+    const double up = n.dot(axis);
+    field.rim.push_back({a, b, outward, (n - up * axis).norm() / up});
+  }
+  out.heightField = std::move(field);
 }
 
 }  // namespace

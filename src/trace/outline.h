@@ -80,6 +80,21 @@ struct OutlineMesh {
     bool valid = false;
     Vec3 axis = Vec3::UnitZ();  // unit, in the component's own frame
     double slope = 0.0;
+    /// +1 when the whole mesh lies on or in front of every triangle's front plane (a bowl opening
+    /// along `axis`: the surface is a convex function over the plane), -1 when on or behind every
+    /// one (a bowl opening against it), 0 otherwise or when not checked (more than
+    /// kConvexCheckTriangles triangles). Light leaving a bowl's inside cannot strike it again if it
+    /// passes above the rim where it crosses it (the height along the ray is then convex).
+    int bowl = 0;
+    /// The boundary loop's edges, for that test: their ends (vertices), the outward normal of
+    /// their projection on the plane (unit, normal to `axis`, in the component's frame), and the
+    /// steepest rise per unit distance over the plane of the triangle they bound.
+    struct Rim {
+      std::uint32_t a, b;
+      Vec3 outward;
+      double slope;
+    };
+    std::vector<Rim> rim;
   };
   HeightField heightField;
 };

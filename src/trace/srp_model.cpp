@@ -17,6 +17,7 @@
 #include "trace/emitted_parts.h"
 #include "trace/footprint.h"
 #include "trace/mirror_escape.h"
+#include "trace/smooth_leave.h"
 #include "trace/outline.h"
 #include "trace/path_tracer.h"
 #include "trace/reemission.h"
@@ -200,7 +201,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const auto smoothLeave = detail::smoothReflectionsLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
   const detail::SmoothSurfaces smooth{impl_->outlines, posed, smoothLeave};
   std::optional<detail::DerivativeEscapes> derivativeEscapes;
   if (settings.partials) {
@@ -208,7 +209,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     derivativeEscapes = detail::DerivativeEscapes{
         &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B)};
   }
-  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave, pa, settings, execution.recordHits, execution.tallyFacets,
+  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave.triangles(), pa, settings, execution.recordHits, execution.tallyFacets,
                           settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);
   const std::size_t nParameters = settings.partials ? impl_->parameters.size() : 0;
   const double torqueScale_m = scene.posedBounds().diagonal().norm();

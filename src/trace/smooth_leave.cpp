@@ -1,0 +1,272 @@
+#include "trace/smooth_leave.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace pixsrp::detail {
+
+namespace {
+
+/// Triangles per chunk of a component tested at once, and chunks per group.
+constexpr std::size_t kChunk = 8;
+/// Most groups of chunks looked at for one direction's triangles; beyond, those left are not
+/// proven. A patch has a budget of its own (it is proven only where its triangle was not).
+constexpr std::size_t kChunkWork = 1'000'000;
+constexpr std::size_t kPatchChunkWork = 4096;
+constexpr double kRight = 0.5 * 3.14159265358979323846;
+/// How far above grazing its own surface every reflected direction must leave, in radians: the
+/// ray then clears the float mesh Embree traces (1e-7 of the model's size off the double one)
+/// within 1e-4 of the model's size, and the launch offset covers the start.
+constexpr double kGraze = 1e-3;
+
+double angle(const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); }
+
+}  // namespace
+
+SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B)
+    : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
+  leave_.resize(outlines.size());
+  std::size_t smooth = 0;
+  for (const auto& o : outlines) smooth += o.smoothOf.size();
+  if (smooth == 0 || static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork) return;  // none proven
+  // Each component's bounding sphere, and those of its triangles kChunk at a time (with their
+  // vertices), and of kChunk chunks at a time, for where the whole component's is too coarse.
+  const auto ballOf = [&](std::size_t c, std::vector<std::uint32_t> vertices) {
+    Bounds3 box;
+    for (std::uint32_t i : vertices) box.extend(posed[c][i]);
+    // The outline of a curved shape lies within margin_m of its surface.
+    Ball b{box.center(), outlines[c].margin_m, std::move(vertices)};
+    for (std::uint32_t i : b.vertices) b.radius_m = std::max(b.radius_m, (posed[c][i] - b.centre_B).norm() + outlines[c].margin_m);
+    return b;
+  };
+  const auto trianglesVertices = [&](std::size_t c, std::size_t t0, std::size_t count) {
+    const auto& tris = outlines[c].triangles;
+    std::vector<std::uint32_t> vertices;
+    for (std::size_t t = t0; t < std::min(tris.size(), t0 + count); ++t) vertices.insert(vertices.end(), tris[t].begin(), tris[t].end());
+    return vertices;
+  };
+  balls_.resize(outlines.size());
+  chunks_.resize(outlines.size());
+  groups_.resize(outlines.size());
+  double size_m = 0.0;
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    if (posed[c].empty()) {
+      balls_[c] = {Vec3::Zero(), INFINITY, {}};  // (nothing to bound: nothing is proven)
+      continue;
+    }
+    std::vector<std::uint32_t> all(posed[c].size());
+    std::iota(all.begin(), all.end(), 0u);
+    balls_[c] = ballOf(c, std::move(all));
+    balls_[c].vertices.clear();
+    size_m = std::max(size_m, balls_[c].centre_B.norm() + balls_[c].radius_m);
+    const std::size_t count = outlines[c].triangles.size();
+    for (std::size_t t0 = 0; t0 < count; t0 += kChunk) chunks_[c].push_back(ballOf(c, trianglesVertices(c, t0, kChunk)));
+    for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) {
+      groups_[c].push_back(ballOf(c, trianglesVertices(c, t0, kChunk * kChunk)));
+      groups_[c].back().vertices.clear();
+    }
+  }
+  // Slack on the plane tests: above the offset a reflected ray is launched at, and rounding.
+  slack_m_ = 1e-5 * (size_m + 1e-9);
+  // The outward face planes of each closed convex component, in B: normal and offset (slack in);
+  // and each bowl's up and rim, in B.
+  faces_.resize(outlines.size());
+  bowls_.resize(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    const OutlineMesh& o = outlines[c];
+    const Eigen::Matrix3d R = bodyFromComponent[c].linear();
+    if (o.convex)
+      for (std::size_t f = 0; f < o.triangles.size(); ++f) {
+        const Vec3 n = R * (o.outwardSign * o.normals[f]);
+        faces_[c].push_back({n, n.dot(posed[c][o.triangles[f][0]]) + o.margin_m + slack_m_});
+      }
+    const auto& field = o.heightField;
+    if (field.valid && field.bowl != 0 && !field.rim.empty()) {
+      Bowl& bowl = bowls_[c];
+      bowl.up_B = R * (static_cast<double>(field.bowl) * field.axis);
+      for (const auto& e : field.rim) {
+        const Vec3 n = R * e.outward;
+        const Vec3 &a = posed[c][e.a], &b = posed[c][e.b];
+        bowl.rim.push_back({n, std::max(n.dot(a), n.dot(b)), std::max(bowl.up_B.dot(a), bowl.up_B.dot(b)), e.slope});
+      }
+    }
+  }
+  std::size_t work = 0;
+  const std::array<std::array<double, 3>, 3> corners{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    const OutlineMesh& o = outlines[c];
+    if (o.smoothOf.empty()) continue;
+    leave_[c].assign(o.triangles.size(), 0);
+    for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+      Reflections r;
+      if (o.smoothOf[t] < 0 || !reflectionsOf(c, t, corners.data(), corners.size(), r)) continue;
+      leave_[c][t] = ownAside(c, t, r) && othersClear(c, r, work, kChunkWork) ? 1 : 0;
+    }
+  }
+}
+
+bool SmoothLeaveProof::patchLeaves(std::size_t c, std::size_t t, const std::vector<std::array<double, 3>>& weights) const {
+  if (leave_[c].empty() || outlines_[c].smoothOf[t] < 0) return false;
+  if (leave_[c][t]) return true;
+  Reflections r;
+  if (weights.empty() || weights.size() > r.points.size() || !reflectionsOf(c, t, weights.data(), weights.size(), r)) return false;
+  std::size_t work = 0;
+  return ownAside(c, t, r) && othersClear(c, r, work, kPatchChunkWork);
+}
+
+bool SmoothLeaveProof::reflectionsOf(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count,
+                                     Reflections& r) const {
+  const OutlineMesh& o = outlines_[c];
+  const Eigen::Matrix3d R = bodyFromComponent_[c].linear();
+  const Vec3 flat = R * o.normals[t];
+  const double facing = dir_.dot(flat);
+  if (facing == 0.0) return false;
+  r.side = facing < 0.0 ? 1.0 : -1.0;  // the lit side's normals
+  r.litFlat = r.side * flat;
+  std::array<Vec3, 3> corner, shading;
+  for (std::size_t k = 0; k < 3; ++k) {
+    corner[k] = posed_[c][o.triangles[t][k]];
+    shading[k] = r.side * (R * o.shadingNormals[o.cornerNormalOf[t][k]]);
+  }
+  // The interpolated normal is affine in the point before it is normalised: over the patch it lies
+  // in the cone of its values at the patch's corners.
+  std::array<Vec3, 8> normal;
+  Vec3 mean = Vec3::Zero();
+  r.count = count;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& w = weights[i];
+    r.points[i] = w[0] * corner[0] + w[1] * corner[1] + w[2] * corner[2];
+    const Vec3 n = w[0] * shading[0] + w[1] * shading[1] + w[2] * shading[2];
+    if (!(n.norm() > 1e-6)) return false;
+    normal[i] = n.normalized();
+    mean += normal[i];
+  }
+  if (!(mean.norm() > 1e-6)) return false;
+  mean.normalize();
+  double spread = 0.0;
+  for (std::size_t i = 0; i < count; ++i) spread = std::max(spread, angle(normal[i], mean));
+  r.axis = (dir_ - 2.0 * dir_.dot(mean) * mean).normalized();
+  // The kernel uses the triangle's own normal where the light would meet the interpolated one from
+  // behind or leave below the triangle (near a contour): its reflection counts too unless neither
+  // can happen anywhere in the cone.
+  const bool interpolatedOnly = angle(-dir_, mean) + spread < kRight && angle(r.axis, r.litFlat) + 2.0 * spread < kRight;
+  if (!interpolatedOnly) spread = std::max(spread, angle(r.litFlat, mean));
+  r.cone = 2.0 * spread;
+  r.centre = Vec3::Zero();
+  for (std::size_t i = 0; i < count; ++i) r.centre += r.points[i];
+  r.centre /= static_cast<double>(count);
+  for (std::size_t i = 0; i < count; ++i) r.radius_m = std::max(r.radius_m, (r.points[i] - r.centre).norm());
+  return true;
+}
+
+bool SmoothLeaveProof::ownAside(std::size_t c, std::size_t t, const Reflections& r) const {
+  // Its own mesh cannot be struck when it is a closed convex one; when it lies wholly behind the
+  // lit side's plane and every reflected direction points strictly away from that plane (the
+  // outside of a dish or an open tube); when it is a height field and every reflected direction
+  // climbs away from it on the lit side more steeply than it does; or when the lit side is a
+  // bowl's inside whose rim every reflection passes above (inside a dish).
+  const OutlineMesh& o = outlines_[c];
+  if (o.convex) return true;
+  const std::uint8_t litSide = r.side > 0.0 ? OutlineMesh::kSupportsFront : OutlineMesh::kSupportsBack;
+  if (!o.supports.empty() && (o.supports[t] & litSide) && angle(r.axis, r.litFlat) + r.cone < kRight - kGraze) return true;
+  if (!o.heightField.valid) return false;
+  Vec3 up = bodyFromComponent_[c].linear() * o.heightField.axis;
+  if (up.dot(r.litFlat) < 0.0) up = -up;
+  if (angle(r.axis, up) + r.cone < kRight - std::atan(o.heightField.slope) - kGraze) return true;
+  return bowlAside(c, r);
+}
+
+bool SmoothLeaveProof::bowlAside(std::size_t c, const Reflections& r) const {
+  // Heights h along the bowl's up: the surface is a convex function over its convex rim polygon.
+  // Along a reflected ray x(s) = p + s d from a point p of it, (surface height - ray height) is
+  // convex in s and zero at s = 0, so it stays below zero up to where the ray's track crosses the
+  // rim if it is below zero there; beyond the rim nothing of the mesh lies. The track leaves through
+  // some rim edge e it heads out of (d . n_e > 0). Either the ray is then above e's ends,
+  //   h(p) + (gap_e / (d . n_e)) (d . up) >= height_e, gap_e = offset_e - n_e . p,
+  // or it climbs faster than e's triangle rises (whose plane lies under the whole bowl). Each bound
+  // is taken at its worst over the patch and the cone, for every edge it could leave through.
+  const Bowl& bowl = bowls_[c];
+  if (bowl.up_B.isZero() || bowl.up_B.dot(r.litFlat) <= 0.0) return false;
+  if (!(angle(r.axis, r.litFlat) + r.cone < kRight - kGraze)) return false;  // leaves its own triangle
+  const double tilt = angle(r.axis, bowl.up_B) + r.cone;
+  if (!(tilt < kRight - kGraze)) return false;
+  const double climb = std::cos(tilt);  // least d . up
+  const double elevation = kRight - tilt;
+  double lowest = INFINITY;
+  for (std::size_t i = 0; i < r.count; ++i) lowest = std::min(lowest, bowl.up_B.dot(r.points[i]));
+  for (const Rim& e : bowl.rim) {
+    const double towards = angle(r.axis, e.outward) - r.cone;
+    if (towards >= kRight) continue;  // no reflected track heads out through it
+    const double most = towards > 0.0 ? std::cos(towards) : 1.0;  // greatest d . n_e
+    if (elevation > std::atan(e.slope) + kGraze) continue;
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i < r.count; ++i) nearest = std::min(nearest, e.offset_m - e.outward.dot(r.points[i]));
+    const double gap = std::max(0.0, nearest);
+    if (lowest + gap * (climb / most - kGraze) < e.height_m + slack_m_) return false;
+  }
+  return true;
+}
+
+bool SmoothLeaveProof::ballClear(const Ball& b, const Reflections& r) const {
+  // A ray from within `radius` of the centre, within `cone` of the axis, reaches a ball only if
+  // the ball's centre is within cone + the ball's angular radius from where the ray starts + the
+  // start's parallax, of the axis.
+  const Vec3 toBall = b.centre_B - r.centre;
+  const double distance = toBall.norm();
+  if (distance <= b.radius_m + r.radius_m) return false;
+  const double reach = r.cone + std::asin(std::min(1.0, b.radius_m / (distance - r.radius_m))) + std::asin(std::min(1.0, r.radius_m / distance));
+  return angle(toBall / distance, r.axis) > reach * (1.0 + 1e-9) + 1e-12;
+}
+
+bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflections& r) const {
+  // A plane separates them: every reflected direction d has d . m > 0, and every vertex of the
+  // chunk lies below the patch's lowest corner along m. m leans from the axis away from the chunk
+  // as far as the cone allows.
+  const double lean = kRight - r.cone - kGraze;
+  if (!(lean > 0.0)) return false;
+  Vec3 away = r.centre - b.centre_B;
+  away -= away.dot(r.axis) * r.axis;
+  const Vec3 leaned = away.norm() > 0.0 ? Vec3(std::cos(lean) * r.axis + std::sin(lean) * away.normalized()) : r.axis;
+  for (const Vec3& m : {leaned, r.axis}) {
+    double lowest = INFINITY, highest = -INFINITY;
+    for (std::size_t i = 0; i < r.count; ++i) lowest = std::min(lowest, r.points[i].dot(m));
+    for (std::uint32_t i : b.vertices) highest = std::max(highest, posed_[c2][i].dot(m));
+    if (highest + outlines_[c2].margin_m + slack_m_ < lowest) return true;
+  }
+  return false;
+}
+
+bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
+  // A closed convex component lies wholly behind each of its own faces' planes: one that has the
+  // patch ahead, and that every reflected direction points away from, separates them.
+  for (const Plane& f : faces_[c2]) {
+    if (!(angle(r.axis, f.normal) + r.cone < kRight - kGraze)) continue;
+    bool ahead = true;
+    for (std::size_t i = 0; i < r.count && ahead; ++i) ahead = f.normal.dot(r.points[i]) > f.offset_m;
+    if (ahead) return true;
+  }
+  return false;
+}
+
+bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {
+  for (std::size_t c2 = 0; c2 < outlines_.size(); ++c2) {
+    if (c2 == c || ballClear(balls_[c2], r) || faceClear(c2, r)) continue;
+    work += groups_[c2].size();
+    if (work > workLimit) return false;
+    for (std::size_t g = 0; g < groups_[c2].size(); ++g) {
+      if (ballClear(groups_[c2][g], r)) continue;
+      for (std::size_t k = g * kChunk; k < std::min(chunks_[c2].size(), (g + 1) * kChunk); ++k)
+        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) return false;
+    }
+  }
+  return true;
+}
+
+std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B) {
+  return SmoothLeaveProof(outlines, bodyFromComponent, posed, sun_B).triangles();
+}
+
+}  // namespace pixsrp::detail

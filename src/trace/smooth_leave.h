@@ -1,0 +1,96 @@
+#pragma once
+// Which reflections off the smooth surfaces of meshes leave the spacecraft (internal), for one Sun
+// direction. Reflected directions off a patch of a smooth surface lie within twice the largest
+// angle its shading normals make with their mean, around the mean's reflection (a reflection turns
+// by at most twice the turn of the normal); where the kernel may use the triangle's own normal
+// instead (near a contour), that normal is in the cone too. They leave when nothing lies along
+// that cone: every other component's bounding sphere lies outside it, or its own faces' planes
+// (closed convex ones) or its triangles, a few at a time, do; and the patch's own mesh is closed
+// and convex, lies behind the lit side's plane (OutlineMesh::supports), is a height field the
+// reflections climb away from faster than it rises, or is a bowl whose rim they pass above
+// (OutlineMesh::HeightField). Proven per triangle once a direction, for the tracer (such
+// reflections are booked as escaped without being cast); and on demand for the part of a triangle
+// under one adaptive square, whose narrower cone and nearer start prove more.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "trace/mirror_escape.h"
+#include "trace/outline.h"
+
+namespace pixsrp::detail {
+
+class SmoothLeaveProof {
+ public:
+  /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
+  /// every smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork.
+  SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
+
+  /// [component][triangle]: the first reflections off that smooth triangle all leave. Empty for a
+  /// component without smooth surfaces, and for all when the work limit was passed.
+  const std::vector<std::vector<char>>& triangles() const { return leave_; }
+
+  /// Whether the first reflections off the part of smooth triangle t of component c spanned by
+  /// `weights` (barycentric weights of its corners 0, 1, 2: the part's corners, a convex polygon)
+  /// all leave. Reads only: the tracer's threads call it at once.
+  bool patchLeaves(std::size_t c, std::size_t t, const std::vector<std::array<double, 3>>& weights) const;
+
+ private:
+  struct Ball {
+    Vec3 centre_B;
+    double radius_m;
+    std::vector<std::uint32_t> vertices;  // of a chunk
+  };
+  struct Plane {
+    Vec3 normal;
+    double offset_m;
+  };
+  /// A bowl's rim edge in B: outward normal, offset (normal . x on it), its ends' greatest height
+  /// along the bowl's up, and its triangle's slope.
+  struct Rim {
+    Vec3 outward;
+    double offset_m, height_m, slope;
+  };
+  struct Bowl {
+    Vec3 up_B = Vec3::Zero();  // zero: not a bowl
+    std::vector<Rim> rim;
+  };
+  /// The reflections off a patch: its corners (B) and their centre and radius, the lit side's
+  /// own normal, and the cone of reflected directions.
+  struct Reflections {
+    std::array<Vec3, 8> points;
+    std::size_t count = 0;
+    Vec3 centre, litFlat, axis;
+    double radius_m = 0.0, cone = 0.0;
+    double side = 1.0;  // +1: the front side is lit
+  };
+  /// The reflections off triangle t of component c between the points at `weights`; false when
+  /// the light arrives along its plane or its normals are degenerate.
+  bool reflectionsOf(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count, Reflections& r) const;
+  bool ownAside(std::size_t c, std::size_t t, const Reflections& r) const;
+  bool bowlAside(std::size_t c, const Reflections& r) const;
+  /// Every other component clear of the cone; `work` counts the groups of chunks looked at and
+  /// fails the proof beyond `workLimit`.
+  bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const;
+  bool ballClear(const Ball& b, const Reflections& r) const;
+  bool planeClear(std::size_t c2, const Ball& b, const Reflections& r) const;
+  bool faceClear(std::size_t c2, const Reflections& r) const;
+
+  const std::vector<OutlineMesh>& outlines_;
+  const std::vector<Rigid3>& bodyFromComponent_;
+  const std::vector<std::vector<Vec3>>& posed_;
+  Vec3 dir_;  // of travel of the sunlight
+  double slack_m_ = 0.0;
+  std::vector<Ball> balls_;
+  std::vector<std::vector<Ball>> chunks_, groups_;
+  std::vector<std::vector<Plane>> faces_;
+  std::vector<Bowl> bowls_;
+  std::vector<std::vector<char>> leave_;
+};
+
+/// SmoothLeaveProof(...).triangles().
+std::vector<std::vector<char>> smoothReflectionsLeave(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
+
+}  // namespace pixsrp::detail

@@ -1,0 +1,341 @@
+// The proof that first reflections off a smooth surface of a mesh leave the spacecraft
+// (trace/smooth_leave.h), on which the tracer relies to book them as escaped without casting them
+// and the adaptive array to let a square larger than 4 x 4 stand where the samples reflect.
+//
+// Each proof is checked against brute force where it claims something: from points spread over
+// the proven triangle or patch, the reflection the force kernel would make there (off the
+// interpolated normal, or the triangle's own near a contour) is cast against every triangle of the
+// spacecraft, and none may be struck.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "pixsrp/geometry/shape.h"
+#include "test_util.h"
+#include "trace/outline.h"
+#include "trace/smooth_leave.h"
+
+namespace pixsrp::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// The outlines of a spacecraft of `shapes` (all of one material), at rest (B = each frame).
+std::vector<detail::OutlineMesh> outlinesOf(const std::vector<Shape>& shapes) {
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  const Spacecraft craft = craftOf(shapes, optics, std::vector<std::pair<int, int>>(shapes.size(), {0, 0}));
+  std::vector<detail::OutlineMesh> outlines;
+  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  return outlines;
+}
+
+/// Whether the ray from `origin` along `d` strikes triangle (a, b, c) beyond 1e-9 m.
+bool strikes(const Vec3& origin, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-15) return false;
+  const Vec3 s = origin - a;
+  const double u = s.dot(p) / det;
+  if (u < 0.0 || u > 1.0) return false;
+  const Vec3 q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  if (v < 0.0 || u + v > 1.0) return false;
+  return e2.dot(q) / det > 1e-9;
+}
+
+/// Whether sunlight (arriving along -sun) reaches triangle t of component c at the point of
+/// barycentric weights w and its first reflection there strikes any other triangle (brute force,
+/// at rest).
+bool reflectionStrikes(const std::vector<detail::OutlineMesh>& outlines, std::size_t c, std::size_t t, const std::array<double, 3>& w,
+                       const Vec3& sun) {
+  const detail::OutlineMesh& o = outlines[c];
+  const Vec3 d = -sun;
+  const Vec3 flat = o.normals[t];
+  const double side = d.dot(flat) < 0.0 ? 1.0 : -1.0;
+  const Vec3 litFlat = side * flat;
+  Vec3 point = Vec3::Zero(), shading = Vec3::Zero();
+  for (std::size_t k = 0; k < 3; ++k) {
+    point += w[k] * o.vertices_m[o.triangles[t][k]];
+    shading += w[k] * side * o.shadingNormals[o.cornerNormalOf[t][k]];
+  }
+  shading.normalize();
+  // The force kernel's normal (PathTracer::strike).
+  const double cosine = d.dot(shading);
+  const Vec3 n = cosine < 0.0 && (d - 2.0 * cosine * shading).dot(litFlat) > 0.0 ? shading : litFlat;
+  const Vec3 reflected = (d - 2.0 * d.dot(n) * n).normalized();
+  const auto anyStruck = [&](const Vec3& from, const Vec3& direction) {
+    for (std::size_t c2 = 0; c2 < outlines.size(); ++c2)
+      for (std::size_t t2 = 0; t2 < outlines[c2].triangles.size(); ++t2) {
+        if (c2 == c && t2 == t) continue;
+        const auto& tri = outlines[c2].triangles[t2];
+        if (strikes(from, direction, outlines[c2].vertices_m[tri[0]], outlines[c2].vertices_m[tri[1]], outlines[c2].vertices_m[tri[2]])) return true;
+      }
+    return false;
+  };
+  // No reflection where no sunlight arrives (the far side of a closed mesh), judged from a point
+  // nudged into the triangle, off the contour.
+  const Vec3 centroid = (o.vertices_m[o.triangles[t][0]] + o.vertices_m[o.triangles[t][1]] + o.vertices_m[o.triangles[t][2]]) / 3.0;
+  return !anyStruck(point + 1e-6 * (centroid - point), sun) && anyStruck(point, reflected);
+}
+
+/// Barycentric weights spread over the polygon of the given corners' weights: its corners, the
+/// midpoints of its sides, and points between those and its centre.
+std::vector<std::array<double, 3>> spreadOver(const std::vector<std::array<double, 3>>& corners) {
+  std::array<double, 3> centre{0.0, 0.0, 0.0};
+  for (const auto& w : corners)
+    for (std::size_t k = 0; k < 3; ++k) centre[k] += w[k] / static_cast<double>(corners.size());
+  const auto mix = [](const std::array<double, 3>& a, const std::array<double, 3>& b, double f) {
+    return std::array<double, 3>{(1 - f) * a[0] + f * b[0], (1 - f) * a[1] + f * b[1], (1 - f) * a[2] + f * b[2]};
+  };
+  std::vector<std::array<double, 3>> points{centre};
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto side = mix(corners[i], corners[(i + 1) % corners.size()], 0.5);
+    for (const auto& p : {corners[i], side}) {
+      points.push_back(p);
+      points.push_back(mix(p, centre, 0.5));
+    }
+  }
+  return points;
+}
+
+/// The bundled probe's dish and bus (models/probe_curved.yaml).
+Paraboloid probeDish() {
+  Paraboloid dish;
+  dish.vertex_m = Vec3(0.0, 0.0, 0.95);
+  dish.rimCenter_m = Vec3(0.0, 0.0, 1.35);
+  dish.radius_m = 1.2;
+  return dish;
+}
+
+Cylinder probeBus() {
+  Cylinder bus;
+  bus.base_m = Vec3(0.0, 0.0, -0.8);
+  bus.top_m = Vec3(0.0, 0.0, 0.8);
+  bus.radius_m = 0.9;
+  bus.caps = true;
+  return bus;
+}
+
+const std::vector<std::array<double, 3>> kCorners{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+
+/// The smooth triangles of component 0 the proof claims for this Sun, after checking each claim
+/// (every `stride`-th, to keep the checking build's run short) by brute force.
+std::size_t provenAndChecked(const std::vector<detail::OutlineMesh>& outlines, const Vec3& sun, std::size_t* smooth = nullptr,
+                             std::size_t stride = 1) {
+  const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+  const auto leave = detail::smoothReflectionsLeave(outlines, pose, detail::posedVertices(outlines, pose), sun);
+  std::size_t proven = 0, count = 0;
+  for (std::size_t t = 0; t < outlines[0].triangles.size(); ++t) {
+    if (outlines[0].smoothOf[t] < 0) continue;
+    ++count;
+    if (!leave[0][t]) continue;
+    if (proven++ % stride != 0) continue;
+    for (const auto& w : spreadOver(kCorners)) EXPECT_FALSE(reflectionStrikes(outlines, 0, t, w, sun)) << "triangle " << t;
+  }
+  if (smooth) *smooth = count;
+  return proven;
+}
+
+TEST(SmoothReflections, ALoneConvexSphereReflectsEverythingAway) {
+  Sphere s;
+  s.radius_m = 0.5;
+  const auto outlines = outlinesOf({tessellate(Shape(s), 32)});
+  ASSERT_TRUE(outlines[0].convex);
+  std::size_t smooth = 0;
+  EXPECT_EQ(provenAndChecked(outlines, Vec3(0.3, -0.2, 0.9).normalized(), &smooth), smooth);
+  EXPECT_GT(smooth, 0u);
+}
+
+TEST(SmoothReflections, APartInTheReflectedLightIsNotProvenAway) {
+  // The Sun along +Z, a sphere at the origin, and a small ball 3 m out along the mirror
+  // reflection of sunlight off one of the sphere's triangles, the one facing most nearly 45 deg up
+  // toward +X (it sends the light off roughly horizontally). That triangle is not proven away; the
+  // sphere's top (normals near +Z, reflecting straight back to the Sun) is.
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  Sphere big;
+  big.radius_m = 0.5;
+  const Shape bigMesh = tessellate(Shape(big), 32);
+  const Spacecraft alone = craftOf({bigMesh}, optics, {{0, 0}});
+  const detail::OutlineMesh o = detail::outlineOf(alone.components[0], optics);
+  std::size_t aimed = 0;
+  double best = -1.0;
+  for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+    const double facing = (o.outwardSign * o.normals[t]).dot(Vec3(1.0, 0.0, 1.0).normalized());
+    if (o.smoothOf[t] >= 0 && facing > best) best = facing, aimed = t;
+  }
+  const Vec3 n = o.outwardSign * o.normals[aimed];
+  const Vec3 down = -Vec3::UnitZ();
+  const Vec3 reflected = down - 2.0 * down.dot(n) * n;
+  const Vec3 centre = (o.vertices_m[o.triangles[aimed][0]] + o.vertices_m[o.triangles[aimed][1]] + o.vertices_m[o.triangles[aimed][2]]) / 3.0;
+  Sphere small;
+  small.center_m = centre + 3.0 * reflected;
+  small.radius_m = 0.05;
+  const Spacecraft craft = craftOf({bigMesh, tessellate(Shape(small), 16)}, optics, {{0, 0}, {0, 0}});
+  const std::vector<detail::OutlineMesh> outlines{detail::outlineOf(craft.components[0], optics), detail::outlineOf(craft.components[1], optics)};
+  const std::vector<Rigid3> pose{Rigid3::Identity(), Rigid3::Identity()};
+  const auto posed = detail::posedVertices(outlines, pose);
+  const auto leave = detail::smoothReflectionsLeave(outlines, pose, posed, Vec3::UnitZ());
+  EXPECT_FALSE(leave[0][aimed]);
+  std::size_t top = 0, topAway = 0;
+  for (std::size_t t = 0; t < o.triangles.size(); ++t)
+    if (o.smoothOf[t] >= 0 && (o.outwardSign * o.normals[t]).z() > 0.95) ++top, topAway += leave[0][t];
+  ASSERT_GT(top, 0u);
+  EXPECT_EQ(topAway, top);
+}
+
+TEST(SmoothReflections, ADishReflectsItsOwnLightAway) {
+  // A paraboloid dish (rim radius 1 m, depth 0.25 m: its rim climbs at atan 0.5 = 26.6 deg) lit
+  // down its axis from the front: a height field, so its own inside is set aside where the light
+  // it reflects climbs more steeply than that, which it does everywhere here (at the rim the light
+  // heads for the focus, 53 deg from the axis). Alone, every triangle is proven away. A strut below
+  // the dish, along its back from the bus up to 6 cm under the rim, lies below nearly every
+  // triangle along a plane leaning away from it (the triangles just above its top end are left
+  // to be cast). A closed bus under the dish lies behind the plane of its own top, which every
+  // reflection leaves. A ball at the focus blocks them all.
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  Paraboloid dish;
+  dish.vertex_m = Vec3(0.0, 0.0, 1.1);
+  dish.rimCenter_m = Vec3(0.0, 0.0, 1.35);
+  dish.radius_m = 1.0;
+  const Shape dishMesh = tessellate(Shape(dish), 32);
+  Cylinder strut;
+  strut.base_m = Vec3(0.3, 0.0, 0.2);
+  strut.top_m = Vec3(0.95, 0.0, 1.25);
+  strut.radius_m = 0.02;
+  Cylinder bus;  // closed and convex, its top 10 cm under the dish's vertex: behind the top's plane
+  bus.base_m = Vec3(0.0, 0.0, -0.8);
+  bus.top_m = Vec3(0.0, 0.0, 1.0);
+  bus.radius_m = 0.9;
+  bus.caps = true;
+  Sphere feed;
+  feed.center_m = Vec3(0.0, 0.0, 2.1);
+  feed.radius_m = 0.05;
+  const auto fractionAway = [&](const std::vector<Shape>& others) {
+    std::vector<Shape> shapes{dishMesh};
+    for (const Shape& s : others) shapes.push_back(tessellate(s, 16));
+    const auto outlines = outlinesOf(shapes);
+    EXPECT_TRUE(outlines[0].heightField.valid);
+    EXPECT_FALSE(outlines[0].convex);
+    EXPECT_NEAR(outlines[0].heightField.slope, 0.5, 0.05);
+    std::size_t smooth = 0;
+    const std::size_t away = provenAndChecked(outlines, Vec3::UnitZ(), &smooth);
+    EXPECT_GT(smooth, 0u);
+    return static_cast<double>(away) / static_cast<double>(smooth);
+  };
+  EXPECT_EQ(fractionAway({}), 1.0);
+  EXPECT_GT(fractionAway({Shape(strut)}), 0.95);
+  EXPECT_EQ(fractionAway({Shape(bus)}), 1.0);
+  EXPECT_EQ(fractionAway({Shape(feed)}), 0.0);
+}
+
+TEST(SmoothReflections, ABowlDeeperThanItsLightIsNotProvenWhereItStrikesItself) {
+  // Lit from 80 deg off its axis, a dish's far side sends light low across its own inside, into
+  // its near side: those triangles are not proven away. Every triangle that is, is checked.
+  Paraboloid dish;
+  dish.vertex_m = Vec3::Zero();
+  dish.rimCenter_m = Vec3(0.0, 0.0, 0.5);
+  dish.radius_m = 1.0;
+  const auto outlines = outlinesOf({tessellate(Shape(dish), 32)});
+  ASSERT_TRUE(outlines[0].heightField.valid);
+  ASSERT_NE(outlines[0].heightField.bowl, 0);
+  ASSERT_FALSE(outlines[0].convex);
+  const double tilt = 80.0 * kPi / 180.0;
+  std::size_t smooth = 0;
+  const std::size_t proven = provenAndChecked(outlines, Vec3(std::sin(tilt), 0.0, std::cos(tilt)), &smooth);
+  std::printf("80 deg off the axis: %zu of %zu smooth triangles proven away\n", proven, smooth);
+  EXPECT_GT(proven, 0u);
+  EXPECT_LT(proven, smooth);
+}
+
+TEST(SmoothReflections, ADishLitOffAxisIsProvenByItsRim) {
+  // The probe's dish (rim radius 1.2 m, depth 0.4 m: its rim climbs at atan(2/3) = 33.7 deg), lit
+  // 36 deg off its axis. Near the rim much of the light it reflects climbs less steeply than
+  // that, so the height-field test (faster than the steepest slope anywhere) cannot prove it; it
+  // still passes above the rim where it crosses it, and a bowl's inside is then left for good
+  // (the surface being convex, its height less the ray's is convex along the ray, zero at the
+  // start and below zero at the rim). Every triangle proven is checked by brute force.
+  const Paraboloid dish = probeDish();
+  const auto outlines = outlinesOf({tessellate(Shape(dish), 64)});
+  const auto& field = outlines[0].heightField;
+  ASSERT_TRUE(field.valid);
+  ASSERT_NE(field.bowl, 0);
+  EXPECT_NEAR(field.slope, 2.0 / 3.0, 0.03);
+  const double tilt = 36.0 * kPi / 180.0;
+  const Vec3 sun(std::sin(tilt), 0.0, std::cos(tilt));
+  std::size_t smooth = 0;
+  const std::size_t proven = provenAndChecked(outlines, sun, &smooth, 4);
+  // Those the slope test cannot prove: their own normal's reflection climbs less steeply than the
+  // rim rises.
+  const auto leave = detail::smoothReflectionsLeave(outlines, {Rigid3::Identity()}, {outlines[0].vertices_m}, sun);
+  std::size_t shallow = 0, shallowProven = 0;
+  for (std::size_t t = 0; t < outlines[0].triangles.size(); ++t) {
+    if (outlines[0].smoothOf[t] < 0) continue;
+    const Vec3 n = outlines[0].normals[t].dot(sun) > 0.0 ? outlines[0].normals[t] : Vec3(-outlines[0].normals[t]);
+    const Vec3 reflected = -sun + 2.0 * sun.dot(n) * n;
+    if (std::asin(std::abs(reflected.z())) < std::atan(field.slope)) ++shallow, shallowProven += leave[0][t];
+  }
+  std::printf("36 deg off the axis: %zu of %zu smooth triangles proven away; of the %zu reflecting less steeply than the rim "
+              "rises, %zu\n", proven, smooth, shallow, shallowProven);
+  ASSERT_GT(shallow, 100u);
+  EXPECT_GT(static_cast<double>(shallowProven), 0.5 * static_cast<double>(shallow));
+  EXPECT_GT(static_cast<double>(proven), 0.8 * static_cast<double>(smooth));
+}
+
+TEST(SmoothReflections, APatchProvesWhatItsTriangleCannot) {
+  // A capped cylindrical bus (radius 0.9 m, 1.6 m tall, 32 segments: each side triangle spans its
+  // height) under a dish that overhangs it (rim radius 1.2 m), lit from below, 25 deg off the
+  // axis. The side facing the Sun sends its light up and out: from the top of a side triangle
+  // into the dish's back, from its bottom past the rim. The triangle as a whole is not proven away;
+  // a patch at its bottom is, and one at its top is not. The patch proven is checked by brute force.
+  const Cylinder bus = probeBus();
+  const Paraboloid dish = probeDish();
+  const auto outlines = outlinesOf({tessellate(Shape(bus), 32), tessellate(Shape(dish), 32)});
+  const double tilt = 25.0 * kPi / 180.0;
+  const Vec3 sun(std::sin(tilt), 0.0, -std::cos(tilt));
+  const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+  const auto posed = detail::posedVertices(outlines, pose);
+  const detail::SmoothLeaveProof proof(outlines, pose, posed, sun);
+  // The side triangle facing the Sun most squarely.
+  const detail::OutlineMesh& o = outlines[0];
+  std::size_t facing = 0;
+  double best = -1.0;
+  for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+    const double along = (o.outwardSign * o.normals[t]).x();
+    if (o.smoothOf[t] >= 0 && along > best) best = along, facing = t;
+  }
+  ASSERT_GT(best, 0.99);
+  EXPECT_FALSE(proof.triangles()[0][facing]);
+  // Its corners at the bottom and at the top; the patches are the tenth of it nearest each end.
+  std::vector<std::size_t> low, high;
+  for (std::size_t k = 0; k < 3; ++k) (o.vertices_m[o.triangles[facing][k]].z() < 0.0 ? low : high).push_back(k);
+  const auto patchNear = [&](const std::vector<std::size_t>& end, const std::vector<std::size_t>& other) {
+    std::vector<std::array<double, 3>> patch;
+    const auto corner = [](std::size_t k) {
+      std::array<double, 3> w{0.0, 0.0, 0.0};
+      w[k] = 1.0;
+      return w;
+    };
+    for (std::size_t k : end) patch.push_back(corner(k));
+    for (std::size_t j = end.size(); j-- > 0;)
+      for (std::size_t k : other) {
+        std::array<double, 3> w = corner(end[j]);
+        w[end[j]] -= 0.1, w[k] += 0.1;
+        if (end.size() == 2 || patch.size() < 3) patch.push_back(w);
+      }
+    return patch;
+  };
+  const auto bottom = patchNear(low, high), top = patchNear(high, low);
+  ASSERT_GE(bottom.size(), 3u);
+  ASSERT_GE(top.size(), 3u);
+  EXPECT_TRUE(proof.patchLeaves(0, facing, bottom));
+  EXPECT_FALSE(proof.patchLeaves(0, facing, top));
+  for (const auto& w : spreadOver(bottom)) EXPECT_FALSE(reflectionStrikes(outlines, 0, facing, w, sun));
+  // And the top does strike the dish somewhere.
+  bool struck = false;
+  for (const auto& w : spreadOver(top)) struck = struck || reflectionStrikes(outlines, 0, facing, w, sun);
+  EXPECT_TRUE(struck);
+}
+
+}  // namespace
+}  // namespace pixsrp::test

@@ -254,7 +254,7 @@ TEST(SmoothReflections, ADishLitOffAxisIsProvenByItsRim) {
   // that, so the height-field test (faster than the steepest slope anywhere) cannot prove it; it
   // still passes above the rim where it crosses it, and a bowl's inside is then left for good
   // (the surface being convex, its height less the ray's is convex along the ray, zero at the
-  // start and below zero at the rim). Every triangle proven is checked by brute force.
+  // start and below zero at the rim). Every fourth triangle proven is checked by brute force.
   const Paraboloid dish = probeDish();
   const auto outlines = outlinesOf({tessellate(Shape(dish), 64)});
   const auto& field = outlines[0].heightField;

@@ -160,7 +160,8 @@ bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const
   const auto& posed = smooth_->posed[component];
   const double width = static_cast<double>(q.s);  // in pixels
   const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
-  std::array<std::vector<std::array<double, 3>>, 3> parts;
+  std::array<std::array<std::array<double, 3>, 8>, 3> parts;  // barycentric weights of each part's corners
+  std::array<std::size_t, 3> partSize{};
   double covered = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     const auto& tri = outline.triangles[struck[i]];
@@ -169,7 +170,7 @@ bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const
       const Vec3 p = footprint_.project(posed[tri[k]]);
       corner[k] = Eigen::Vector2d((p.x() - middle.x()) / width, (p.y() - middle.y()) / width);
     }
-    const std::vector<Eigen::Vector2d> part = squareInTriangle(corner[0], corner[1], corner[2]);
+    const SmallPolygon part = squareInTriangle(corner[0], corner[1], corner[2]);
     if (part.empty()) return false;
     covered += polygonArea(part);
     const Eigen::Vector2d e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
@@ -177,12 +178,12 @@ bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const
     for (const Eigen::Vector2d& x : part) {
       const Eigen::Vector2d r = x - corner[0];
       const double w1 = (r.x() * e2.y() - r.y() * e2.x()) / det, w2 = (e1.x() * r.y() - e1.y() * r.x()) / det;
-      parts[i].push_back({1.0 - w1 - w2, w1, w2});
+      parts[i][partSize[i]++] = {1.0 - w1 - w2, w1, w2};
     }
   }
   if (covered < 1.0 - 1e-9) return false;
   for (std::size_t i = 0; i < count; ++i)
-    if (!smooth_->leave.patchLeaves(component, struck[i], parts[i])) return false;
+    if (!smooth_->leave.patchLeaves(component, struck[i], parts[i].data(), partSize[i])) return false;
   return true;
 }
 

@@ -1,7 +1,6 @@
 #include "trace/kink_rule.h"
 
 #include <cmath>
-#include <vector>
 
 #include <Eigen/Dense>
 
@@ -18,29 +17,33 @@ const std::array<Point, 5>& samplePoints() {
 }
 
 /// The unit square's corners, counter-clockwise.
-std::vector<Point> unitSquare() { return {Point(-0.5, -0.5), Point(0.5, -0.5), Point(0.5, 0.5), Point(-0.5, 0.5)}; }
+SmallPolygon unitSquare() {
+  SmallPolygon square;
+  for (const Point& p : {Point(-0.5, -0.5), Point(0.5, -0.5), Point(0.5, 0.5), Point(-0.5, 0.5)}) square.push(p);
+  return square;
+}
 
 /// Sutherland-Hodgman: the part of convex polygon `poly` where h(x) >= 0, h affine.
 template <class H>
-std::vector<Point> clip(const std::vector<Point>& poly, const H& h) {
-  std::vector<Point> out;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Point& p = poly[i];
-    const Point& q = poly[(i + 1) % poly.size()];
+SmallPolygon clip(const SmallPolygon& poly, const H& h) {
+  SmallPolygon out;
+  for (std::size_t i = 0; i < poly.size; ++i) {
+    const Point& p = poly.corners[i];
+    const Point& q = poly.corners[(i + 1) % poly.size];
     const double hp = h(p), hq = h(q);
-    if (hp >= 0.0) out.push_back(p);
-    if ((hp >= 0.0) != (hq >= 0.0)) out.push_back(p + hp / (hp - hq) * (q - p));
+    if (hp >= 0.0) out.push(p);
+    if ((hp >= 0.0) != (hq >= 0.0)) out.push(p + hp / (hp - hq) * (q - p));
   }
   return out;
 }
 
 /// Area and centroid of a simple polygon (shoelace).
-std::pair<double, Point> areaAndCentroid(const std::vector<Point>& poly) {
+std::pair<double, Point> areaAndCentroid(const SmallPolygon& poly) {
   double area2 = 0.0;
   Point moment = Point::Zero();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Point& p = poly[i];
-    const Point& q = poly[(i + 1) % poly.size()];
+  for (std::size_t i = 0; i < poly.size; ++i) {
+    const Point& p = poly.corners[i];
+    const Point& q = poly.corners[(i + 1) % poly.size];
     const double cross = p.x() * q.y() - q.x() * p.y();
     area2 += cross;
     moment += cross * (p + q);
@@ -93,21 +96,21 @@ std::optional<KinkRule> kinkRule(const Point& a, const Point& b) {
   return rule;
 }
 
-std::vector<Point> squareInTriangle(const Point& p0, const Point& p1, const Point& p2) {
+SmallPolygon squareInTriangle(const Point& p0, const Point& p1, const Point& p2) {
   const double orient = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
   if (orient == 0.0) return {};
-  std::vector<Point> poly = unitSquare();
+  SmallPolygon poly = unitSquare();
   const std::array<const Point*, 3> corner{&p0, &p1, &p2};
   for (std::size_t k = 0; k < 3 && !poly.empty(); ++k) {
     const Point& u = *corner[k];
     const Point& v = *corner[(k + 1) % 3];
     poly = clip(poly, [&](const Point& x) { return ((v - u).x() * (x - u).y() - (v - u).y() * (x - u).x()) * (orient > 0.0 ? 1.0 : -1.0); });
   }
-  if (poly.size() < 3) poly.clear();
+  if (poly.size < 3) poly.size = 0;
   return poly;
 }
 
-double polygonArea(const std::vector<Point>& poly) { return poly.size() < 3 ? 0.0 : std::abs(areaAndCentroid(poly).first); }
+double polygonArea(const SmallPolygon& poly) { return poly.size < 3 ? 0.0 : std::abs(areaAndCentroid(poly).first); }
 
 double areaInSquare(const Point& p0, const Point& p1, const Point& p2) { return polygonArea(squareInTriangle(p0, p1, p2)); }
 

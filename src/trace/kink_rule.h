@@ -8,8 +8,8 @@
 // g the signed distance from the edge's line, and leaves one combination of the five samples to
 // measure what that model misses. Derivation: docs/how-it-works.md.
 #include <array>
+#include <cstddef>
 #include <optional>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -32,12 +32,24 @@ struct KinkRule {
 /// degenerate.
 std::optional<KinkRule> kinkRule(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
-/// The part of the square [-1/2, 1/2]^2 inside the triangle (p0, p1, p2): a convex polygon (its
-/// corners in order), empty when they do not overlap.
-std::vector<Eigen::Vector2d> squareInTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);
+/// A convex polygon of at most eight corners, in order: the unit square clipped by up to four
+/// lines (each adds at most one corner). Kept on the stack: the adaptive array clips a few per
+/// square it judges.
+struct SmallPolygon {
+  std::array<Eigen::Vector2d, 8> corners;
+  std::size_t size = 0;
+  bool empty() const { return size == 0; }
+  const Eigen::Vector2d* begin() const { return corners.data(); }
+  const Eigen::Vector2d* end() const { return corners.data() + size; }
+  void push(const Eigen::Vector2d& p) { corners[size++] = p; }
+};
 
-/// The area of a convex polygon (its corners in order).
-double polygonArea(const std::vector<Eigen::Vector2d>& poly);
+/// The part of the square [-1/2, 1/2]^2 inside the triangle (p0, p1, p2), empty when they do not
+/// overlap.
+SmallPolygon squareInTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);
+
+/// The area of a convex polygon.
+double polygonArea(const SmallPolygon& poly);
 
 /// The part of the square [-1/2, 1/2]^2 inside the triangle (p0, p1, p2), as an area: to check that
 /// two triangles cover a square.

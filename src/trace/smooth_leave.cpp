@@ -107,11 +107,11 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   }
 }
 
-bool SmoothLeaveProof::patchLeaves(std::size_t c, std::size_t t, const std::vector<std::array<double, 3>>& weights) const {
+bool SmoothLeaveProof::patchLeaves(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count) const {
   if (leave_[c].empty() || outlines_[c].smoothOf[t] < 0) return false;
   if (leave_[c][t]) return true;
   Reflections r;
-  if (weights.empty() || weights.size() > r.points.size() || !reflectionsOf(c, t, weights.data(), weights.size(), r)) return false;
+  if (count == 0 || count > r.points.size() || !reflectionsOf(c, t, weights, count, r)) return false;
   std::size_t work = 0;
   return ownAside(c, t, r) && othersClear(c, r, work, kPatchChunkWork);
 }

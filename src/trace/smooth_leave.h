@@ -32,9 +32,9 @@ class SmoothLeaveProof {
   const std::vector<std::vector<char>>& triangles() const { return leave_; }
 
   /// Whether the first reflections off the part of smooth triangle t of component c spanned by
-  /// `weights` (barycentric weights of its corners 0, 1, 2: the part's corners, a convex polygon)
-  /// all leave. Reads only: the tracer's threads call it at once.
-  bool patchLeaves(std::size_t c, std::size_t t, const std::vector<std::array<double, 3>>& weights) const;
+  /// `count` (at most 8) barycentric weights of its corners 0, 1, 2 (the part's corners, a convex
+  /// polygon) all leave. Reads only: the tracer's threads call it at once.
+  bool patchLeaves(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count) const;
 
  private:
   struct Ball {

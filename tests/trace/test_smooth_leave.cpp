@@ -328,8 +328,8 @@ TEST(SmoothReflections, APatchProvesWhatItsTriangleCannot) {
   const auto bottom = patchNear(low, high), top = patchNear(high, low);
   ASSERT_GE(bottom.size(), 3u);
   ASSERT_GE(top.size(), 3u);
-  EXPECT_TRUE(proof.patchLeaves(0, facing, bottom));
-  EXPECT_FALSE(proof.patchLeaves(0, facing, top));
+  EXPECT_TRUE(proof.patchLeaves(0, facing, bottom.data(), bottom.size()));
+  EXPECT_FALSE(proof.patchLeaves(0, facing, top.data(), top.size()));
   for (const auto& w : spreadOver(bottom)) EXPECT_FALSE(reflectionStrikes(outlines, 0, facing, w, sun));
   // And the top does strike the dish somewhere.
   bool struck = false;

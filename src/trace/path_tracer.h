@@ -38,7 +38,7 @@ class PathTracer {
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
   /// (mirror_escape.h); `smoothEscapes[c][t]`: the same for triangle t of a smooth surface
-  /// (smoothReflectionsLeave: one entry a component, empty where none is proven); `partials`: the model's parameters when their partials are carried
+  /// (SmoothLeaveProof::triangles: one entry a component, empty where none is proven); `partials`: the model's parameters when their partials are carried
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes,

@@ -140,6 +140,13 @@ bool BlockTracer::reflectionsMayHide(const Square& q, const std::array<const Sam
   return unproven && !squareReflectionsLeave(q, paths);
 }
 
+Eigen::Vector2d BlockTracer::inSquare(const Square& q, const Vec3& p_B) const {
+  const double width = static_cast<double>(q.s);  // in pixels
+  const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
+  const Vec3 p = footprint_.project(p_B);
+  return {(p.x() - middle.x()) / width, (p.y() - middle.y()) / width};
+}
+
 bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const SamplePath*, 5>& paths) const {
   // One step each (a reflection that struck something did not leave), all on one component's
   // smooth surface, on at most three triangles.
@@ -158,18 +165,12 @@ bool BlockTracer::squareReflectionsLeave(const Square& q, const std::array<const
   const std::size_t component = first.geomID;
   const OutlineMesh& outline = smooth_->outlines[component];
   const auto& posed = smooth_->posed[component];
-  const double width = static_cast<double>(q.s);  // in pixels
-  const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
   std::array<std::array<std::array<double, 3>, 8>, 3> parts;  // barycentric weights of each part's corners
   std::array<std::size_t, 3> partSize{};
   double covered = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     const auto& tri = outline.triangles[struck[i]];
-    std::array<Eigen::Vector2d, 3> corner;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const Vec3 p = footprint_.project(posed[tri[k]]);
-      corner[k] = Eigen::Vector2d((p.x() - middle.x()) / width, (p.y() - middle.y()) / width);
-    }
+    const std::array<Eigen::Vector2d, 3> corner{inSquare(q, posed[tri[0]]), inSquare(q, posed[tri[1]]), inSquare(q, posed[tri[2]])};
     const SmallPolygon part = squareInTriangle(corner[0], corner[1], corner[2]);
     if (part.empty()) return false;
     covered += polygonArea(part);
@@ -219,18 +220,13 @@ std::optional<KinkRule> BlockTracer::kinkCorrection(const Square& q, const Sampl
       ++shared;
     }
   if (shared != 2) return std::nullopt;
-  const double width = static_cast<double>(q.s);  // in pixels
-  const Eigen::Vector2d middle(bu_ * Footprint::kBlock + q.ou + 0.5 * width, bv_ * Footprint::kBlock + q.ov + 0.5 * width);
   const auto& posed = smooth_->posed[component];
-  const auto inSquare = [&](std::uint32_t vertex) {
-    const Vec3 p = footprint_.project(posed[vertex]);
-    return Eigen::Vector2d((p.x() - middle.x()) / width, (p.y() - middle.y()) / width);
-  };
+  const auto inSquareAt = [&](std::uint32_t vertex) { return inSquare(q, posed[vertex]); };
   // The two triangles must cover the square: a third one inside it would bring kinks of its own.
-  const double covered = areaInSquare(inSquare(triA[0]), inSquare(triA[1]), inSquare(triA[2])) +
-                         areaInSquare(inSquare(triB[0]), inSquare(triB[1]), inSquare(triB[2]));
+  const double covered = areaInSquare(inSquareAt(triA[0]), inSquareAt(triA[1]), inSquareAt(triA[2])) +
+                         areaInSquare(inSquareAt(triB[0]), inSquareAt(triB[1]), inSquareAt(triB[2]));
   if (covered < 1.0 - 1e-9) return std::nullopt;
-  std::optional<KinkRule> rule = kinkRule(inSquare(edge[0]), inSquare(edge[1]));
+  std::optional<KinkRule> rule = kinkRule(inSquareAt(edge[0]), inSquareAt(edge[1]));
   if (!rule) return std::nullopt;
   // Each sample on its own triangle's side of the edge.
   double orientation = 0.0;

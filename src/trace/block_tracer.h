@@ -70,6 +70,8 @@ class BlockTracer {
   /// Whether every first reflection off the smooth surface under square q leaves, proven for the
   /// parts of at most three triangles that the five one-step paths strike and that cover it.
   bool squareReflectionsLeave(const Square& q, const std::array<const SamplePath*, 5>& paths) const;
+  /// A point of B seen along the Sun line, in the coordinates of square q: [-1/2, 1/2]^2 is q.
+  Eigen::Vector2d inSquare(const Square& q, const Vec3& p_B) const;
   /// The kink-corrected rule for a square whose five one-step paths strike two triangles of a smooth
   /// surface that share an edge and together cover the square; else nothing.
   std::optional<KinkRule> kinkCorrection(const Square& q, const SamplePath& centre, const std::array<const SamplePath*, 4>& corners) const;

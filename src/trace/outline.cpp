@@ -427,10 +427,12 @@ void findHeightField(OutlineMesh& out) {
   if (std::abs(std::abs(turning) - 2.0 * 3.14159265358979323846) > 1e-6) return;
   OutlineMesh::HeightField field{true, axis, slope, 0, {}};
   // A bowl: every triangle's plane has the whole mesh on one side, the same side for all.
-  if (out.triangles.size() <= kConvexCheckTriangles) {
+  if (out.triangles.size() <= kConvexCheckTriangles && !out.supports.empty()) {
+    // (the smooth triangles' sides are in out.supports already: findSupportingSides)
     const double tolerance = planeTolerance(out);
     std::uint8_t common = OutlineMesh::kSupportsFront | OutlineMesh::kSupportsBack;
-    for (std::size_t t = 0; t < out.triangles.size() && common; ++t) common &= supportingSides(out, t, tolerance);
+    for (std::size_t t = 0; t < out.triangles.size() && common; ++t)
+      common &= out.smoothOf[t] >= 0 ? out.supports[t] : supportingSides(out, t, tolerance);
     // (front normals face along the axis: nothing behind them is a bowl opening along it)
     field.bowl = common == OutlineMesh::kSupportsBack ? 1 : common == OutlineMesh::kSupportsFront ? -1 : 0;
   }

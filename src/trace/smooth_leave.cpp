@@ -89,7 +89,7 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
       for (const auto& e : field.rim) {
         const Vec3 n = R * e.outward;
         const Vec3 &a = posed[c][e.a], &b = posed[c][e.b];
-        bowl.rim.push_back({n, std::max(n.dot(a), n.dot(b)), std::max(bowl.up_B.dot(a), bowl.up_B.dot(b)), e.slope});
+        bowl.rim.push_back({n, std::max(n.dot(a), n.dot(b)), std::max(bowl.up_B.dot(a), bowl.up_B.dot(b)), std::atan(e.slope)});
       }
     }
   }
@@ -200,7 +200,7 @@ bool SmoothLeaveProof::bowlAside(std::size_t c, const Reflections& r) const {
     const double towards = angle(r.axis, e.outward) - r.cone;
     if (towards >= kRight) continue;  // no reflected track heads out through it
     const double most = towards > 0.0 ? std::cos(towards) : 1.0;  // greatest d . n_e
-    if (elevation > std::atan(e.slope) + kGraze) continue;
+    if (elevation > e.rise + kGraze) continue;
     double nearest = INFINITY;
     for (std::size_t i = 0; i < r.count; ++i) nearest = std::min(nearest, e.offset_m - e.outward.dot(r.points[i]));
     const double gap = std::max(0.0, nearest);

@@ -47,10 +47,10 @@ class SmoothLeaveProof {
     double offset_m;
   };
   /// A bowl's rim edge in B: outward normal, offset (normal . x on it), its ends' greatest height
-  /// along the bowl's up, and its triangle's slope.
+  /// along the bowl's up, and its triangle's steepest rise as an angle (atan of its slope).
   struct Rim {
     Vec3 outward;
-    double offset_m, height_m, slope;
+    double offset_m, height_m, rise;
   };
   struct Bowl {
     Vec3 up_B = Vec3::Zero();  // zero: not a bowl

@@ -26,31 +26,34 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
   infrared_.clear();
   samples_.clear();
   slot_.fill(-1);
-  squares_.assign(1, {0, 0, Footprint::kBlock, false});
+  squares_.assign(1, {0, 0, Footprint::kBlock});
   // The 4 x 4 squares traced pixel by pixel count their primary hits on flat triangles into the
   // block's tally, booked once at the end, as the uniform array does.
   FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
   // Breadth first, one level of the quadtree at a time, so that the sample rays of a level go to
-  // Embree in packets of 16.
+  // Embree in packets of 16: the squares' centres first, then the corners of those whose centre
+  // does not decide them alone (centreDecides).
   while (!squares_.empty()) {
-    const std::size_t firstNew = samples_.size();
-    pendingX_.clear(), pendingY_.clear();
     for (Square& q : squares_) {
       q.edge = footprint_.edgeNear(bu_, bv_, q.ou, q.ov, q.s);
-      if (q.edge) continue;
-      const int h = q.s / 2;
-      request(q.ou + h, q.ov + h), request(q.ou, q.ov), request(q.ou + q.s, q.ov), request(q.ou, q.ov + q.s);
-      request(q.ou + q.s, q.ov + q.s);
+      if (!q.edge) request(q.ou + q.s / 2, q.ov + q.s / 2);
     }
-    for (std::size_t k = 0; k < pendingX_.size(); k += 16) {
-      const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
-      tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_, infrared_, slots_);
+    traceRequested(acc);
+    for (Square& q : squares_) {
+      q.alone = !q.edge && centreDecides(samples_[slotAt(q.ou + q.s / 2, q.ov + q.s / 2)]);
+      if (q.edge || q.alone) continue;
+      request(q.ou, q.ov), request(q.ou + q.s, q.ov), request(q.ou, q.ov + q.s), request(q.ou + q.s, q.ov + q.s);
     }
-    for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
+    traceRequested(acc);
 
     next_.clear();
     for (const Square& q : squares_) {
       const int h = q.s / 2;
+      if (q.alone) {
+        const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
+        addPath(pool_, terms_, infrared_, samples_[slotAt(q.ou + h, q.ov + h)], static_cast<double>(pixels), pixels, acc);
+        continue;
+      }
       if (!q.edge) {
         const SamplePath& centre = samples_[slotAt(q.ou + h, q.ov + h)];
         const std::array<const SamplePath*, 4> corners{&samples_[slotAt(q.ou, q.ov)], &samples_[slotAt(q.ou + q.s, q.ov)],
@@ -73,14 +76,32 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
         tracePixels(q.ou, q.ov, q.s, acc, tally);
         continue;
       }
-      next_.push_back({q.ou, q.ov, h, false});
-      next_.push_back({q.ou + h, q.ov, h, false});
-      next_.push_back({q.ou, q.ov + h, h, false});
-      next_.push_back({q.ou + h, q.ov + h, h, false});
+      next_.push_back({q.ou, q.ov, h});
+      next_.push_back({q.ou + h, q.ov, h});
+      next_.push_back({q.ou, q.ov + h, h});
+      next_.push_back({q.ou + h, q.ov + h, h});
     }
     std::swap(squares_, next_);
   }
   if (tally) tracer_.bookTally(*tally, acc);
+}
+
+void BlockTracer::traceRequested(Accumulator& acc) {
+  const std::size_t firstNew = samples_.size() - pendingX_.size();
+  for (std::size_t k = 0; k < pendingX_.size(); k += 16) {
+    const int n = static_cast<int>(std::min<std::size_t>(16, pendingX_.size() - k));
+    tracer_.traceSamples(&pendingX_[k], &pendingY_[k], n, pool_, &samples_[firstNew + k], terms_, laneTerms_, infrared_, slots_);
+  }
+  for (std::size_t k = firstNew; k < samples_.size(); ++k) acc.rays += samples_[k].rays, acc.primaryRays += 1, acc.samples += 1;
+  pendingX_.clear(), pendingY_.clear();
+}
+
+bool BlockTracer::centreDecides(const SamplePath& centre) const {
+  if (centre.count == 0) return true;  // nothing there (no edge: nothing anywhere in the square)
+  if (centre.count != 1 || centre.curved) return false;
+  // Its reflection was not followed (none, or proven to leave: the proofs are per facet), or it
+  // was and left, where the footprint marks every edge seen in a flat mirror.
+  return centre.rays == 1 || (centre.rays == 2 && centre.escaped_W > 0.0 && footprint_.mirrorImagesMarked());
 }
 
 void BlockTracer::request(int x, int y) {

@@ -8,7 +8,9 @@
 // (force constant, torque affine) and to third order on a curved one. Otherwise it splits into
 // four; a 4 x 4 square that does not stand is traced pixel by pixel, exactly as the uniform array
 // traces it. Refinement thus reproduces the uniform array wherever anything changes inside a
-// square, and costs five samples where nothing does. Where the samples strike two triangles of a
+// square, and costs five samples where nothing does. The centre is sampled first: where its light
+// misses or ends at a flat facet (centreDecides), it alone stands for the square, which is then
+// every pixel's path exactly, and the corners are not cast. Where the samples strike two triangles of a
 // smooth surface across one edge, the rule's weights are those of kink_rule.h instead. Curved
 // mirrors' images of edges are not in the footprint: a square larger than 4 x 4 whose samples
 // reflect off a smooth surface of a mesh stands only where those reflections are proven to leave.
@@ -53,11 +55,21 @@ class BlockTracer {
   static constexpr int kSlots = Footprint::kBlock / 2 + 1;  // sample lattice: every 2 pixels
 
   struct Square {
-    int ou, ov, s;  // pixels from the block's corner, side
-    bool edge;      // an outline edge passes near it
+    int ou, ov, s;       // pixels from the block's corner, side
+    bool edge = false;   // an outline edge passes near it
+    bool alone = false;  // its centre's path decides it (centreDecides)
   };
   /// Queues the sample at lattice point (x, y) of the block unless it is traced or queued.
   void request(int x, int y);
+  /// Traces the queued samples, 16 at a time, and counts their rays.
+  void traceRequested(Accumulator& acc);
+  /// Whether a square that no edge passes near is, at every pixel, what its centre is: the
+  /// centre's light misses, or ends at the first surface it strikes, a flat facet, its reflection
+  /// not followed or followed and gone where the footprint marks the edges seen in flat mirrors.
+  /// No edge in the square means that every pixel of it sees that facet (Footprint), so the
+  /// centre's path times the pixel count is the square's force and torque (the torque is affine
+  /// and the centre is the pixels' mean), as the five-point rule would give it.
+  bool centreDecides(const SamplePath& centre) const;
   static std::size_t slotIndex(int x, int y) { return static_cast<std::size_t>((y / 2) * kSlots + x / 2); }
   std::size_t slotAt(int x, int y) const { return static_cast<std::size_t>(slot_[slotIndex(x, y)]); }
   /// Whether the square stands; `kink` is set when it stands on the kink-corrected rule.

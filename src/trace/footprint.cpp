@@ -82,7 +82,8 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
                                  const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa) {
   std::size_t mirrors = 0, edges = 0;
   for (const auto& o : outlines) mirrors += o.mirrors.size(), edges += o.edges.size();
-  if (mirrors == 0 || static_cast<double>(mirrors) * static_cast<double>(edges) > kMirrorWork) return;
+  if (static_cast<double>(mirrors) * static_cast<double>(edges) > kMirrorWork) return;
+  mirrorImagesMarked_ = true;
   const Vec3 sun = -pa.dir;
   std::vector<Vec3> projected;
   std::vector<char> inFront;  // per vertex: on the lit side of the mirror's plane
@@ -135,18 +136,23 @@ void Footprint::markTriangle(const Vec3& a, const Vec3& b, const Vec3& d, double
   }
   const Vec3* corner[3] = {&a, &b, &d};
   const double area2 = (b.x() - a.x()) * (d.y() - a.y()) - (b.y() - a.y()) * (d.x() - a.x());
+  // Each edge p-q's outward normal (the triangle lies where n . (x - p) <= 0), and the margin
+  // along it: the same for every block.
+  std::array<double, 3> nx{}, ny{}, reach{};
+  for (int e = 0; e < 3; ++e) {
+    const Vec3& p = *corner[e];
+    const Vec3& q = *corner[(e + 1) % 3];
+    nx[e] = (q.y() - p.y()) * (area2 > 0 ? 1.0 : -1.0), ny[e] = -(q.x() - p.x()) * (area2 > 0 ? 1.0 : -1.0);
+    reach[e] = margin * std::hypot(nx[e], ny[e]);
+  }
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
       bool separated = false;
       for (int e = 0; e < 3 && !separated && area2 != 0.0; ++e) {
         const Vec3& p = *corner[e];
-        const Vec3& q = *corner[(e + 1) % 3];
-        // Outward normal of edge p-q (the triangle lies where n . (x - p) <= 0).
-        const double nx = (q.y() - p.y()) * (area2 > 0 ? 1.0 : -1.0), ny = -(q.x() - p.x()) * (area2 > 0 ? 1.0 : -1.0);
-        const double len = std::hypot(nx, ny);
         // The square's corner least far along n.
-        const double cx = nx > 0 ? i * kBlock : (i + 1) * kBlock, cy = ny > 0 ? j * kBlock : (j + 1) * kBlock;
-        separated = nx * (cx - p.x()) + ny * (cy - p.y()) > margin * len;
+        const double cx = nx[e] > 0 ? i * kBlock : (i + 1) * kBlock, cy = ny[e] > 0 ? j * kBlock : (j + 1) * kBlock;
+        separated = nx[e] * (cx - p.x()) + ny[e] * (cy - p.y()) > reach[e];
       }
       if (!separated) occupied_[index(i, j)] = 1;
     }

@@ -34,6 +34,10 @@ class Footprint {
       if (rows[static_cast<std::size_t>(r)] & mask) return true;
     return false;
   }
+  /// Whether the mirror images of the edges were marked (they are skipped for a dense mesh of
+  /// mirrors, kMirrorWork): then a first reflection off a flat mirror changes what it strikes only
+  /// on marked pixels.
+  bool mirrorImagesMarked() const { return mirrorImagesMarked_; }
   /// Pixels marked near an edge, for the bench and tests.
   std::size_t edgePixels() const;
   /// A point of B seen along the Sun line: x, y in pixels from the array's corner (PixelArray::at_m's
@@ -61,6 +65,7 @@ class Footprint {
   std::vector<std::uint8_t> occupied_;
   Vec3 corner_, u_, v_;  // the array's corner, and its axes over the pitch
   std::vector<std::array<Row, kBlock>> edgeRows_;
+  bool mirrorImagesMarked_ = false;
 };
 
 }  // namespace pixsrp::detail

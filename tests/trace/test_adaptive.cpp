@@ -1,8 +1,8 @@
-// Adaptive refinement of the pixel array: it reproduces the uniform array wherever
-// anything changes inside a square and costs five samples where nothing does. For flat surfaces
-// the five-point rule is exact (force constant, torque affine over a square whose paths strike the
-// same facets), so adaptive and uniform agree to rounding; on curved ones to the smoothness
-// tolerance. Closed-form cases run both ways through errorsByPitch (test_util.h).
+// Adaptive refinement of the pixel array: it reproduces the uniform array wherever anything
+// changes inside a square and costs five samples where nothing does (one, where its centre ends at
+// a flat facet). For flat surfaces the five-point rule is exact (force constant, torque affine
+// over a square whose paths strike the same facets), so adaptive and uniform agree to rounding; on
+// curved ones to the smoothness tolerance. Closed-form cases run both ways through errorsByPitch (test_util.h).
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sun.h"
 #include "test_util.h"
@@ -85,6 +85,27 @@ TEST(Adaptive, MatchesUniformWhereReflectionsCrossEdges) {
   }
 }
 
+// Where a square's centre ends at a flat facet, absorbed, proven to leave or reflected and gone,
+// that one sample stands for the square (BlockTracer::centreDecides): no edge in it means every
+// pixel sees what the centre sees, and where a mirror's reflection was followed, the mirror images
+// of the edges are marked. So every pixel's path is the centre's: the two arrays book the same
+// hits, bounce by bounce, and the same force to rounding. The mirrors here are not proven to send
+// their light away (part of it strikes the other mirror and the plate), so their reflections are
+// followed, and the squares where they leave stand on one sample.
+TEST(Adaptive, OneSampleStandsWhereTheCentreEndsAtAFlatFacet) {
+  const Optics mirror{0.9, 1.0}, black{0.0, 0.0};
+  const SrpModel model(craftOf({squarePlate({0.5, 0.0, 0.0}, {-1, 0, 0}, 1.0, Vec3::UnitY()), squarePlate({0.0, 0.5, 0.0}, {0, -1, 0}, 1.0),
+                                squarePlate({-0.3, -0.3, -0.4}, {0, 0, 1}, 0.5, Vec3(1, 1, 0))},
+                               {mirror, black}, {{0, 0}, {0, 0}, {1, 1}}));
+  for (const Vec3& sun : {Vec3(-0.6, -0.5, 0.62).normalized(), Vec3(-0.2, -0.7, 0.68).normalized(), Vec3(-0.5, -0.1, 0.3).normalized()}) {
+    const Pair p = both(model, sun, 2e-3);
+    ASSERT_GT(p.uniform.hitsPerBounce[1], 0u);
+    for (std::size_t b = 0; b < p.uniform.hitsPerBounce.size(); ++b) EXPECT_EQ(p.adaptive.hitsPerBounce[b], p.uniform.hitsPerBounce[b]) << "bounce " << b;
+    EXPECT_LT(relErr(p.adaptive.force_N, p.uniform.force_N), 1e-9);
+    EXPECT_LT(torqueGap(p), 1e-9);
+  }
+}
+
 // Parts far smaller than a block of the array, and a strip thinner than one, in front of a large
 // plate: the outline edges mark them, so no sample lattice can step over them.
 TEST(Adaptive, SeesPartsSmallerThanABlock) {
@@ -116,7 +137,8 @@ TEST(Adaptive, RayCountOfTheBoxWingIsPinned) {
   s.pitch_m = 2e-3;
   const SrpResult r = model.compute(Vec3(0.3, -0.8, 0.2).normalized(), s);
   fmt::print("box-wing rays at 2 mm: {} (primary {}, pixels {})\n", r.rays, r.primaryRays, r.pixels);
-  constexpr double kPinned = 261257;  // of 5.3 million pixels; uniform casts 3,912,702 rays
+  constexpr double kPinned = 232793;  // of 5.3 million pixels; uniform casts 3,912,702 rays (261 257 before one
+                                      // sample stood for a square whose centre ends at a flat facet)
   EXPECT_NEAR(static_cast<double>(r.rays), kPinned, 0.02 * kPinned);
 }
 

@@ -118,8 +118,9 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 100851;  // 2026-12-17 (143 258 before smooth reflections were proven to leave, 140 551 before the dish
-                                      // and the plane tests, 129 421 before the native tolerance across triangle edges)
+  constexpr double kPinned = 94809;  // 2026-12-18 (100 843 before one sample stood where the centre ends at a flat facet,
+                                     // 143 258 before smooth reflections were proven to leave, 140 551 before the dish and the
+                                     // plane tests, 129 421 before the native tolerance across triangle edges)
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);
   EXPECT_LT(static_cast<double>(adaptive.rays), 1.1 * kPinned);
   EXPECT_GT(uniform.rays, 4 * adaptive.rays);

@@ -48,7 +48,8 @@ struct TraceSettings {
   std::uint64_t seed = kDefaultSeed;    // of the diffuse rays: one stream per pixel
   double flux_Wpm2 = kDefaultFlux_Wpm2; // irradiance E
   /// Adaptive refinement of the pixel array: the uniform array's result where anything changes
-  /// inside a square, five samples where nothing does. Off = Ziebart's uniform array. Used only
+  /// inside a square, five samples where nothing does (one where its centre's light ends at a flat
+  /// facet). Off = Ziebart's uniform array. Used only
   /// with diffuse and thermal rays off, no hit cloud, and fewer outline edges than one per 32 pixels of the
   /// array (not a dense mesh); otherwise the array is uniform.
   bool adaptive = true;

@@ -49,9 +49,10 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
     next_.clear();
     for (const Square& q : squares_) {
       const int h = q.s / 2;
+      const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
+      const double m = static_cast<double>(pixels);
       if (q.alone) {
-        const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
-        addPath(pool_, terms_, infrared_, samples_[slotAt(q.ou + h, q.ov + h)], static_cast<double>(pixels), pixels, acc);
+        addPath(pool_, terms_, infrared_, samples_[slotAt(q.ou + h, q.ov + h)], m, pixels, acc);
         continue;
       }
       if (!q.edge) {
@@ -60,8 +61,6 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
                                                        &samples_[slotAt(q.ou, q.ov + q.s)], &samples_[slotAt(q.ou + q.s, q.ov + q.s)]};
         std::optional<KinkRule> kink;
         if (stands(q, centre, corners, kink)) {
-          const std::uint64_t pixels = static_cast<std::uint64_t>(q.s) * static_cast<std::uint64_t>(q.s);
-          const double m = static_cast<double>(pixels);
           if (kink) {
             addPath(pool_, terms_, infrared_, centre, kink->weights[0] * m, pixels, acc);
             for (std::size_t k = 0; k < 4; ++k) addPath(pool_, terms_, infrared_, *corners[k], kink->weights[k + 1] * m, 0, acc);

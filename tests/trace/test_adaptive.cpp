@@ -2,7 +2,8 @@
 // changes inside a square and costs five samples where nothing does (one, where its centre ends at
 // a flat facet). For flat surfaces the five-point rule is exact (force constant, torque affine
 // over a square whose paths strike the same facets), so adaptive and uniform agree to rounding; on
-// curved ones to the smoothness tolerance. Closed-form cases run both ways through errorsByPitch (test_util.h).
+// curved ones to the smoothness tolerance. Closed-form cases run both ways through errorsByPitch
+// (test_util.h).
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sun.h"
 #include "test_util.h"
@@ -69,13 +70,18 @@ TEST(Adaptive, MatchesUniformOnTheCurvedProbe) {
   }
 }
 
+/// Two mirrors at right angles and a black plate, between which light bounces.
+Spacecraft twoMirrorsAndAPlate() {
+  const Optics mirror{0.9, 1.0}, black{0.0, 0.0};
+  return craftOf({squarePlate({0.5, 0.0, 0.0}, {-1, 0, 0}, 1.0, Vec3::UnitY()), squarePlate({0.0, 0.5, 0.0}, {0, -1, 0}, 1.0),
+                  squarePlate({-0.3, -0.3, -0.4}, {0, 0, 1}, 0.5, Vec3(1, 1, 0))},
+                 {mirror, black}, {{0, 0}, {0, 0}, {1, 1}});
+}
+
 // Light bouncing between two mirrors at right angles and a black plate: the squares whose
 // reflected rays cross an edge of another surface are found by their samples' paths.
 TEST(Adaptive, MatchesUniformWhereReflectionsCrossEdges) {
-  const Optics mirror{0.9, 1.0}, black{0.0, 0.0};
-  const SrpModel model(craftOf({squarePlate({0.5, 0.0, 0.0}, {-1, 0, 0}, 1.0, Vec3::UnitY()), squarePlate({0.0, 0.5, 0.0}, {0, -1, 0}, 1.0),
-                                squarePlate({-0.3, -0.3, -0.4}, {0, 0, 1}, 0.5, Vec3(1, 1, 0))},
-                               {mirror, black}, {{0, 0}, {0, 0}, {1, 1}}));
+  const SrpModel model(twoMirrorsAndAPlate());
   for (const Vec3& sun : {Vec3(-0.6, -0.5, 0.62).normalized(), Vec3(-0.2, -0.7, 0.68).normalized()}) {
     const Pair p = both(model, sun, 2e-3);
     ASSERT_GT(p.uniform.hitsPerBounce[1], 0u);
@@ -93,10 +99,7 @@ TEST(Adaptive, MatchesUniformWhereReflectionsCrossEdges) {
 // their light away (part of it strikes the other mirror and the plate), so their reflections are
 // followed, and the squares where they leave stand on one sample.
 TEST(Adaptive, OneSampleStandsWhereTheCentreEndsAtAFlatFacet) {
-  const Optics mirror{0.9, 1.0}, black{0.0, 0.0};
-  const SrpModel model(craftOf({squarePlate({0.5, 0.0, 0.0}, {-1, 0, 0}, 1.0, Vec3::UnitY()), squarePlate({0.0, 0.5, 0.0}, {0, -1, 0}, 1.0),
-                                squarePlate({-0.3, -0.3, -0.4}, {0, 0, 1}, 0.5, Vec3(1, 1, 0))},
-                               {mirror, black}, {{0, 0}, {0, 0}, {1, 1}}));
+  const SrpModel model(twoMirrorsAndAPlate());
   for (const Vec3& sun : {Vec3(-0.6, -0.5, 0.62).normalized(), Vec3(-0.2, -0.7, 0.68).normalized(), Vec3(-0.5, -0.1, 0.3).normalized()}) {
     const Pair p = both(model, sun, 2e-3);
     ASSERT_GT(p.uniform.hitsPerBounce[1], 0u);

@@ -69,7 +69,10 @@ wait "$job" 2>/dev/null
 run "${mpi[@]}" -n 3 "$pixsrp" "${grid[@]}" --threads 1 -o "$work/killed.csv" --checkpoint "$ckpt" --resume
 same "$work/grid1.csv" "$work/killed.csv" "killed on 2 ranks, resumed on 3"
 
-# SIGTERM to mpirun, which passes it to every rank: a clean stop, said once by rank 0.
+# SIGTERM to mpirun, which passes it to every rank: a clean stop, said once by rank 0. (A fresh
+# checkpoint: the resumed run above left a complete one, which the wait below would take for
+# this run's progress, sending the signal before the ranks are up.)
+rm -f "$ckpt"
 "${mpi[@]}" -n 2 "$pixsrp" "${grid[@]}" -o "$work/stopped.csv" --checkpoint "$ckpt" >/dev/null 2>"$work/err" &
 job=$!
 for _ in $(seq 1 600); do

@@ -27,7 +27,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
   samples_.clear();
   slot_.fill(-1);
   squares_.assign(1, {0, 0, Footprint::kBlock});
-  // The 4 x 4 squares traced pixel by pixel count their primary hits on flat triangles into the
+  // The 4 x 4 squares traced pixel by pixel tally their primary hits on triangles into the
   // block's tally, booked once at the end, as the uniform array does.
   FacetTally* tally = tracer_.tallies() ? &tally_ : nullptr;
   // Breadth first, one level of the quadtree at a time, so that the sample rays of a level go to

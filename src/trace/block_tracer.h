@@ -100,7 +100,7 @@ class BlockTracer {
   std::array<std::vector<PartialTerm>, 16> laneTerms_;  // a packet's, lane by lane, while it is traced
   std::vector<InfraredHit> infrared_;                 // the samples' infrared responses (TraceSettings::infraredResponse)
   std::vector<SamplePath> samples_;
-  FacetTally tally_;  // primary hits on flat triangles of the pixels traced one by one (facet_tally.h)
+  FacetTally tally_;  // primary hits on triangles of the pixels traced one by one (facet_tally.h)
   std::array<int, kSlots * kSlots> slot_{};
   std::vector<Square> squares_, next_;
   std::vector<double> pendingX_, pendingY_;

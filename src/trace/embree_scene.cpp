@@ -259,26 +259,15 @@ void RayScene::setPose(const std::vector<Rigid3>& bodyFromGroup) {
 SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const {
   const Shape& shape = craft_.components[geomID].shape;
   if (std::holds_alternative<TriangleMesh>(shape)) {  // the common case: one dot product and a division
+    if (outlines_) {
+      const OutlineMesh& o = (*outlines_)[geomID];
+      if (!o.smoothOf.empty() && o.smoothOf[primID] >= 0) return smoothTriangle(geomID, primID).strike(origin, dir);
+    }
     const TrianglePlane& p = planes_[geomID][primID];
     SurfaceHit h;
     h.t = (p.offset - p.normal.dot(origin)) / p.normal.dot(dir);
     h.frontNormal_B = p.normal;
     h.shadingNormal_B = p.normal;
-    if (outlines_) {
-      const OutlineMesh& o = (*outlines_)[geomID];
-      if (!o.smoothOf.empty() && o.smoothOf[primID] >= 0) {
-        // Barycentric weights of the hit point in the triangle, then its corners' normals.
-        const OutlineMesh::Barycentric& b = o.barycentric[primID];
-        const Vec3 q = origin + h.t * dir - b.corner0;
-        const double w1 = std::clamp(b.toCorner1.dot(q), 0.0, 1.0), w2 = std::clamp(b.toCorner2.dot(q), 0.0, 1.0 - w1);
-        const auto& corner = o.cornerNormalOf[primID];
-        const Vec3 n = (1.0 - w1 - w2) * o.shadingNormals[corner[0]] + w1 * o.shadingNormals[corner[1]] + w2 * o.shadingNormals[corner[2]];
-        if (n.squaredNorm() > 0.0) {
-          h.shadingNormal_B = n.normalized();
-          h.smooth = true;
-        }
-      }
-    }
     return h;
   }
   const SurfacePart& part = parts_[geomID][primID];
@@ -293,6 +282,12 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
   }
   h.shadingNormal_B = h.frontNormal_B;
   return h;
+}
+
+SmoothTriangle RayScene::smoothTriangle(unsigned geomID, unsigned primID) const {
+  const OutlineMesh& o = (*outlines_)[geomID];
+  const auto& corner = o.cornerNormalOf[primID];
+  return {planes_[geomID][primID], o.barycentric[primID], {o.shadingNormals[corner[0]], o.shadingNormals[corner[1]], o.shadingNormals[corner[2]]}};
 }
 
 SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,

@@ -3,6 +3,7 @@
 // Embree geometry, articulated groups as instances, and the double-precision refinement of a hit.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,35 @@ struct TrianglePlane {
   double offset;  // normal . x on the plane
 };
 
+/// What refining a hit on one triangle of a smooth surface needs (RayScene::smoothTriangle): its
+/// plane, barycentric map and corner normals, in the component's frame.
+struct SmoothTriangle {
+  TrianglePlane plane;
+  OutlineMesh::Barycentric barycentric;
+  Vec3 cornerNormal[3];  // unit, front side
+
+  /// The hit of the ray (origin, dir) on the triangle's plane, with the normal interpolated at it;
+  /// point_B is the hit point in the frame the triangle is given in. RayScene::refine strikes a
+  /// smooth triangle with this very arithmetic, so that a caller holding the triangle (the facet
+  /// tally) gets the same bits.
+  SurfaceHit strike(const Vec3& origin, const Vec3& dir) const {
+    SurfaceHit h;
+    h.t = (plane.offset - plane.normal.dot(origin)) / plane.normal.dot(dir);
+    h.frontNormal_B = plane.normal;
+    h.shadingNormal_B = plane.normal;
+    // Barycentric weights of the hit point in the triangle, then its corners' normals.
+    const Vec3 q = origin + h.t * dir - barycentric.corner0;
+    const double w1 = std::clamp(barycentric.toCorner1.dot(q), 0.0, 1.0), w2 = std::clamp(barycentric.toCorner2.dot(q), 0.0, 1.0 - w1);
+    const Vec3 n = (1.0 - w1 - w2) * cornerNormal[0] + w1 * cornerNormal[1] + w2 * cornerNormal[2];
+    if (n.squaredNorm() > 0.0) {
+      h.shadingNormal_B = n.normalized();
+      h.smooth = true;
+    }
+    h.point_B = origin + h.t * dir;
+    return h;
+  }
+};
+
 /// What Embree's callbacks of one user geometry need: its parts, and the shift of the frame Embree
 /// traverses in.
 struct UserGeometry {
@@ -118,6 +148,10 @@ class RayScene {
   /// double ray.
   SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
                     const Vec3& dir_B) const;
+  /// Triangle `primID` of mesh component `geomID`, on a smooth surface (OutlineMesh::smoothOf;
+  /// outlines given), for SmoothTriangle::strike in the component's frame: the body frame for a
+  /// component fixed to the body (hitInstance invalid).
+  SmoothTriangle smoothTriangle(unsigned geomID, unsigned primID) const;
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);

@@ -1,5 +1,5 @@
 #pragma once
-// Primary hits of the uniform array on flat triangles, tallied instead of booked one by one
+// Primary hits of the uniform array on triangles, tallied instead of booked one by one
 // (internal). On a flat triangle the force kernel is the same for every pixel that strikes it
 // (one normal, one incidence, one pixel power), and the torque is affine in the hit point, which
 // is affine in the pixel: N pixels give N times the force and the torque about their mean hit
@@ -9,10 +9,19 @@
 // sums are the per-pixel ones re-associated: equal to rounding, not bit for bit. What each
 // pixel's mirror reflection does is the same for the whole triangle too, and is kept here so that
 // the reflections are cast exactly as before.
+//
+// A triangle of a smooth surface has a normal of its own at each pixel (interpolated from its
+// corners), so its pixels cannot be counted: each is struck in double as before, with the
+// triangle's refinement data and optics kept in its entry instead of looked up again, and the
+// entry sums the pixels' forces and torques themselves. Its power ledger (incident, absorbed,
+// diffuse, the specular light that leaves untraced or escaping) is the same for every pixel and is
+// booked once, with N pixels' power. Each pixel's force and reflection are the bits it had when
+// booked alone; only the sums are re-associated.
 #include <cstdint>
 #include <vector>
 
 #include "pixsrp/vec.h"
+#include "trace/embree_scene.h"
 
 namespace pixsrp::detail {
 
@@ -27,6 +36,12 @@ class FacetTally {
     double reflectedPower_W = 0.0;    // of one pixel
     double specular = 0.0;            // rho_s of the lit side
     std::uint32_t specularParam = 0;  // its specular reflectance's parameter (partials on)
+    // A triangle of a smooth surface (above): struck pixel by pixel, the sums kept here.
+    bool smooth = false;
+    bool front = true;  // the front side is lit
+    int material = 0, otherMaterial = 0;  // of the lit side and of the other
+    SmoothTriangle triangle;
+    Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
   };
 
   /// The entry of triangle (instID, geomID, primID), or null if it is not there yet. (One side

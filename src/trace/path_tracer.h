@@ -82,7 +82,7 @@ class PathTracer {
   }
 
   /// Whether the pixels traced one by one (the uniform array, the adaptive array's 4 x 4 squares)
-  /// may tally their primary hits on flat triangles (facet_tally.h): no diffuse or thermal rays,
+  /// may tally their primary hits on triangles (facet_tally.h): no diffuse or thermal rays,
   /// hit cloud or infrared response, which need each pixel's own hit. (Partials are tallied too,
   /// so that carrying them changes no bit of the force.)
   bool tallies() const {
@@ -91,7 +91,7 @@ class PathTracer {
 
   /// The pixels (pu .. pu+3, pv .. pv+3) of the array as one coherent packet; pixels at or beyond
   /// (u1, v1) are not cast. Their reflections, and any diffuse rays, follow as packets too. With
-  /// `tally` (tallies() only), primary hits on flat triangles are counted there instead of booked
+  /// `tally` (tallies() only), primary hits on triangles are tallied there instead of booked
   /// (bookTally books them).
   template <class Sink>
   void tracePacket(int pu, int pv, int u1, int v1, Sink& sink, FacetTally* tally = nullptr) const {
@@ -136,13 +136,18 @@ class PathTracer {
     if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
   }
 
-  /// Books every triangle of `tally` as its pixels' hits: arrive() once, at the mean pixel, with
-  /// their summed power, which books the kernel and what leaves untraced or escaping. Reflections
+  /// Books every triangle of `tally` as its pixels' hits: a flat one by arrive() once, at the mean
+  /// pixel, with their summed power, which books the kernel and what leaves untraced or escaping;
+  /// a smooth one by its summed force and torque and the same ledger (bookSmooth). Reflections
   /// it would follow are not followed here: each pixel's was cast from its own hit (tallyHit).
   /// The tally is left empty.
   void bookTally(FacetTally& tally, Accumulator& acc) const {
     std::vector<ScatterSource> none;  // (no diffuse or thermal rays when tallying)
     for (const FacetTally::Entry& e : tally.entries()) {
+      if (e.smooth) {
+        bookSmooth(e, acc);
+        continue;
+      }
       const double n = static_cast<double>(e.count);
       CountedSink sink{acc, e.count};
       Flight f;
@@ -515,56 +520,125 @@ class PathTracer {
     }
   }
 
-  /// Counts a primary hit into `tally` if it is on a flat triangle (true), setting up its
-  /// reflection in lane `lane` when it is followed; else false (the hit is the caller's).
+  /// Counts a primary hit into `tally` if it is on a flat triangle, or strikes it there if it is on
+  /// a triangle of a smooth surface (facet_tally.h), and sets up its reflection in lane `lane` when
+  /// it is followed: true. Otherwise false (the hit is the caller's): a curved shape's part, or a
+  /// smooth triangle of an articulated group or of a component with a thermal model.
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, int u, int v, Accumulator& acc, Packet& packet, int lane) const {
-    // Parallel rays all strike a triangle on the same side: the side is the triangle's, found
-    // when it is first struck.
     const OutlineMesh& outline = outlines_[hit.geomID];
-    if (outline.facetOf.empty() || (!outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0)) return false;
+    if (outline.facetOf.empty()) return false;
+    const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
+    if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return false;
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
       if (tally.full()) bookTally(tally, acc);
-      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
-      const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
-      FacetTally::Entry fresh;
-      fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID;
-      fresh.normalLit_B = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
-      const int material = craft_.components[hit.geomID].materialOf(hit.primID, front);
-      const Optics& optics = optics_[static_cast<std::size_t>(material)];
-      fresh.specular = optics.specular();
-      const Interaction out = interact(optics, fresh.normalLit_B, pa_.dir, pixelPower_W_);
-      fresh.reflectedPower_W = out.reflectedPower_W;
-      fresh.reflectedDir_B = out.reflectedDir.normalized();
-      fresh.specularParam = partials_ ? static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(material)]) : 0u;
-      // As arrive() decides for each pixel: a reflection of zero power goes on (partials on) for
-      // the derivative it carries, unless the derivative escapes test sends it off at once.
-      bool goesOn = out.reflectedPower_W != 0.0;
-      if (!goesOn && partials_) {
-        std::array<PowerPartial, 1> dW{};
-        const std::uint32_t n = reflectPowerPartials(dW.data(), 0, pixelPower_W_, optics.specular(), fresh.specularParam);
-        goesOn = n > 0 && dW[0].dW != 0.0 && settings_.bounces > 0 && !derivativeReflectionEscapes(hit);
-      }
-      fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit);
-      e = &tally.add(fresh);
+      e = &tally.add(freshEntry(hit, origin, smooth));
     }
     ++e->count;
+    if (e->smooth) {
+      strikeSmooth(*e, hit, origin, acc, packet, lane);
+      return true;
+    }
     e->sumU += u;
     e->sumV += v;
     if (e->castsReflection) {
       const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
-      Flight& f = packet.lanes[lane];
-      f.origin = h.point_B + scene_.launchOffset_m() * e->normalLit_B;
-      f.dir = e->reflectedDir_B;
-      f.power_W = e->reflectedPower_W;
-      f.bounce = 1;
-      f.scattered = f.infrared = f.emitter = false;
-      f.sink = 0;
-      f.partials = 0;
-      if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e->specular, e->specularParam);
-      packet.live[lane] = true;
+      castReflection(*e, h.point_B, e->reflectedDir_B, e->reflectedPower_W, packet, lane);
     }
     return true;
+  }
+
+  /// The tally's entry for the triangle of `hit`, first struck by the pixel at `origin`.
+  /// Parallel rays all strike a triangle on the same side: the side is the triangle's.
+  FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth) const {
+    FacetTally::Entry fresh;
+    fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID;
+    fresh.smooth = smooth;
+    Vec3 frontNormal_B;
+    if (smooth) {
+      fresh.triangle = scene_.smoothTriangle(hit.geomID, hit.primID);
+      frontNormal_B = fresh.triangle.plane.normal;
+    } else {
+      frontNormal_B = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir).frontNormal_B;
+    }
+    fresh.front = pa_.dir.dot(frontNormal_B) < 0.0;
+    fresh.normalLit_B = fresh.front ? frontNormal_B : Vec3(-frontNormal_B);
+    const Component& component = craft_.components[hit.geomID];
+    fresh.material = component.materialOf(hit.primID, fresh.front);
+    fresh.otherMaterial = component.materialOf(hit.primID, !fresh.front);
+    const Optics& optics = optics_[static_cast<std::size_t>(fresh.material)];
+    fresh.specular = optics.specular();
+    const Interaction out = interact(optics, fresh.normalLit_B, pa_.dir, pixelPower_W_);
+    fresh.reflectedPower_W = out.reflectedPower_W;
+    fresh.reflectedDir_B = out.reflectedDir.normalized();
+    fresh.specularParam = partials_ ? static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(fresh.material)]) : 0u;
+    // As arrive() decides for each pixel: a reflection of zero power goes on (partials on) for
+    // the derivative it carries, unless the derivative escapes test sends it off at once.
+    bool goesOn = out.reflectedPower_W != 0.0;
+    if (!goesOn && partials_) {
+      std::array<PowerPartial, 1> dW{};
+      const std::uint32_t n = reflectPowerPartials(dW.data(), 0, pixelPower_W_, optics.specular(), fresh.specularParam);
+      goesOn = n > 0 && dW[0].dW != 0.0 && settings_.bounces > 0 && !derivativeReflectionEscapes(hit);
+    }
+    fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit);
+    return fresh;
+  }
+
+  /// One pixel's hit on a smooth triangle of the tally: struck as strike() would (the same
+  /// refinement, kernel normal and kernel), its force and torque summed into the entry and its
+  /// derivative terms booked (partials on); the entry's power ledger is booked by bookTally.
+  void strikeSmooth(FacetTally::Entry& e, const EmbreeHit& hit, const Vec3& origin, Accumulator& acc, Packet& packet, int lane) const {
+    const Vec3& dir = pa_.dir;
+    const SurfaceHit h = e.triangle.strike(origin, dir);
+    Vec3 kernelNormal = e.normalLit_B;
+    if (h.smooth) {
+      const Vec3 shading = e.front ? h.shadingNormal_B : Vec3(-h.shadingNormal_B);
+      const double c = dir.dot(shading);
+      if (c < 0.0 && (dir - 2.0 * c * shading).dot(e.normalLit_B) > 0.0) kernelNormal = shading;
+    }
+    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
+    const Interaction out = interact(optics, kernelNormal, dir, pixelPower_W_);
+    const Vec3 arm = h.point_B - craft_.centerOfMass_m;
+    e.force_N += out.force_N;
+    e.torque_Nm += arm.cross(out.force_N);
+    if (partials_) {
+      const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e.material, e.otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
+                              dir, kernelNormal, arm};
+      bookHitPartials(hp, *partials_, craft_.materials, acc);
+    }
+    if (e.castsReflection) castReflection(e, h.point_B, out.reflectedDir.normalized(), out.reflectedPower_W, packet, lane);
+  }
+
+  /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at `point_B`.
+  void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& dir_B, double power_W, Packet& packet, int lane) const {
+    Flight& f = packet.lanes[lane];
+    f.origin = point_B + scene_.launchOffset_m() * e.normalLit_B;
+    f.dir = dir_B;
+    f.power_W = power_W;
+    f.bounce = 1;
+    f.scattered = f.infrared = f.emitter = false;
+    f.sink = 0;
+    f.partials = 0;
+    if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);
+    packet.live[lane] = true;
+  }
+
+  /// Books a smooth triangle's tally entry: its pixels' summed force and torque, and its power
+  /// ledger with their summed power as arrive() books each pixel's (incident, absorbed, diffuse
+  /// light untraced, specular light left untraced at the bounce limit or escaping).
+  void bookSmooth(const FacetTally::Entry& e, Accumulator& acc) const {
+    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
+    const double power_W = static_cast<double>(e.count) * pixelPower_W_;
+    const unsigned surface = static_cast<unsigned>(outlines_[e.geomID].smoothOf[e.primID]);
+    PathStep step{e.instID, e.geomID, surface, e.primID, e.front, true, 0, e.force_N, e.torque_Nm, power_W, power_W * optics.absorbed()};
+    step.smoothMesh = true;
+    acc.addHit(step, 1.0, e.count);
+    const double diffuse_W = power_W * optics.diffuse();
+    if (diffuse_W > 0.0) acc.untraced(diffuse_W);
+    const double specular_W = power_W * optics.specular();
+    if (specular_W == 0.0) return;
+    if (settings_.bounces == 0) acc.untraced(specular_W);
+    else if (firstReflectionEscapes(EmbreeHit{e.instID, e.geomID, e.primID, 0.0f})) acc.escaped(specular_W);
   }
 
   bool derivativeReflectionEscapes(const EmbreeHit& hit) const {

@@ -1,8 +1,9 @@
 // The pixels traced one by one (the uniform array, the adaptive array's 4 x 4 squares) tally their
-// primary hits on flat triangles (src/trace/facet_tally.h): each triangle booked once at its
-// pixels' mean, with their summed power. That is the per-pixel sum re-associated: the same rays,
-// hits and ledger, and force, torque and power equal to rounding. A run that records the hit
-// cloud, or one with TraceExecution::tallyFacets off, books every pixel itself: the reference.
+// primary hits on triangles (src/trace/facet_tally.h): each flat triangle booked once at its
+// pixels' mean, with their summed power; each smooth one with its pixels' summed force and
+// torque. That is the per-pixel sum re-associated: the same rays, hits and ledger, and force,
+// torque and power equal to rounding. A run that records the hit cloud, or one with
+// TraceExecution::tallyFacets off, books every pixel itself: the reference.
 #include <fmt/format.h>
 
 #include "pixsrp/geometry/spacecraft_loader.h"
@@ -92,19 +93,28 @@ TEST(FacetTally, AdaptiveArrayEqualsPixelByPixelBooking) {
 }
 
 TEST(FacetTally, PartialsEqualPixelByPixelBooking) {
-  // The derivatives too: a tallied triangle books its terms once with its pixels' power, and each
-  // pixel's reflection carries its own power derivative, as before (zero-power ones included).
-  const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/gnss_boxwing.yaml"));
-  for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0)}) {
-    TraceSettings s;
-    s.pitch_m = 1e-2;
-    s.adaptive = false;
-    s.partials = true;
-    TraceExecution perPixel;
-    perPixel.recordHits = true;
-    const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
-    EXPECT_EQ(tallied.rays, reference.rays);
-    expectSamePartials(tallied, reference);
+  // The derivatives too: a tallied flat triangle books its terms once with its pixels' power, a
+  // tallied smooth one each pixel's own (the CAD model), and each pixel's reflection carries its
+  // own power derivative, as before (zero-power ones included). Carrying them changes no bit of
+  // the tallied force.
+  for (const char* name : {"gnss_boxwing", "cad_orbiter"}) {
+    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+    for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0)}) {
+      SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
+      TraceSettings s;
+      s.pitch_m = 1e-2;
+      s.adaptive = false;
+      s.partials = true;
+      TraceExecution perPixel;
+      perPixel.recordHits = true;
+      const SrpResult tallied = model.compute(sun, s), reference = model.compute(sun, s, perPixel);
+      EXPECT_EQ(tallied.rays, reference.rays);
+      expectSamePartials(tallied, reference);
+      s.partials = false;
+      const SrpResult without = model.compute(sun, s);
+      EXPECT_EQ(tallied.force_N, without.force_N);
+      EXPECT_EQ(tallied.torque_Nm, without.torque_Nm);
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "trace/block_tracer.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pixsrp::detail {
 
@@ -72,7 +73,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
         }
       }
       if (q.s <= kFinest) {
-        tracePixels(q.ou, q.ov, q.s, acc, tally);
+        if (!(q.edge && requestSides(q))) tracePixels(q.ou, q.ov, q.s, acc, tally);
         continue;
       }
       next_.push_back({q.ou, q.ov, h});
@@ -80,6 +81,7 @@ void BlockTracer::traceAdaptive(int bu, int bv, Accumulator& acc) {
       next_.push_back({q.ou, q.ov + h, h});
       next_.push_back({q.ou + h, q.ov + h, h});
     }
+    if (!sided_.empty()) traceSides(acc, tally);
     std::swap(squares_, next_);
   }
   if (tally) tracer_.bookTally(*tally, acc);
@@ -101,6 +103,62 @@ bool BlockTracer::centreDecides(const SamplePath& centre) const {
   // Its reflection was not followed (none, or proven to leave: the proofs are per facet), or it
   // was and left, where the footprint marks every edge seen in a flat mirror.
   return centre.rays == 1 || (centre.rays == 2 && centre.escaped_W > 0.0 && footprint_.mirrorImagesMarked());
+}
+
+bool BlockTracer::requestSides(const Square& q) {
+  static_assert(kFinest == Footprint::kSquare, "soleEdge is kept for the squares traced pixel by pixel");
+  const Footprint::Segment* e = footprint_.soleEdge(bu_, bv_, q.ou, q.ov);
+  if (!e || !edgeSides_) return false;
+  const PixelArray& pa = tracer_.pixelArray();
+  const int u0 = bu_ * Footprint::kBlock + q.ou, v0 = bv_ * Footprint::kBlock + q.ov;
+  if (u0 + q.s > pa.countU || v0 + q.s > pa.countV) return false;  // at the array's border
+  // The edge crosses the square from side to side: neither end within a pixel of it.
+  const auto near = [&](const Vec3& p) { return p.x() > u0 - 1.0 && p.x() < u0 + q.s + 1.0 && p.y() > v0 - 1.0 && p.y() < v0 + q.s + 1.0; };
+  if (near(e->a) || near(e->b)) return false;
+  const double dx = e->b.x() - e->a.x(), dy = e->b.y() - e->a.y(), length = std::hypot(dx, dy);
+  Sided sided{q.ou, q.ov, {0, 0}, {-1, -1}};
+  std::array<double, 2> sumX{0.0, 0.0}, sumY{0.0, 0.0};
+  for (int j = 0; j < q.s; ++j)
+    for (int i = 0; i < q.s; ++i) {
+      const double x = u0 + i + 0.5, y = v0 + j + 0.5;  // the pixel's centre (PixelArray::at_m)
+      const double d = (dx * (y - e->a.y()) - dy * (x - e->a.x())) / length;
+      if (std::abs(d) <= edgeGuard_px_) return false;
+      const std::size_t side = d > 0.0 ? 1 : 0;
+      ++sided.pixels[side];
+      sumX[side] += x, sumY[side] += y;
+    }
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (sided.pixels[side] == 0) continue;
+    const double n = static_cast<double>(sided.pixels[side]);
+    sided.sample[side] = static_cast<std::int32_t>(sideX_.size());
+    sideX_.push_back(sumX[side] / n);
+    sideY_.push_back(sumY[side] / n);
+  }
+  sided_.push_back(sided);
+  return true;
+}
+
+void BlockTracer::traceSides(Accumulator& acc, FacetTally* tally) {
+  sideSamples_.assign(sideX_.size(), SamplePath{});
+  for (std::size_t k = 0; k < sideX_.size(); k += 16) {
+    const int n = static_cast<int>(std::min<std::size_t>(16, sideX_.size() - k));
+    tracer_.traceSamples(&sideX_[k], &sideY_[k], n, pool_, &sideSamples_[k], terms_, laneTerms_, infrared_, slots_);
+  }
+  for (const SamplePath& p : sideSamples_) acc.rays += p.rays, acc.primaryRays += 1, acc.samples += 1;
+  for (const Sided& sd : sided_) {
+    bool decided = true;
+    for (const std::int32_t k : sd.sample)
+      if (k >= 0 && !centreDecides(sideSamples_[static_cast<std::size_t>(k)])) decided = false;
+    if (!decided) {
+      tracePixels(sd.ou, sd.ov, kFinest, acc, tally);
+      continue;
+    }
+    for (std::size_t side = 0; side < 2; ++side)
+      if (sd.sample[side] >= 0)
+        addPath(pool_, terms_, infrared_, sideSamples_[static_cast<std::size_t>(sd.sample[side])], static_cast<double>(sd.pixels[side]),
+                sd.pixels[side], acc);
+  }
+  sided_.clear(), sideX_.clear(), sideY_.clear();
 }
 
 void BlockTracer::request(int x, int y) {

@@ -10,11 +10,14 @@
 // traces it. Refinement thus reproduces the uniform array wherever anything changes inside a
 // square, and costs five samples where nothing does. The centre is sampled first: where its light
 // misses or ends at a flat facet (centreDecides), it alone stands for the square, which is then
-// every pixel's path exactly, and the corners are not cast. Where the samples strike two triangles of a
-// smooth surface across one edge, the rule's weights are those of kink_rule.h instead. Curved
-// mirrors' images of edges are not in the footprint: a square larger than 4 x 4 whose samples
-// reflect off a smooth surface of a mesh stands only where those reflections are proven to leave.
+// every pixel's path exactly, and the corners are not cast. A 4 x 4 square that one straight edge
+// of a mesh crosses, and nothing else, stands on a sample at the mean pixel of each side where
+// each ends so (traceSides). Where the samples strike two triangles of a smooth surface across
+// one edge, the rule's weights are those of kink_rule.h instead. Curved mirrors' images of edges
+// are not in the footprint: a square larger than 4 x 4 whose samples reflect off a smooth surface
+// of a mesh stands only where those reflections are proven to leave.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -37,11 +40,16 @@ struct SmoothSurfaces {
 
 class BlockTracer {
  public:
-  /// `torqueScale_m`: a length of the model's size, to compare torque variation with force;
+  /// `torqueScale_m`: the diagonal of the posed model's bounds, to compare torque variation with
+  /// force, and the size of the coordinates Embree traverses in (edgeGuard_px_);
   /// `smooth`: for the kink-corrected rule and reflectionsMayHide (none: the plain rule everywhere,
   /// and no square larger than 4 x 4 stands where a smooth surface's reflection is followed).
-  BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m, const SmoothSurfaces* smooth = nullptr)
-      : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m), smooth_(smooth) {}
+  /// `edgeSides`: squares crossed by one edge may stand on a sample each side (traceSides;
+  /// TraceExecution::edgeSides).
+  BlockTracer(const PathTracer& tracer, const Footprint& footprint, double torqueScale_m, const SmoothSurfaces* smooth = nullptr,
+              bool edgeSides = true)
+      : tracer_(tracer), footprint_(footprint), torqueScale_m_(torqueScale_m), smooth_(smooth),
+        edgeGuard_px_(Footprint::floatGuard_px(torqueScale_m, tracer.pixelArray().pitch_m)), edgeSides_(edgeSides) {}
 
   void traceUniform(int bu, int bv, Accumulator& acc);
   void traceAdaptive(int bu, int bv, Accumulator& acc);
@@ -63,6 +71,22 @@ class BlockTracer {
   void request(int x, int y);
   /// Traces the queued samples, 16 at a time, and counts their rays.
   void traceRequested(Accumulator& acc);
+  /// A 4 x 4 square crossed by one exact edge (Footprint::soleEdge): how many of its pixels lie on
+  /// each side, and the sample at their mean (an index in sideSamples_, -1 where none lie there).
+  struct Sided {
+    int ou, ov;
+    std::array<std::uint64_t, 2> pixels;
+    std::array<std::int32_t, 2> sample;
+  };
+  /// For a 4 x 4 square that one exact edge crosses from side to side, none of its pixel centres
+  /// within float rounding of it (edgeGuard_px_): queues a sample at the mean of its pixels on
+  /// each side and true. Else false: it is traced pixel by pixel.
+  bool requestSides(const Square& q);
+  /// Traces the queued side samples. A square whose side samples each end as centreDecides asks
+  /// stands on them, each at its side's pixel count: every pixel on one side of the edge takes
+  /// that side's path (nothing else is marked in the square), and the sample is their mean, so this
+  /// is their sum to rounding. Any other square is traced pixel by pixel.
+  void traceSides(Accumulator& acc, FacetTally* tally);
   /// Whether a square that no edge passes near is, at every pixel, what its centre is: the
   /// centre's light misses, or ends at the first surface it strikes, a flat facet, its reflection
   /// not followed or followed and gone where the footprint marks the edges seen in flat mirrors.
@@ -104,6 +128,13 @@ class BlockTracer {
   std::array<int, kSlots * kSlots> slot_{};
   std::vector<Square> squares_, next_;
   std::vector<double> pendingX_, pendingY_;
+  std::vector<Sided> sided_;             // squares waiting for their side samples (traceSides)
+  std::vector<double> sideX_, sideY_;    // where those samples are
+  std::vector<SamplePath> sideSamples_;
+  /// How far from an exact edge, in pixels, a pixel centre must be for the footprint's side of it
+  /// to be Embree's: the rounding of the float coordinates Embree tests in (Footprint::floatGuard_px).
+  double edgeGuard_px_;
+  bool edgeSides_;
 };
 
 }  // namespace pixsrp::detail

@@ -10,7 +10,7 @@ Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector
                      const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges)
     : blocksU_((pa.countU + kBlock - 1) / kBlock), blocksV_((pa.countV + kBlock - 1) / kBlock), occupied_(blockCount(), 0),
       corner_(pa.at_m(0.0, 0.0)), u_(pa.u / pa.pitch_m), v_(pa.v / pa.pitch_m) {
-  if (withEdges) edgeRows_.assign(blockCount(), {});
+  if (withEdges) edgeRows_.assign(blockCount(), {}), squareEdges_.assign(blockCount(), -1);
   const Vec3 sun = -pa.dir;
   std::vector<Vec3> projected;  // per vertex: x, y in pixels from the array's corner
   for (std::size_t c = 0; c < outlines.size(); ++c) {
@@ -20,7 +20,7 @@ Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector
     for (std::size_t i = 0; i < o.vertices_m.size(); ++i) projected[i] = project(posed[c][i]);
     const double margin = marginOf(o, pa);
     for (const auto& t : o.triangles) markTriangle(projected[t[0]], projected[t[1]], projected[t[2]], margin);
-    if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr, nullptr);
+    if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr, nullptr, o.margin_m == 0.0);
   }
   if (withEdges) markMirrorImages(outlines, bodyFromComponent, posed, pa);
 }
@@ -33,7 +33,7 @@ Vec3 Footprint::project(const Vec3& p_B) const {
 /// The outline edges of `o` as seen by light travelling against `toward` (the Sun, or the Sun seen
 /// in a mirror), given its vertices in pixels. `clip` limits the marks to a rectangle.
 void Footprint::markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vector<Vec3>& projected, const Vec3& toward,
-                          double margin, const std::array<double, 4>* clip, const std::vector<char>* inFront) {
+                          double margin, const std::array<double, 4>* clip, const std::vector<char>* inFront, bool exact) {
   // How much of each triangle's outward side faces the light.
   const Vec3 towardLocal = xf.linear().transpose() * toward;
   for (const auto& e : o.edges) {
@@ -48,7 +48,12 @@ void Footprint::markEdges(const OutlineMesh& o, const Rigid3& xf, const std::vec
     if (!mark || (inFront && !(*inFront)[e.a] && !(*inFront)[e.b])) continue;
     Vec3 a = projected[e.a], b = projected[e.b];
     if (clip && !clipSegment(a, b, *clip)) continue;
-    markSegment(a, b, margin);
+    std::int32_t segment = kManyEdges;
+    if (exact) {
+      segment = static_cast<std::int32_t>(segments_.size());
+      segments_.push_back({a, b});
+    }
+    markSegment(a, b, margin, segment);
   }
 }
 
@@ -116,7 +121,7 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
           projected[i] = project(p - 2.0 * height * n);  // the mirror image, seen along the Sun line
         }
         // Edges wholly behind the mirror, or in its plane, are not seen in it.
-        markEdges(o, xf, projected, -reflected, marginOf(o, pa), &rect, &inFront);
+        markEdges(o, xf, projected, -reflected, marginOf(o, pa), &rect, &inFront, false);
       }
     }
 }
@@ -160,7 +165,7 @@ void Footprint::markTriangle(const Vec3& a, const Vec3& b, const Vec3& d, double
 
 /// Marks every pixel within `margin` (in x and in y) of the segment a-b: row by row, the pixels
 /// the part of the segment in that row's band, grown by the margin, spans.
-void Footprint::markSegment(const Vec3& a, const Vec3& b, double margin) {
+void Footprint::markSegment(const Vec3& a, const Vec3& b, double margin, std::int32_t segment) {
   const int width = blocksU_ * kBlock, height = blocksV_ * kBlock;
   const double yMin = std::min(a.y(), b.y()), yMax = std::max(a.y(), b.y());
   const int j0 = std::max(0, static_cast<int>(std::floor(yMin - margin))), j1 = std::min(height - 1, static_cast<int>(std::floor(yMax + margin)));
@@ -177,7 +182,19 @@ void Footprint::markSegment(const Vec3& a, const Vec3& b, double margin) {
     const int i0 = std::max(0, static_cast<int>(std::floor(x0 - margin))), i1 = std::min(width - 1, static_cast<int>(std::floor(x1 + margin)));
     auto& rows = edgeRows_;
     for (int i = i0; i <= i1; ++i) rows[index(i / kBlock, j / kBlock)][static_cast<std::size_t>(j % kBlock)] |= Row(1) << (i % kBlock);
+    for (int i = i0 - i0 % kSquare; i <= i1; i += kSquare) noteSquareEdge(i, j, segment);
   }
+}
+
+void Footprint::noteSquareEdge(int i, int j, std::int32_t segment) {
+  std::int32_t& k = squareEdges_[index(i / kBlock, j / kBlock)];
+  if (k < 0) {
+    k = static_cast<std::int32_t>(edgeOfSquare_.size());
+    edgeOfSquare_.emplace_back();
+    edgeOfSquare_.back().fill(kNoEdge);
+  }
+  std::int32_t& e = edgeOfSquare_[static_cast<std::size_t>(k)][static_cast<std::size_t>(((j % kBlock) / kSquare) * kSquares + (i % kBlock) / kSquare)];
+  e = e == kNoEdge || e == segment ? segment : kManyEdges;
 }
 
 std::size_t Footprint::edgePixels() const {

@@ -229,7 +229,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
       // Each thread sums a block into its own accumulator and hands the result over once: the
       // per-hit updates never touch memory another thread is writing (no false sharing).
       Accumulator local;
-      BlockTracer blocks(tracer, footprint, torqueScale_m, adaptive ? &smooth : nullptr);
+      BlockTracer blocks(tracer, footprint, torqueScale_m, adaptive ? &smooth : nullptr, execution.edgeSides);
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t k = 0; k < count; ++k) {
         if (execution.cancel && execution.cancel->load(std::memory_order_relaxed)) continue;

@@ -109,6 +109,41 @@ TEST(Adaptive, OneSampleStandsWhereTheCentreEndsAtAFlatFacet) {
   }
 }
 
+// Where one straight edge of a mesh crosses a 4 x 4 square and nothing else is marked there, the
+// pixels on each side of it all take one path (the footprint marks every edge that could change
+// it), so a sample at each side's mean pixel stands for that side when it ends as centreDecides
+// asks (BlockTracer::traceSides); pixel centres within float rounding of the edge send the square
+// back to pixel by pixel. So the two arrays book the same hits, bounce by bounce, and the same
+// force and torque to rounding, while few pixels along the edges are traced one by one: a grey
+// plate, tilted, and a smaller one in front of it whose edges cross it; and the two mirrors.
+TEST(Adaptive, SquaresCrossedByOneEdgeStandOnASampleEachSide) {
+  const Optics grey{0.4, 0.3}, white{0.8, 0.5};
+  const SrpModel plates(craftOf({squarePlate({0, 0, 0}, Vec3(0.1, 0.2, 1).normalized(), 1.0, Vec3(1, 0.3, 0).normalized()),
+                                 squarePlate({0.1, -0.1, 0.2}, {0, 0, 1}, 0.4, Vec3(1, 1, 0))},
+                                {grey, white}, {{0, 0}, {1, 1}}));
+  const SrpModel mirrors(twoMirrorsAndAPlate());
+  for (const SrpModel* model : {&plates, &mirrors})
+    for (const Vec3& sun : {Vec3(-0.6, -0.5, 0.62).normalized(), Vec3(0.2, -0.1, 0.9).normalized()}) {
+      const Pair p = both(*model, sun, 2e-3);
+      for (std::size_t b = 0; b < p.uniform.hitsPerBounce.size(); ++b) EXPECT_EQ(p.adaptive.hitsPerBounce[b], p.uniform.hitsPerBounce[b]) << "bounce " << b;
+      EXPECT_LT(relErr(p.adaptive.force_N, p.uniform.force_N), 1e-9);
+      EXPECT_LT(torqueGap(p), 1e-9);
+      // Against the same squares traced pixel by pixel: the same hits, and far fewer such pixels
+      // (at these Suns 21 % and 32 % of them on the plates, 47 % and 7.5 % with the mirrors).
+      TraceSettings s;
+      s.pitch_m = 2e-3;
+      TraceExecution pixelByPixel;
+      pixelByPixel.edgeSides = false;
+      const SrpResult reference = model->compute(sun, s, pixelByPixel);
+      EXPECT_EQ(p.adaptive.hitsPerBounce, reference.hitsPerBounce);
+      EXPECT_LT(relErr(p.adaptive.force_N, reference.force_N), 1e-12);
+      const auto pixelRays = [](const SrpResult& r) { return static_cast<double>(r.primaryRays - r.samples); };
+      SCOPED_TRACE(fmt::format("pixel rays {} against {}", pixelRays(p.adaptive), pixelRays(reference)));
+      EXPECT_LT(pixelRays(p.adaptive), 0.6 * pixelRays(reference));
+      EXPECT_LT(p.adaptive.rays, reference.rays);
+    }
+}
+
 // Parts far smaller than a block of the array, and a strip thinner than one, in front of a large
 // plate: the outline edges mark them, so no sample lattice can step over them.
 TEST(Adaptive, SeesPartsSmallerThanABlock) {
@@ -140,7 +175,8 @@ TEST(Adaptive, RayCountOfTheBoxWingIsPinned) {
   s.pitch_m = 2e-3;
   const SrpResult r = model.compute(Vec3(0.3, -0.8, 0.2).normalized(), s);
   fmt::print("box-wing rays at 2 mm: {} (primary {}, pixels {})\n", r.rays, r.primaryRays, r.pixels);
-  constexpr double kPinned = 232793;  // of 5.3 million pixels; uniform casts 3,912,702 rays (261 257 before one
+  constexpr double kPinned = 154830;  // of 5.3 million pixels; uniform casts 3,912,702 rays (232 793 before a 4 x 4
+                                      // square crossed by one edge stood on a sample each side, 261 257 before one
                                       // sample stood for a square whose centre ends at a flat facet)
   EXPECT_NEAR(static_cast<double>(r.rays), kPinned, 0.02 * kPinned);
 }

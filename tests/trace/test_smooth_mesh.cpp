@@ -110,7 +110,7 @@ TEST(SmoothMesh, TessellatedSphereRefinesLikeTheNativeOne) {
 TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   // One direction of the CAD-like orbiter at 5 mm: its smooth parts refine by the force, not
   // along each of their creases. (When every crease was marked, before smooth surfaces, adaptive
-  // cast 4.2x fewer rays than uniform at 1 mm; 11.5x now (docs/speed.md), 6.4x at this pitch.)
+  // cast 4.2x fewer rays than uniform at 1 mm; 11.5x now (docs/speed.md), 7.9x at this pitch.)
   const SrpModel model(loadSpacecraft(PIXSRP_MODELS "/cad_orbiter.yaml"));
   TraceSettings s;
   const Vec3 sun = sunFromLatLon(20.0, -35.0);
@@ -118,7 +118,8 @@ TEST(SmoothMesh, CadOrbiterRayCountIsPinned) {
   s.adaptive = false;
   const SrpResult uniform = model.compute(sun, s);
   SCOPED_TRACE(fmt::format("adaptive {} rays, uniform {}", adaptive.rays, uniform.rays));
-  constexpr double kPinned = 94809;  // 2026-12-18 (100 843 before one sample stood where the centre ends at a flat facet,
+  constexpr double kPinned = 82076;  // 2026-12-18 (94 809 before a square crossed by one edge stood on a sample each side,
+                                     // 100 843 before one sample stood where the centre ends at a flat facet,
                                      // 143 258 before smooth reflections were proven to leave, 140 551 before the dish and the
                                      // plane tests, 129 421 before the native tolerance across triangle edges)
   EXPECT_GT(static_cast<double>(adaptive.rays), 0.9 * kPinned);

@@ -65,6 +65,11 @@ struct TraceExecution {
   /// re-associated. false books every pixel's hit itself, which equals it to rounding (the
   /// reference the tally is tested against; slower).
   bool tallyFacets = true;
+  /// The adaptive array's 4 x 4 squares that one straight edge of a mesh crosses stand on a sample
+  /// at the mean pixel of each side, where each ends at a flat facet or misses (docs/how-it-works.md).
+  /// false traces them pixel by pixel, which books the same hits and equals them to rounding
+  /// (the reference they are tested against; more rays).
+  bool edgeSides = true;
   /// Called from the calling thread with the primary rays done and in all; may be empty.
   std::function<void(std::uint64_t done, std::uint64_t total)> progress;
   /// When it turns true, a direction being traced is given up between blocks (TraceCancelled).

@@ -69,11 +69,12 @@ wait "$job" 2>/dev/null
 run "${mpi[@]}" -n 3 "$pixsrp" "${grid[@]}" --threads 1 -o "$work/killed.csv" --checkpoint "$ckpt" --resume
 same "$work/grid1.csv" "$work/killed.csv" "killed on 2 ranks, resumed on 3"
 
-# SIGTERM to mpirun, which passes it to every rank: a clean stop, said once by rank 0. (A fresh
-# checkpoint: the resumed run above left a complete one, which the wait below would take for
-# this run's progress, sending the signal before the ranks are up.)
-rm -f "$ckpt"
-"${mpi[@]}" -n 2 "$pixsrp" "${grid[@]}" -o "$work/stopped.csv" --checkpoint "$ckpt" >/dev/null 2>"$work/err" &
+# SIGTERM to mpirun, which passes it to every rank: a clean stop, said once by rank 0. OpenMPI's
+# mpirun passes it on about a second later, so this run must still be going then: a finer grid
+# than the one above, on one thread a rank (about 3 s), stopped once 30 directions are saved.
+fine=(grid "$model" --step 5 --pitch 1cm --quiet)
+run "$pixsrp" "${fine[@]}" -o "$work/fine1.csv"
+"${mpi[@]}" -n 2 "$pixsrp" "${fine[@]}" --threads 1 -o "$work/stopped.csv" --checkpoint "$ckpt" >/dev/null 2>"$work/err" &
 job=$!
 for _ in $(seq 1 600); do
   [ -f "$ckpt" ] && [ "$(grep -vc '^#' "$ckpt")" -ge 30 ] && break
@@ -83,8 +84,8 @@ kill -TERM "$job"
 wait "$job"
 [ "$(grep -c 'stopped by SIGTERM' "$work/err")" -eq 1 ] || { echo "FAIL SIGTERM: the stop is not reported once:"; cat "$work/err"; fail=1; }
 [ ! -e "$work/stopped.csv" ] || { echo "FAIL SIGTERM: a table was written"; fail=1; }
-run "$pixsrp" "${grid[@]}" -o "$work/stopped.csv" --checkpoint "$ckpt" --resume
-same "$work/grid1.csv" "$work/stopped.csv" "stopped on 2 ranks, resumed on one process"
+run "$pixsrp" "${fine[@]}" -o "$work/stopped.csv" --checkpoint "$ckpt" --resume
+same "$work/fine1.csv" "$work/stopped.csv" "stopped on 2 ranks, resumed on one process"
 
 # Bad input on every rank: one report, every rank exits 2, no output.
 bad_everywhere() {

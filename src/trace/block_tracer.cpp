@@ -115,14 +115,15 @@ bool BlockTracer::requestSides(const Square& q) {
   // The edge crosses the square from side to side: neither end within a pixel of it.
   const auto near = [&](const Vec3& p) { return p.x() > u0 - 1.0 && p.x() < u0 + q.s + 1.0 && p.y() > v0 - 1.0 && p.y() < v0 + q.s + 1.0; };
   if (near(e->a) || near(e->b)) return false;
-  const double dx = e->b.x() - e->a.x(), dy = e->b.y() - e->a.y(), length = std::hypot(dx, dy);
+  const double dx = e->b.x() - e->a.x(), dy = e->b.y() - e->a.y();
+  const double guard = edgeGuard_px_ * std::hypot(dx, dy);  // on the cross product below: the distance times the length
   Sided sided{q.ou, q.ov, {0, 0}, {-1, -1}};
   std::array<double, 2> sumX{0.0, 0.0}, sumY{0.0, 0.0};
   for (int j = 0; j < q.s; ++j)
     for (int i = 0; i < q.s; ++i) {
       const double x = u0 + i + 0.5, y = v0 + j + 0.5;  // the pixel's centre (PixelArray::at_m)
-      const double d = (dx * (y - e->a.y()) - dy * (x - e->a.x())) / length;
-      if (std::abs(d) <= edgeGuard_px_) return false;
+      const double d = dx * (y - e->a.y()) - dy * (x - e->a.x());
+      if (std::abs(d) <= guard) return false;
       const std::size_t side = d > 0.0 ? 1 : 0;
       ++sided.pixels[side];
       sumX[side] += x, sumY[side] += y;

@@ -107,8 +107,9 @@ bool BlockTracer::centreDecides(const SamplePath& centre) const {
 
 bool BlockTracer::requestSides(const Square& q) {
   static_assert(kFinest == Footprint::kSquare, "soleEdge is kept for the squares traced pixel by pixel");
+  if (!edgeSides_) return false;
   const Footprint::Segment* e = footprint_.soleEdge(bu_, bv_, q.ou, q.ov);
-  if (!e || !edgeSides_) return false;
+  if (!e) return false;
   const PixelArray& pa = tracer_.pixelArray();
   const int u0 = bu_ * Footprint::kBlock + q.ou, v0 = bv_ * Footprint::kBlock + q.ov;
   if (u0 + q.s > pa.countU || v0 + q.s > pa.countV) return false;  // at the array's border

@@ -118,14 +118,8 @@ class PathTracer {
           continue;
         }
       Flight& f = packet.lanes[lane];
-      f.origin = origin[lane];
-      f.dir = pa_.dir;
-      f.power_W = pixelPower_W_;
+      f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
       f.powerIR_W = infraredPixelPower_W_;
-      f.bounce = 0;
-      f.scattered = f.infrared = f.emitter = false;
-      f.sink = 0;
-      f.partials = 0;
       if (scatters) {
         const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
         f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
@@ -150,14 +144,9 @@ class PathTracer {
       }
       const double n = static_cast<double>(e.count);
       CountedSink sink{acc, e.count};
-      Flight f;
-      f.origin = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
-                 (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
-      f.dir = pa_.dir;
-      f.power_W = n * pixelPower_W_;
-      f.bounce = 0;
-      f.scattered = f.infrared = f.emitter = false;
-      f.sink = 0;
+      const Vec3 mean = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
+                        (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
+      Flight f = pixelFlight(mean, pa_.dir, n * pixelPower_W_, 0);
       (void)arrive(f, EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, sink, none, nullptr);
     }
     tally.clear();
@@ -383,6 +372,19 @@ class PathTracer {
     std::size_t nextSource = 0;
     std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
   };
+
+  /// A pixel's own light path (not scattered, sunlight, booked by sink 0, no power derivative or
+  /// infrared response yet) about to find the hit of bounce `bounce`.
+  static Flight pixelFlight(const Vec3& origin, const Vec3& dir, double power_W, int bounce) {
+    Flight f;
+    f.origin = origin;
+    f.dir = dir;
+    f.power_W = power_W;
+    f.bounce = bounce;
+    f.scattered = f.infrared = f.emitter = false;
+    f.sink = 0;
+    return f;
+  }
 
   PowerPartial* laneDW(Packet& packet, int lane) const {
     return packet.dW.empty() ? nullptr : packet.dW.data() + static_cast<std::size_t>(lane) * partialRoom_;
@@ -612,13 +614,7 @@ class PathTracer {
   /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at `point_B`.
   void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& dir_B, double power_W, Packet& packet, int lane) const {
     Flight& f = packet.lanes[lane];
-    f.origin = point_B + scene_.launchOffset_m() * e.normalLit_B;
-    f.dir = dir_B;
-    f.power_W = power_W;
-    f.bounce = 1;
-    f.scattered = f.infrared = f.emitter = false;
-    f.sink = 0;
-    f.partials = 0;
+    f = pixelFlight(point_B + scene_.launchOffset_m() * e.normalLit_B, dir_B, power_W, 1);
     if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);
     packet.live[lane] = true;
   }

@@ -12,8 +12,9 @@
 //
 // A triangle of a smooth surface has a normal of its own at each pixel (interpolated from its
 // corners), so its pixels cannot be counted: each is struck in double as before, with the
-// triangle's refinement data and optics kept in its entry instead of looked up again, and the
-// entry sums the pixels' forces and torques themselves. Its power ledger (incident, absorbed,
+// triangle's refinement data and optics kept in its entry instead of looked up again (a packet's
+// pixels on one triangle together, lane against lane: smooth_strikes.h), and the entry sums the
+// pixels' forces and torques themselves. Its power ledger (incident, absorbed,
 // diffuse, the specular light that leaves untraced or escaping) is the same for every pixel and is
 // booked once, with N pixels' power. Each pixel's force and reflection are the bits it had when
 // booked alone; only the sums are re-associated.
@@ -69,6 +70,8 @@ class FacetTally {
   }
   bool full() const { return entries_.size() >= kMaxEntries; }
   const std::vector<Entry>& entries() const { return entries_; }
+  Entry& entry(std::size_t k) { return entries_[k]; }
+  std::size_t indexOf(const Entry& e) const { return static_cast<std::size_t>(&e - entries_.data()); }
   void clear() {
     for (std::size_t slot : used_) table_[slot] = -1;
     used_.clear();

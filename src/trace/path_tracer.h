@@ -19,6 +19,7 @@
 #include "trace/random.h"
 #include "trace/reemission.h"
 #include "trace/sample_path.h"
+#include "trace/smooth_strikes.h"
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "pixsrp/trace/srp_model.h"
@@ -108,12 +109,13 @@ class PathTracer {
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
     bool anyLive = false;
+    SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       if constexpr (std::is_same_v<Sink, Accumulator>)
-        if (tally && tallyHit(*tally, hitOf(rh, lane), origin[lane], pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane)) {
+        if (tally && tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending)) {
           anyLive = anyLive || packet.live[lane];
           continue;
         }
@@ -126,6 +128,10 @@ class PathTracer {
       }
       packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, laneDW(packet, lane));
       anyLive = anyLive || packet.live[lane];
+    }
+    if (tally) {  // (a full tally may have struck some pending lanes already)
+      if (pending.count > 0) strikePending(*tally, pending, origin, packet);
+      anyLive = anyLive || std::find(packet.live.begin(), packet.live.end(), true) != packet.live.end();
     }
     if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
   }
@@ -373,6 +379,14 @@ class PathTracer {
     std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
   };
 
+  /// A packet's lanes that hit smooth triangles of the tally, in lane order, with their entries:
+  /// struck together once the packet's hits are looked up (strikePending).
+  struct SmoothPending {
+    int count = 0;
+    std::array<int, 16> lane{};
+    std::array<std::size_t, 16> entry{};
+  };
+
   /// A pixel's own light path (not scattered, sunlight, booked by sink 0, no power derivative or
   /// infrared response yet) about to find the hit of bounce `bounce`.
   static Flight pixelFlight(const Vec3& origin, const Vec3& dir, double power_W, int bounce) {
@@ -522,29 +536,41 @@ class PathTracer {
     }
   }
 
-  /// Counts a primary hit into `tally` if it is on a flat triangle, or strikes it there if it is on
-  /// a triangle of a smooth surface (facet_tally.h), and sets up its reflection in lane `lane` when
-  /// it is followed: true. Otherwise false (the hit is the caller's): a curved shape's part, or a
-  /// smooth triangle of an articulated group or of a component with a thermal model.
-  bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, int u, int v, Accumulator& acc, Packet& packet, int lane) const {
-    const OutlineMesh& outline = outlines_[hit.geomID];
-    if (outline.facetOf.empty()) return false;
-    const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
-    if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return false;
+  /// Counts a primary hit of lane `lane` (from origins[lane]) into `tally` if it is on a flat
+  /// triangle, and sets up its reflection in the lane when it is followed; if it is on a triangle
+  /// of a smooth surface (facet_tally.h), leaves it in `pending` for strikePending (or strikes it
+  /// at once, partials on): true. Otherwise false (the hit is the caller's): a curved shape's part,
+  /// or a smooth triangle of an articulated group or of a component with a thermal model.
+  bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3* origins, int u, int v, Accumulator& acc, Packet& packet, int lane,
+                SmoothPending& pending) const {
+    // A triangle with an entry was found tallyable at its first hit; only a new one is looked at.
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
-      if (tally.full()) bookTally(tally, acc);
-      e = &tally.add(freshEntry(hit, origin, smooth));
+      const OutlineMesh& outline = outlines_[hit.geomID];
+      if (outline.facetOf.empty()) return false;
+      const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
+      if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return false;
+      if (tally.full()) {
+        strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
+        bookTally(tally, acc);
+      }
+      e = &tally.add(freshEntry(hit, origins[lane], smooth));
     }
     ++e->count;
     if (e->smooth) {
-      strikeSmooth(*e, hit, origin, acc, packet, lane);
+      if (partials_) {
+        strikeSmoothWithPartials(*e, hit, origins[lane], acc, packet, lane);
+      } else {
+        pending.lane[static_cast<std::size_t>(pending.count)] = lane;
+        pending.entry[static_cast<std::size_t>(pending.count)] = tally.indexOf(*e);
+        ++pending.count;
+      }
       return true;
     }
     e->sumU += u;
     e->sumV += v;
     if (e->castsReflection) {
-      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
+      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origins[lane], pa_.dir);
       castReflection(*e, h.point_B, e->reflectedDir_B, e->reflectedPower_W, packet, lane);
     }
     return true;
@@ -586,29 +612,62 @@ class PathTracer {
     return fresh;
   }
 
-  /// One pixel's hit on a smooth triangle of the tally: struck as strike() would (the same
-  /// refinement, kernel normal and kernel), its force and torque summed into the entry and its
-  /// derivative terms booked (partials on); the entry's power ledger is booked by bookTally.
-  void strikeSmooth(FacetTally::Entry& e, const EmbreeHit& hit, const Vec3& origin, Accumulator& acc, Packet& packet, int lane) const {
-    const Vec3& dir = pa_.dir;
-    const SurfaceHit h = e.triangle.strike(origin, dir);
-    Vec3 kernelNormal = e.normalLit_B;
-    if (h.smooth) {
-      const Vec3 shading = e.front ? h.shadingNormal_B : Vec3(-h.shadingNormal_B);
-      const double c = dir.dot(shading);
-      if (c < 0.0 && (dir - 2.0 * c * shading).dot(e.normalLit_B) > 0.0) kernelNormal = shading;
-    }
+  /// What the pixels of a smooth triangle's entry share, for strikeSmoothLanes.
+  SmoothStrikeSetup strikeSetup(const FacetTally::Entry& e) const {
     const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
-    const Interaction out = interact(optics, kernelNormal, dir, pixelPower_W_);
-    const Vec3 arm = h.point_B - craft_.centerOfMass_m;
-    e.force_N += out.force_N;
-    e.torque_Nm += arm.cross(out.force_N);
-    if (partials_) {
-      const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e.material, e.otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
-                              dir, kernelNormal, arm};
-      bookHitPartials(hp, *partials_, craft_.materials, acc);
+    return {&e.triangle, pa_.dir, e.normalLit_B, e.front, optics.specular(), optics.diffuse(), pixelPower_W_, craft_.centerOfMass_m, e.castsReflection};
+  }
+
+  /// Strikes the pending lanes as strike() would strike each pixel (the same refinement, kernel
+  /// normal and kernel: smooth_strikes.h), entry by entry; sums each lane's force and torque into
+  /// its entry in lane order and sets up its reflection. The entries' power ledgers are booked by
+  /// bookTally. Leaves none pending.
+  void strikePending(FacetTally& tally, SmoothPending& pending, const Vec3* origins, Packet& packet) const {
+    std::array<bool, 16> done{};
+    SmoothStrikeLanes lanes;
+    std::array<int, 16> members{};
+    for (int i = 0; i < pending.count; ++i) {
+      if (done[static_cast<std::size_t>(i)]) continue;
+      const std::size_t k = pending.entry[static_cast<std::size_t>(i)];
+      int m = 0;
+      for (int j = i; j < pending.count; ++j) {
+        if (done[static_cast<std::size_t>(j)] || pending.entry[static_cast<std::size_t>(j)] != k) continue;
+        done[static_cast<std::size_t>(j)] = true;
+        const int lane = pending.lane[static_cast<std::size_t>(j)];
+        const Vec3& o = origins[lane];
+        lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
+        members[static_cast<std::size_t>(m++)] = lane;
+      }
+      FacetTally::Entry& e = tally.entry(k);
+      strikeSmoothLanes(strikeSetup(e), m, lanes);
+      for (int q = 0; q < m; ++q) {
+        e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
+        e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
+        if (e.castsReflection)
+          castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]),
+                         Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
+                         members[static_cast<std::size_t>(q)]);
+      }
     }
-    if (e.castsReflection) castReflection(e, h.point_B, out.reflectedDir.normalized(), out.reflectedPower_W, packet, lane);
+    pending.count = 0;
+  }
+
+  /// One pixel's hit on a smooth triangle of the tally with partials on: struck at once (its
+  /// derivative terms are booked in the order of the packet's lanes), as one lane of
+  /// strikeSmoothLanes, its force and torque summed into the entry.
+  void strikeSmoothWithPartials(FacetTally::Entry& e, const EmbreeHit& hit, const Vec3& origin, Accumulator& acc, Packet& packet, int lane) const {
+    SmoothStrikeLanes one;
+    one.originX_B[0] = origin.x(), one.originY_B[0] = origin.y(), one.originZ_B[0] = origin.z();
+    strikeSmoothLanes(strikeSetup(e), 1, one);
+    const Vec3 point_B(one.pointX_B[0], one.pointY_B[0], one.pointZ_B[0]);
+    e.force_N += Vec3(one.forceX_N[0], one.forceY_N[0], one.forceZ_N[0]);
+    e.torque_Nm += Vec3(one.torqueX_Nm[0], one.torqueY_Nm[0], one.torqueZ_Nm[0]);
+    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
+    const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e.material, e.otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
+                            pa_.dir, Vec3(one.kernelX_B[0], one.kernelY_B[0], one.kernelZ_B[0]), Vec3(point_B - craft_.centerOfMass_m)};
+    bookHitPartials(hp, *partials_, craft_.materials, acc);
+    if (e.castsReflection)
+      castReflection(e, point_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W, packet, lane);
   }
 
   /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at `point_B`.

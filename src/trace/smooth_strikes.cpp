@@ -1,0 +1,100 @@
+#include "trace/smooth_strikes.h"
+
+#include <cmath>
+
+#include "pixsrp/constants.h"
+
+namespace pixsrp::detail {
+
+// Where the compiler can, the lanes are also compiled for AVX2 and the processor picks the build
+// at load time. AVX2 alone, not FMA: every product and sum is rounded as in the scalar build.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define PIXSRP_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PIXSRP_LANE_CLONES
+#endif
+
+namespace {
+
+template <bool kReflects>
+inline void strike(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lanes) {
+  const SmoothTriangle& tri = *setup.triangle;
+  const double dx = setup.dir_B.x(), dy = setup.dir_B.y(), dz = setup.dir_B.z();
+  const double nx = tri.plane.normal.x(), ny = tri.plane.normal.y(), nz = tri.plane.normal.z();
+  const double offset = tri.plane.offset;
+  const double normalDotDir = (nx * dx + ny * dy) + nz * dz;
+  const double c0x = tri.barycentric.corner0.x(), c0y = tri.barycentric.corner0.y(), c0z = tri.barycentric.corner0.z();
+  const double a1x = tri.barycentric.toCorner1.x(), a1y = tri.barycentric.toCorner1.y(), a1z = tri.barycentric.toCorner1.z();
+  const double a2x = tri.barycentric.toCorner2.x(), a2y = tri.barycentric.toCorner2.y(), a2z = tri.barycentric.toCorner2.z();
+  const double n0x = tri.cornerNormal[0].x(), n0y = tri.cornerNormal[0].y(), n0z = tri.cornerNormal[0].z();
+  const double n1x = tri.cornerNormal[1].x(), n1y = tri.cornerNormal[1].y(), n1z = tri.cornerNormal[1].z();
+  const double n2x = tri.cornerNormal[2].x(), n2y = tri.cornerNormal[2].y(), n2z = tri.cornerNormal[2].z();
+  const double sign = setup.front ? 1.0 : -1.0;  // the shading normal on the lit side: exact
+  const double lx = setup.normalLit_B.x(), ly = setup.normalLit_B.y(), lz = setup.normalLit_B.z();
+  const double rhoS = setup.specular, rhoD = setup.diffuse;
+  const double momentum = setup.power_W / kSpeedOfLight_mps;  // [N]
+  const double keep = 1.0 - rhoS, twoRhoS = 2.0 * rhoS, diffuseTerm = (2.0 / 3.0) * rhoD;
+  const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
+  lanes.reflectedPower_W = setup.power_W * rhoS;
+  for (int k = 0; k < n; ++k) {
+    const double ox = lanes.originX_B[k], oy = lanes.originY_B[k], oz = lanes.originZ_B[k];
+    // SmoothTriangle::strike.
+    const double t = (offset - ((nx * ox + ny * oy) + nz * oz)) / normalDotDir;
+    const double px = ox + t * dx, py = oy + t * dy, pz = oz + t * dz;
+    const double qx = px - c0x, qy = py - c0y, qz = pz - c0z;
+    const double w1Raw = (a1x * qx + a1y * qy) + a1z * qz;
+    // std::clamp(v, lo, hi), with both comparisons made (no branch).
+    const double w1Top = 1.0 < w1Raw ? 1.0 : w1Raw;
+    const double w1 = w1Raw < 0.0 ? 0.0 : w1Top;
+    const double w2Raw = (a2x * qx + a2y * qy) + a2z * qz;
+    const double w2Top = 1.0 - w1;
+    const double w2Capped = w2Top < w2Raw ? w2Top : w2Raw;
+    const double w2 = w2Raw < 0.0 ? 0.0 : w2Capped;
+    const double w0 = (1.0 - w1) - w2;
+    const double mx = (w0 * n0x + w1 * n1x) + w2 * n2x;
+    const double my = (w0 * n0y + w1 * n1y) + w2 * n2y;
+    const double mz = (w0 * n0z + w1 * n1z) + w2 * n2z;
+    const double m2 = (mx * mx + my * my) + mz * mz;
+    const bool smooth = m2 > 0.0;
+    const double root = std::sqrt(smooth ? m2 : 1.0);
+    const double sx = sign * (mx / root), sy = sign * (my / root), sz = sign * (mz / root);
+    // The kernel normal, as PathTracer::strike chooses it: the shading normal where the light
+    // arrives on its lit side and its mirror reflection leaves the triangle.
+    const double c = (dx * sx + dy * sy) + dz * sz;
+    const double twoC = 2.0 * c;
+    const double leaves = ((dx - twoC * sx) * lx + (dy - twoC * sy) * ly) + (dz - twoC * sz) * lz;
+    const bool shade = smooth & (c < 0.0) & (leaves > 0.0);  // (no branch: the lanes go together)
+    const double kx = shade ? sx : lx, ky = shade ? sy : ly, kz = shade ? sz : lz;
+    // interact().
+    const double cosTheta = -((dx * kx + dy * ky) + dz * kz);
+    const double coef = twoRhoS * cosTheta + diffuseTerm;
+    const double fx = momentum * (keep * dx - coef * kx), fy = momentum * (keep * dy - coef * ky), fz = momentum * (keep * dz - coef * kz);
+    // The torque about the centre of mass (Eigen's cross product, term by term).
+    const double ax = px - cx, ay = py - cy, az = pz - cz;
+    lanes.pointX_B[k] = px, lanes.pointY_B[k] = py, lanes.pointZ_B[k] = pz;
+    lanes.forceX_N[k] = fx, lanes.forceY_N[k] = fy, lanes.forceZ_N[k] = fz;
+    lanes.torqueX_Nm[k] = ay * fz - az * fy;
+    lanes.torqueY_Nm[k] = az * fx - ax * fz;
+    lanes.torqueZ_Nm[k] = ax * fy - ay * fx;
+    lanes.kernelX_B[k] = kx, lanes.kernelY_B[k] = ky, lanes.kernelZ_B[k] = kz;
+    if constexpr (kReflects) {
+      const double twoCos = 2.0 * cosTheta;
+      const double rx = dx + twoCos * kx, ry = dy + twoCos * ky, rz = dz + twoCos * kz;
+      const double r2 = (rx * rx + ry * ry) + rz * rz;
+      const double rNorm = std::sqrt(r2 > 0.0 ? r2 : 1.0);  // (Eigen leaves a zero vector as it is)
+      lanes.reflectedX_B[k] = rx / rNorm, lanes.reflectedY_B[k] = ry / rNorm, lanes.reflectedZ_B[k] = rz / rNorm;
+    }
+  }
+}
+
+}  // namespace
+
+PIXSRP_LANE_CLONES
+void strikeSmoothLanes(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lanes) {
+  if (setup.reflects)
+    strike<true>(setup, n, lanes);
+  else
+    strike<false>(setup, n, lanes);
+}
+
+}  // namespace pixsrp::detail

@@ -68,12 +68,12 @@ int main(int argc, char** argv) {
     TraceSettings coarse = s;
     coarse.pitch_m = 8e-2;
     const ErpLookup lookup(buildErpResponse(model, coarse, altitude_km * 1e3, {}));
-    const int n = 20000;
+    const int evaluations = 20000;
     Vec3 sum = Vec3::Zero();
     const auto t0 = Clock::now();
-    for (int i = 0; i < n; ++i)
-      sum += lookup.atBody(sunFromEps(180.0 * i / n), altitude_km * 1e3 * (1.0 + 0.1 * i / n), earth, Vec3::UnitY(), 1361.0).accel_mps2;
-    const double us = std::chrono::duration<double>(Clock::now() - t0).count() / n * 1e6;
+    for (int i = 0; i < evaluations; ++i)
+      sum += lookup.atBody(sunFromEps(180.0 * i / evaluations), altitude_km * 1e3 * (1.0 + 0.1 * i / evaluations), earth, Vec3::UnitY(), 1361.0).accel_mps2;
+    const double us = std::chrono::duration<double>(Clock::now() - t0).count() / evaluations * 1e6;
     fmt::print("ErpLookup::atBody: {:.1f} us per geometry ({} array angles x {} directions in the table; checksum {:.3e})\n", us,
                lookup.table().articulation_deg.size(), lookup.table().grid.rings * lookup.table().grid.azimuths, sum.norm());
   }

@@ -135,7 +135,9 @@ TEST(EarthRadiation, BlackPlateInInfraredErrorShrinks) {
       const ErpResult r = computeEarthRadiation(model, geometry(h, {1, 0, 0}), earth, at(pitch), {14, 16});
       errors.push_back(relErr(r.total.force_N, want));
       EXPECT_EQ(r.albedo.force_N, Vec3::Zero());
-      if (pitch < 3e-3) EXPECT_LT(r.estimatedError_N, 1e-4 * want.norm());  // the traces' own spread at coarse pitches
+      if (pitch < 3e-3) {
+        EXPECT_LT(r.estimatedError_N, 1e-4 * want.norm());  // the traces' own spread at coarse pitches
+      }
     }
     printErrors(fmt::format("ERP black plate IR, h = {:.0f} km", h / 1e3), errors);
     EXPECT_LT(errors.back(), 1e-3);

@@ -128,7 +128,9 @@ std::pair<double, double> finiteDifferenceErrors(const Spacecraft& craft, const 
       const Vec3 fd = (up.force_N - down.force_N) / (2.0 * step), td = (up.torque_Nm - down.torque_Nm) / (2.0 * step);
       const double err = std::max((fd - r.partials[i].force_N).norm(), (td - r.partials[i].torque_Nm).norm()) / scale;
       worst[k] = std::max(worst[k], err);
-      if (k == 1) EXPECT_LT(err, 1e-6) << ps[i].name;
+      if (k == 1) {
+        EXPECT_LT(err, 1e-6) << ps[i].name;
+      }
     }
   return {worst[0], worst[1]};
 }

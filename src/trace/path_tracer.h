@@ -108,17 +108,14 @@ class PathTracer {
     if (partials_) packet.dW.resize(16 * partialRoom_);
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
-    bool anyLive = false;
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       if constexpr (std::is_same_v<Sink, Accumulator>)
-        if (tally && tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending)) {
-          anyLive = anyLive || packet.live[lane];
+        if (tally && tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
           continue;
-        }
       Flight& f = packet.lanes[lane];
       f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
       f.powerIR_W = infraredPixelPower_W_;
@@ -127,12 +124,11 @@ class PathTracer {
         f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
       }
       packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, laneDW(packet, lane));
-      anyLive = anyLive || packet.live[lane];
     }
-    if (tally) {  // (a full tally may have struck some pending lanes already)
-      if (pending.count > 0) strikePending(*tally, pending, origin, packet);
-      anyLive = anyLive || std::find(packet.live.begin(), packet.live.end(), true) != packet.live.end();
-    }
+    if (pending.count > 0) strikePending(*tally, pending, origin, packet);
+    // Which lanes go on is read once all are set up (a tallied lane's reflection may be set up
+    // after the loop, or by a full tally striking its pending lanes).
+    const bool anyLive = std::find(packet.live.begin(), packet.live.end(), true) != packet.live.end();
     if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
   }
 

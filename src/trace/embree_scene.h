@@ -76,8 +76,9 @@ struct SmoothTriangle {
 
   /// The hit of the ray (origin, dir) on the triangle's plane, with the normal interpolated at it;
   /// point_B is the hit point in the frame the triangle is given in. RayScene::refine strikes a
-  /// smooth triangle with this very arithmetic, so that a caller holding the triangle (the facet
-  /// tally) gets the same bits.
+  /// smooth triangle with this arithmetic; the facet tally's lanes (smooth_strikes.cpp) restate
+  /// it component by component, bit for bit (SmoothStrikes.EveryLaneIsOnePixelsStrikeBitForBit):
+  /// a change here is a change there.
   SurfaceHit strike(const Vec3& origin, const Vec3& dir) const {
     SurfaceHit h;
     h.t = (plane.offset - plane.normal.dot(origin)) / plane.normal.dot(dir);

@@ -5,7 +5,8 @@
 // kernel normal, interact() and the torque arm, written out component by component in the order
 // Eigen evaluates them (no FMA, the same sums in the same order), so that the compiler can do
 // several lanes at once. Only what is per pixel varies by lane (the origin); what the triangle's
-// pixels share is in the set-up.
+// pixels share is in the set-up. A change to any of those three is a change here too:
+// SmoothStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds them together.
 #include "pixsrp/vec.h"
 #include "trace/embree_scene.h"
 

@@ -8,6 +8,7 @@ add_executable(pixsrp_tests
   geometry/test_input_errors.cpp
   geometry/test_check.cpp
   geometry/test_silhouette.cpp
+  geometry/test_quadric_lanes.cpp
   trace/test_optics.cpp
   trace/test_kink_rule.cpp
   trace/test_plate.cpp
@@ -47,7 +48,7 @@ add_executable(pixsrp_tests
   earth/test_erp_lookup.cpp
 )
 target_include_directories(pixsrp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_util.h
-target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal OpenMP::OpenMP_CXX GTest::gtest_main fmt::fmt pixsrp_warnings)
+target_link_libraries(pixsrp_tests PRIVATE pixsrp::pixsrp pixsrp::eval pixsrp_internal OpenMP::OpenMP_CXX embree GTest::gtest_main fmt::fmt pixsrp_warnings)
 target_compile_definitions(pixsrp_tests PRIVATE
   PIXSRP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models"

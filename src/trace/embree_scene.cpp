@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
+
+#include "geometry/shapes/quadric_lanes.h"
 
 namespace pixsrp::detail {
 
@@ -272,9 +275,12 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
   }
   const SurfacePart& part = parts_[geomID][primID];
   SurfaceHit h;
-  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) {
-    h.t = refineHit(*q, origin, dir, tHint);
-    h.frontNormal_B = part.frontSign * outwardNormal(*q, origin + h.t * dir);
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) {  // (one lane of a packet's: refineAll)
+    QuadricHitLanes one;
+    one.set(0, *q, part.frontSign, origin, dir, tHint);
+    refineQuadricLanes(1, one);
+    h.t = one.t[0];
+    h.frontNormal_B = one.normal(0);
   } else {
     const Disc& disc = std::get<Disc>(part.surface);
     h.t = refineHit(disc, 0, origin, dir, tHint);
@@ -282,6 +288,35 @@ SurfaceHit RayScene::refineLocal(unsigned geomID, unsigned primID, double tHint,
   }
   h.shadingNormal_B = h.frontNormal_B;
   return h;
+}
+
+void RayScene::refineAll(const HitQuery* hits, int n, SurfaceHit* out) const {
+  QuadricHitLanes lanes;
+  std::array<int, QuadricHitLanes::kLanes> slot{};
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const HitQuery& q = hits[i];
+    if (q.instID == RTC_INVALID_GEOMETRY_ID && !std::holds_alternative<TriangleMesh>(craft_.components[q.geomID].shape)) {
+      const SurfacePart& part = parts_[q.geomID][q.primID];
+      if (const auto* side = std::get_if<AxialQuadric>(&part.surface)) {
+        lanes.set(m, *side, part.frontSign, q.origin_B, q.dir_B, q.tHint);
+        slot[static_cast<std::size_t>(m++)] = i;
+        continue;
+      }
+    }
+    out[i] = refine(q.instID, q.geomID, q.primID, q.tHint, q.origin_B, q.dir_B);
+  }
+  if (m == 0) return;
+  refineQuadricLanes(m, lanes);
+  for (int k = 0; k < m; ++k) {
+    const HitQuery& q = hits[slot[static_cast<std::size_t>(k)]];
+    SurfaceHit& h = out[slot[static_cast<std::size_t>(k)]];
+    h = SurfaceHit{};
+    h.t = lanes.t[k];
+    h.point_B = q.origin_B + h.t * q.dir_B;
+    h.frontNormal_B = lanes.normal(k);
+    h.shadingNormal_B = h.frontNormal_B;
+  }
 }
 
 SmoothTriangle RayScene::smoothTriangle(unsigned geomID, unsigned primID) const {

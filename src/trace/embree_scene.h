@@ -149,6 +149,16 @@ class RayScene {
   /// double ray.
   SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
                     const Vec3& dir_B) const;
+  /// One hit for refineAll: refine()'s arguments.
+  struct HitQuery {
+    unsigned instID, geomID, primID;
+    double tHint;
+    Vec3 origin_B, dir_B;
+  };
+  /// refine() of each of `n` hits (n <= 16, a packet's), into out[0 .. n-1], bit for bit: the
+  /// sides of curved primitives fixed to the body refined together, lane against lane
+  /// (quadric_lanes.h), the rest one by one.
+  void refineAll(const HitQuery* hits, int n, SurfaceHit* out) const;
   /// Triangle `primID` of mesh component `geomID`, on a smooth surface (OutlineMesh::smoothOf;
   /// outlines given), for SmoothTriangle::strike in the component's frame: the body frame for a
   /// component fixed to the body (hitInstance invalid).

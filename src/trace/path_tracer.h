@@ -109,12 +109,20 @@ class PathTracer {
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
+    // The hits that arrive() books, refined together first: every one, or with a tally only
+    // those on curved shapes (never tallied; the rest are refined as they are booked).
+    Refined refined;
+    for (int lane = 0; lane < 16; ++lane)
+      if (valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID && (!tally || outlines_[rh.hit.geomID[lane]].facetOf.empty()))
+        refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
+    refined.refine(scene_);
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       if constexpr (std::is_same_v<Sink, Accumulator>)
-        if (tally && tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
+        if (tally && !refined.has(lane) &&
+            tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
           continue;
       Flight& f = packet.lanes[lane];
       f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
@@ -123,7 +131,8 @@ class PathTracer {
         const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
         f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
       }
-      packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, laneDW(packet, lane));
+      const EmbreeHit hit = hitOf(rh, lane);
+      packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, laneDW(packet, lane));
     }
     if (pending.count > 0) strikePending(*tally, pending, origin, packet);
     // Which lanes go on is read once all are set up (a tallied lane's reflection may be set up
@@ -149,7 +158,8 @@ class PathTracer {
       const Vec3 mean = pa_.firstCenter_m + (static_cast<double>(e.sumU) / n * pa_.pitch_m) * pa_.u +
                         (static_cast<double>(e.sumV) / n * pa_.pitch_m) * pa_.v;
       Flight f = pixelFlight(mean, pa_.dir, n * pixelPower_W_, 0);
-      (void)arrive(f, EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, sink, none, nullptr);
+      const EmbreeHit hit{e.instID, e.geomID, e.primID, 0.0f};
+      (void)arrive(f, hit, refineOne(hit, f), sink, none, nullptr);
     }
     tally.clear();
   }
@@ -190,13 +200,18 @@ class PathTracer {
     }
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
+    Refined refined;
+    for (int lane = 0; lane < n; ++lane)
+      if (rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
+    refined.refine(scene_);
     for (int lane = 0; lane < n; ++lane) {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
       f.powerIR_W = infraredPixelPower_W_;
-      packet.live[lane] = arrive(f, hitOf(rh, lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
+      packet.live[lane] =
+          arrive(f, hitOf(rh, lane), refined.hit(lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
     for (int lane = 0; lane < n; ++lane) {
@@ -239,16 +254,15 @@ class PathTracer {
     int material;      // of the lit side
   };
 
-  /// Refines the hit in double, applies the force kernel of docs/conventions.md (with the optics of
+  /// Applies to the hit, refined in double (`h`, RayScene::refine), the force kernel of docs/conventions.md (with the optics of
   /// the infrared for an infrared ray) and the component's thermal model, and books force, torque,
   /// power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
   ///
   /// With partials on, `dW` (count `nDW`) is the derivative of power_W, and the hit's derivative
   /// terms are booked too. A hit of zero power (derivative only) books nothing else.
   template <class Sink>
-  Struck strike(const EmbreeHit& hit, const Vec3& origin, const Vec3& dir, double power_W, double powerIR_W, int bounce, bool infrared,
+  Struck strike(const EmbreeHit& hit, const SurfaceHit& h, const Vec3& dir, double power_W, double powerIR_W, int bounce, bool infrared,
                 bool emitter, const PowerPartial* dW, std::uint32_t nDW, Sink& sink) const {
-    const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, dir);
     const Component& component = craft_.components[hit.geomID];
     const bool front = dir.dot(h.frontNormal_B) < 0.0;
     const Vec3 normalLit = front ? h.frontNormal_B : Vec3(-h.frontNormal_B);
@@ -383,6 +397,33 @@ class PathTracer {
     std::array<std::size_t, 16> entry{};
   };
 
+  /// The hits of a packet's lanes that are booked, refined together (RayScene::refineAll).
+  struct Refined {
+    std::array<RayScene::HitQuery, 16> queries;
+    std::array<SurfaceHit, 16> hits;
+    std::array<int, 16> slotOf;  // lane -> query, or -1
+    int count = 0;
+    Refined() { slotOf.fill(-1); }
+    void add(int lane, const EmbreeHit& hit, const Vec3& origin_B, const Vec3& dir_B) {
+      slotOf[static_cast<std::size_t>(lane)] = count;
+      queries[static_cast<std::size_t>(count++)] = {hit.instID, hit.geomID, hit.primID, static_cast<double>(hit.t), origin_B, dir_B};
+    }
+    void refine(const RayScene& scene) {
+      if (count > 0) scene.refineAll(queries.data(), count, hits.data());
+    }
+    bool has(int lane) const { return slotOf[static_cast<std::size_t>(lane)] >= 0; }
+    /// Lane `lane`'s refined hit (added).
+    const SurfaceHit& hit(int lane) const { return hits[static_cast<std::size_t>(slotOf[static_cast<std::size_t>(lane)])]; }
+    /// The same, or refined now for flight f if it was not added.
+    SurfaceHit of(int lane, const PathTracer& tracer, const EmbreeHit& h, const Flight& f) const {
+      return has(lane) ? hit(lane) : tracer.refineOne(h, f);
+    }
+  };
+
+  SurfaceHit refineOne(const EmbreeHit& hit, const Flight& f) const {
+    return scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, f.origin, f.dir);
+  }
+
   /// A pixel's own light path (not scattered, sunlight, booked by sink 0, no power derivative or
   /// infrared response yet) about to find the hit of bounce `bounce`.
   static Flight pixelFlight(const Vec3& origin, const Vec3& dir, double power_W, int bounce) {
@@ -405,7 +446,8 @@ class PathTracer {
     return {scene_.hitInstance(rh.hit.instID[0][lane], geomID), geomID, rh.hit.primID[lane], rh.ray.tfar[lane]};
   }
 
-  /// Books the hit of flight f and sets up its next ray; false when the path ends here.
+  /// Books the hit of flight f (`h`: refined from it, refine()) and sets up its next ray; false
+  /// when the path ends here.
   ///
   /// A scattered ray does not branch again: at each hit it goes on as one ray with all the
   /// reflected power nu W, specular with probability mu and diffuse otherwise. The cost stays
@@ -415,8 +457,8 @@ class PathTracer {
   /// With partials on, `dW` holds the path's power derivative (pixel paths only), updated at each
   /// reflection; a path of zero power goes on while it carries a derivative.
   template <class Sink>
-  bool arrive(Flight& f, const EmbreeHit& hit, Sink& sink, std::vector<ScatterSource>& sources, PowerPartial* dW) const {
-    const Struck s = strike(hit, f.origin, f.dir, f.power_W, f.powerIR_W, f.bounce, f.infrared, f.emitter, dW, f.partials, sink);
+  bool arrive(Flight& f, const EmbreeHit& hit, const SurfaceHit& h, Sink& sink, std::vector<ScatterSource>& sources, PowerPartial* dW) const {
+    const Struck s = strike(hit, h, f.dir, f.power_W, f.powerIR_W, f.bounce, f.infrared, f.emitter, dW, f.partials, sink);
     const bool last = f.bounce >= settings_.bounces;
     // Re-emitted heat: traced from the hits of a pixel's own path as thermal rays, otherwise
     // counted in its recoil only; isothermal heat leaves the component afterwards (surface_emission.h).
@@ -517,6 +559,11 @@ class PathTracer {
       }
       if (liveCount == 0) return;
       rtcIntersect16(valid, scene_.top(), &context, &rh);
+      Refined refined;
+      for (int lane = 0; lane < 16; ++lane)
+        if (packet.live[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID)
+          refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
+      refined.refine(scene_);
       for (int lane = 0; lane < 16; ++lane) {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];
@@ -527,7 +574,7 @@ class PathTracer {
           packet.live[lane] = false;
           continue;
         }
-        packet.live[lane] = arrive(f, hitOf(rh, lane), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
+        packet.live[lane] = arrive(f, hitOf(rh, lane), refined.hit(lane), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
       }
     }
   }

@@ -1,0 +1,137 @@
+// The sides of curved primitives are refined lane against lane (src/geometry/shapes/quadric_lanes.h):
+// each lane must be what the scalar arithmetic of axial_quadric.h gives (nearestRoot through
+// refineHit, then outwardNormal), bit for bit, whichever build of the lanes the processor runs
+// (AVX2 or not): no product or sum may be fused or reordered. And RayScene::refineAll, which
+// refines a packet's hits with them, must give what refine() gives each hit.
+#include <embree3/rtcore.h>
+
+#include <random>
+
+#include "geometry/shapes/axial_quadric.h"
+#include "geometry/shapes/quadric_lanes.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "test_util.h"
+#include "trace/embree_scene.h"
+
+namespace pixsrp::test {
+namespace {
+
+using detail::AxialQuadric;
+using detail::QuadricHitLanes;
+
+Vec3 randomUnit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+/// A side of each kind of axial_quadric.h (cylinder, cone, dish, sphere), placed at random.
+AxialQuadric randomSide(std::mt19937_64& rng, int kind) {
+  std::uniform_real_distribution<double> x(-1.0, 1.0), size(0.2, 2.0);
+  AxialQuadric q;
+  q.origin = Vec3(x(rng), x(rng), x(rng));
+  q.axis = kind == 0 && rng() % 4 == 0 ? Vec3::UnitZ() : randomUnit(rng);
+  const double r = size(rng), h = size(rng), k = r / h;
+  switch (kind) {
+    case 0: q.c0 = r * r, q.zMin = 0.0, q.zMax = h; break;                                      // cylinder
+    case 1: q.c0 = k * k * h * h, q.c1 = -2.0 * k * k * h, q.c2 = k * k, q.zMin = 0.0, q.zMax = h; break;  // cone
+    case 2: q.c1 = r * r / h, q.zMin = 0.0, q.zMax = h; break;                                  // dish
+    default: q.c0 = r * r, q.c2 = -1.0; break;                                                  // sphere
+  }
+  return q;
+}
+
+TEST(QuadricLanes, EveryLaneIsTheScalarRefinementBitForBit) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> x(-2.0, 2.0), noise(-1e-4, 1e-4);
+  int lanesChecked = 0, parallel = 0, apex = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + trial % 16;
+    QuadricHitLanes lanes;
+    std::vector<AxialQuadric> sides;
+    std::vector<Vec3> origins, dirs;
+    std::vector<double> signs, hints;
+    for (int k = 0; k < n; ++k) {
+      const AxialQuadric q = randomSide(rng, (trial + k) % 4);
+      Vec3 dir = randomUnit(rng), origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * dir;
+      if (q.axis == Vec3::UnitZ() && k % 2 == 0) {  // along a cylinder's axis: a = 0
+        dir = Vec3::UnitZ(), origin = q.origin + Vec3(0.1, -0.2, -3.0);
+        ++parallel;
+      }
+      if (q.c2 > 0.0 && k % 3 == 0) {  // through a cone's apex, where the gradient vanishes
+        const Vec3 tip = q.origin + (-q.c1 / (2.0 * q.c2)) * q.axis;
+        origin = tip - 3.0 * dir;
+        ++apex;
+      }
+      // Embree's float t: a root in float, nudged (or nowhere near one, a ray that missed by a hair).
+      const auto k2 = q.along(origin, dir);
+      const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
+      const double hint = roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+      const double sign = k % 2 == 0 ? 1.0 : -1.0;
+      lanes.set(k, q, sign, origin, dir, hint);
+      sides.push_back(q), origins.push_back(origin), dirs.push_back(dir), signs.push_back(sign), hints.push_back(hint);
+    }
+    detail::refineQuadricLanes(n, lanes);
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      const double t = detail::refineHit(sides[i], origins[i], dirs[i], hints[i]);
+      const Vec3 normal = signs[i] * detail::outwardNormal(sides[i], origins[i] + t * dirs[i]);
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
+      EXPECT_EQ(lanes.t[k], t);
+      EXPECT_EQ(lanes.normal(k), normal);
+      ++lanesChecked;
+    }
+  }
+  EXPECT_EQ(lanesChecked, 25 * 136);  // 25 rounds of 1 + 2 + ... + 16 lanes
+  EXPECT_GT(parallel, 10);
+  EXPECT_GT(apex, 10);
+}
+
+TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
+  // The probe's curved parts and a flat plate, hit by rays from every side; 16 hits at a time.
+  Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
+  craft.components.push_back(craft.components.front());
+  craft.components.back().name = "plate";
+  craft.components.back().kind = "polygon";
+  craft.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), Vec3::UnitY(), 0.8);
+  const detail::RayScene scene(craft, 1);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(-1.6, 1.6);
+  std::vector<detail::RayScene::HitQuery> queries;
+  int curved = 0;
+  for (int ray = 0; ray < 4000 && queries.size() < 16 * 40; ++ray) {
+    const Vec3 dir = randomUnit(rng), aim(x(rng), 1.5 * x(rng), x(rng)), origin = aim - 6.0 * dir;
+    RTCRayHit rh{};
+    const Vec3 o = origin - scene.sceneOrigin_B();
+    rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
+    rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y()), rh.ray.dir_z = static_cast<float>(dir.z());
+    rh.ray.tnear = 0.0f, rh.ray.tfar = INFINITY, rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene.top(), &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    queries.push_back({RTC_INVALID_GEOMETRY_ID, rh.hit.geomID, rh.hit.primID, static_cast<double>(rh.ray.tfar), origin, dir});
+    curved += rh.hit.geomID + 1 < craft.components.size() ? 1 : 0;
+  }
+  ASSERT_EQ(queries.size(), 16u * 40u);
+  EXPECT_GT(curved, 400);
+  EXPECT_LT(curved, 16 * 40);  // the plate too
+  for (std::size_t first = 0; first < queries.size(); first += 16) {
+    const int n = 1 + static_cast<int>(first / 16) % 16;
+    detail::SurfaceHit all[16];
+    scene.refineAll(&queries[first], n, all);
+    for (int k = 0; k < n; ++k) {
+      const auto& q = queries[first + static_cast<std::size_t>(k)];
+      const detail::SurfaceHit one = scene.refine(q.instID, q.geomID, q.primID, q.tHint, q.origin_B, q.dir_B);
+      SCOPED_TRACE(testing::Message() << "hit " << first + static_cast<std::size_t>(k));
+      EXPECT_EQ(all[k].t, one.t);
+      EXPECT_EQ(all[k].point_B, one.point_B);
+      EXPECT_EQ(all[k].frontNormal_B, one.frontNormal_B);
+      EXPECT_EQ(all[k].shadingNormal_B, one.shadingNormal_B);
+      EXPECT_EQ(all[k].smooth, one.smooth);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pixsrp::test

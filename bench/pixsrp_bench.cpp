@@ -1,8 +1,8 @@
 // pixsrp bench: for each model, the tracer against bare Embree on the same scene
 // (coherent rtcIntersect16 over the whole pixel array of the projected bounding box, no force
 // kernel) and against a plain loop (plain_loop.h: a flat scene without robust mode) over the
-// rectangle, over the uniform array's own rays, and over the mirror reflections of those rays:
-// rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
+// rectangle, over the uniform array's own rays, over the mirror reflections of those rays and
+// over the tracer's own secondary rays (recorded, trace/ray_log.h), incoherent: rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
 // (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive
 // one; then the ratios of docs/speed.md. Prints figures; asserts nothing but that the tracer on
 // 1 and 2 threads sees the same primary hits (the plain loop, without robust mode, may not).
@@ -23,6 +23,7 @@
 
 #include "plain_loop.h"
 #include "trace/embree_scene.h"
+#include "trace/ray_log.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
@@ -51,6 +52,30 @@ void print(const char* what, const Figures& f, const Figures& one, double direct
 
 void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m);
 
+/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread), as origin
+/// and direction in the frame a plain scene centred on `sceneOrigin_B` traverses, 6 floats a ray.
+std::vector<float> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m, const Vec3& sceneOrigin_B) {
+  detail::SecondaryRayLog log;
+  log.perThread.resize(1);
+  TraceSettings s;
+  s.pitch_m = pitch_m;
+  s.bounces = 3;
+  s.adaptive = false;
+  TraceExecution one;
+  one.threads = 1;
+  detail::secondaryRayLog.store(&log);
+  (void)model.compute(sun, s, one);
+  detail::secondaryRayLog.store(nullptr);
+  std::vector<float> rays;
+  const std::vector<double>& r = log.perThread[0];
+  rays.reserve(r.size());
+  for (std::size_t i = 0; i < r.size(); i += 6)
+    rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
+                             static_cast<float>(r[i + 2] - sceneOrigin_B.z()), static_cast<float>(r[i + 3]), static_cast<float>(r[i + 4]),
+                             static_cast<float>(r[i + 5])});
+  return rays;
+}
+
 int benchModel(const std::string& path, double pitch_m) {
   const Spacecraft craft = loadSpacecraft(path);
   const SrpModel model{Spacecraft(craft)};
@@ -66,7 +91,7 @@ int benchModel(const std::string& path, double pitch_m) {
   fmt::print("  {:<34} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
              "Mrays/s", "s/dir", "fill", "1->2");
   bool agree = true;
-  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, Tracer };
+  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, Tracer };
   struct Run {
     const char* name;
     Kind kind;
@@ -81,9 +106,14 @@ int benchModel(const std::string& path, double pitch_m) {
                       {"uniform, primary (0 bounces)", Kind::Tracer, false, 0},
                       {"uniform, 3 bounces", Kind::Tracer, false, 3},
                       {"adaptive, primary (0 bounces)", Kind::Tracer, true, 0},
-                      {"adaptive, 3 bounces", Kind::Tracer, true, 3}};
+                      {"adaptive, 3 bounces", Kind::Tracer, true, 3},
+                      {"plain loop, tracer's secondaries (incoh.)", Kind::PlainTracerSecondaries, false, 0}};
   std::vector<std::vector<float>> reflections(suns.size());
   for (std::size_t d = 0; d < suns.size(); ++d) reflections[d] = plain[d]->primary(true, 1, true).reflected;
+  // The very rays the tracer casts after the primary ones (uniform array, 3 bounces), recorded
+  // for the plain loop to cast (trace/ray_log.h): the yardstick of the secondary rays' rate.
+  std::vector<std::vector<float>> tracerSecondaries(suns.size());
+  for (std::size_t d = 0; d < suns.size(); ++d) tracerSecondaries[d] = recordSecondaries(model, suns[d], pitch_m, plain[d]->scene().sceneOrigin_B());
   for (std::size_t r = 0; r < std::size(runs); ++r) {
     const Run& run = runs[r];
     for (int threads = 1; threads <= 2; ++threads) {
@@ -102,6 +132,10 @@ int benchModel(const std::string& path, double pitch_m) {
           const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
           f.seconds += seconds(t0);
           f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
+        } else if (run.kind == Kind::PlainTracerSecondaries) {
+          const std::uint64_t hits = plain[d]->secondary(tracerSecondaries[d], threads);
+          f.seconds += seconds(t0);
+          f.rays += tracerSecondaries[d].size() / 6, f.primaryHits += hits;
         } else if (run.kind == Kind::PlainReflections) {
           const std::uint64_t hits = plain[d]->secondary(reflections[d], threads);
           f.seconds += seconds(t0);
@@ -131,12 +165,16 @@ int benchModel(const std::string& path, double pitch_m) {
     return static_cast<double>(primary ? f.primaryRays : f.rays) / f.seconds;
   };
   const Figures &plainTight = figures[2][1], &plainRefl = figures[3][1], &uni0 = figures[4][1], &uni3 = figures[5][1],
-                &ada3 = figures[7][1], &bareRect = figures[0][1];
+                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1];
   const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
-  fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); secondary rays at {:.2f}x "
-             "incoherent plain reflections' rays/s (target 0.8); primary hits: tracer {} / plain loop {}\n",
-             rate(uni0, true) / rate(plainTight, true), secondarySeconds > 0.0 ? secondaryRays / secondarySeconds / rate(plainRefl, false) : 0.0,
-             uni0.primaryHits, plainTight.primaryHits);
+  const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
+  fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); primary hits: tracer {} / "
+             "plain loop {}\n",
+             rate(uni0, true) / rate(plainTight, true), uni0.primaryHits, plainTight.primaryHits);
+  fmt::print("  2 threads: secondary rays ({:.0f} a direction; the plain loop cast {:.0f} of them) at {:.2f}x the plain loop's rays/s "
+             "on the same rays, incoherent (target 0.8); at {:.2f}x its rays/s on mirror reflections of its own hits\n",
+             secondaryRays / n, static_cast<double>(plainSame.rays) / n, plainSame.rays ? secondaryRate / rate(plainSame, false) : 0.0,
+             plainRefl.rays ? secondaryRate / rate(plainRefl, false) : 0.0);
   fmt::print("  2 threads: adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n",
              ada3.seconds / bareRect.seconds);
   benchThermal(craft, suns, pitch_m);

@@ -17,6 +17,7 @@
 #include "trace/path_partials.h"
 #include "trace/primary_packet.h"
 #include "trace/random.h"
+#include "trace/ray_log.h"
 #include "trace/reemission.h"
 #include "trace/sample_path.h"
 #include "trace/smooth_strikes.h"
@@ -558,6 +559,9 @@ class PathTracer {
         setLane(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
       if (liveCount == 0) return;
+      if (SecondaryRayLog* log = secondaryRayLog.load(std::memory_order_relaxed))  // (the benches' yardstick only)
+        for (int lane = 0; lane < 16; ++lane)
+          if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
       Refined refined;
       for (int lane = 0; lane < 16; ++lane)

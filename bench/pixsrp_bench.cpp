@@ -52,9 +52,9 @@ void print(const char* what, const Figures& f, const Figures& one, double direct
 
 void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m);
 
-/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread), as origin
-/// and direction in the frame a plain scene centred on `sceneOrigin_B` traverses, 6 floats a ray.
-std::vector<float> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m, const Vec3& sceneOrigin_B) {
+/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread): origin and
+/// direction in B, 6 numbers a ray.
+std::vector<double> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m) {
   detail::SecondaryRayLog log;
   log.perThread.resize(1);
   TraceSettings s;
@@ -66,8 +66,12 @@ std::vector<float> recordSecondaries(const SrpModel& model, const Vec3& sun, dou
   detail::secondaryRayLog.store(&log);
   (void)model.compute(sun, s, one);
   detail::secondaryRayLog.store(nullptr);
+  return std::move(log.perThread[0]);
+}
+
+/// Rays in B (6 numbers a ray) in the frame a scene centred on `sceneOrigin_B` traverses, as floats.
+std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin_B) {
   std::vector<float> rays;
-  const std::vector<double>& r = log.perThread[0];
   rays.reserve(r.size());
   for (std::size_t i = 0; i < r.size(); i += 6)
     rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
@@ -91,14 +95,14 @@ int benchModel(const std::string& path, double pitch_m) {
   fmt::print("  {:<34} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
              "Mrays/s", "s/dir", "fill", "1->2");
   bool agree = true;
-  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, Tracer };
+  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, BareTracerSecondaries, Tracer };
   struct Run {
     const char* name;
     Kind kind;
     bool adaptive;
     int bounces;
   };
-  Figures figures[9][2];
+  Figures figures[10][2];
   const Run runs[] = {{"bare Embree, rectangle", Kind::Bare, false, 0},
                       {"plain loop, rectangle", Kind::PlainRectangle, false, 0},
                       {"plain loop, uniform array's rays", Kind::PlainTight, false, 0},
@@ -107,13 +111,21 @@ int benchModel(const std::string& path, double pitch_m) {
                       {"uniform, 3 bounces", Kind::Tracer, false, 3},
                       {"adaptive, primary (0 bounces)", Kind::Tracer, true, 0},
                       {"adaptive, 3 bounces", Kind::Tracer, true, 3},
-                      {"plain loop, tracer's secondaries (incoh.)", Kind::PlainTracerSecondaries, false, 0}};
+                      {"plain loop, tracer's secondaries (incoh.)", Kind::PlainTracerSecondaries, false, 0},
+                      {"bare Embree, tracer's secondaries (incoh.)", Kind::BareTracerSecondaries, false, 0}};
   std::vector<std::vector<float>> reflections(suns.size());
   for (std::size_t d = 0; d < suns.size(); ++d) reflections[d] = plain[d]->primary(true, 1, true).reflected;
   // The very rays the tracer casts after the primary ones (uniform array, 3 bounces), recorded
   // for the plain loop to cast (trace/ray_log.h): the yardstick of the secondary rays' rate.
-  std::vector<std::vector<float>> tracerSecondaries(suns.size());
-  for (std::size_t d = 0; d < suns.size(); ++d) tracerSecondaries[d] = recordSecondaries(model, suns[d], pitch_m, plain[d]->scene().sceneOrigin_B());
+  // They are cast in the plain scene and in the tracer's own (robust, articulations as the
+  // tracer has them: "bare Embree"), which tells Embree's part of their cost from the tracer's.
+  std::vector<std::vector<float>> tracerSecondaries(suns.size()), tracerSecondariesBare(suns.size());
+  for (std::size_t d = 0; d < suns.size(); ++d) {
+    const std::vector<double> rays_B = recordSecondaries(model, suns[d], pitch_m);
+    tracerSecondaries[d] = inFrame(rays_B, plain[d]->scene().sceneOrigin_B());
+    bare.setPose(poseFor(craft, suns[d]));
+    tracerSecondariesBare[d] = inFrame(rays_B, bare.sceneOrigin_B());
+  }
   for (std::size_t r = 0; r < std::size(runs); ++r) {
     const Run& run = runs[r];
     for (int threads = 1; threads <= 2; ++threads) {
@@ -132,6 +144,12 @@ int benchModel(const std::string& path, double pitch_m) {
           const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
           f.seconds += seconds(t0);
           f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
+        } else if (run.kind == Kind::BareTracerSecondaries) {
+          bare.setPose(poseFor(craft, sun));
+          const auto t1 = Clock::now();
+          f.primaryHits += bench::castIncoherent(bare, tracerSecondariesBare[d], threads);
+          f.seconds += seconds(t1);
+          f.rays += tracerSecondariesBare[d].size() / 6;
         } else if (run.kind == Kind::PlainTracerSecondaries) {
           const std::uint64_t hits = plain[d]->secondary(tracerSecondaries[d], threads);
           f.seconds += seconds(t0);
@@ -165,16 +183,22 @@ int benchModel(const std::string& path, double pitch_m) {
     return static_cast<double>(primary ? f.primaryRays : f.rays) / f.seconds;
   };
   const Figures &plainTight = figures[2][1], &plainRefl = figures[3][1], &uni0 = figures[4][1], &uni3 = figures[5][1],
-                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1];
+                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1], &bareSame = figures[9][1];
   const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
   const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
   fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); primary hits: tracer {} / "
              "plain loop {}\n",
              rate(uni0, true) / rate(plainTight, true), uni0.primaryHits, plainTight.primaryHits);
+  // (The plain loop reflects only its hits on triangles: a model of curved shapes alone has none.)
+  const std::string onReflections =
+      plainRefl.rays ? fmt::format("{:.2f}x", secondaryRate / rate(plainRefl, false)) : std::string("- (none: no hits on triangles)");
   fmt::print("  2 threads: secondary rays ({:.0f} a direction; the plain loop cast {:.0f} of them) at {:.2f}x the plain loop's rays/s "
-             "on the same rays, incoherent (target 0.8); at {:.2f}x its rays/s on mirror reflections of its own hits\n",
+             "on the same rays, incoherent (target 0.8); against its rays/s on mirror reflections of its own hits: {}\n",
              secondaryRays / n, static_cast<double>(plainSame.rays) / n, plainSame.rays ? secondaryRate / rate(plainSame, false) : 0.0,
-             plainRefl.rays ? secondaryRate / rate(plainRefl, false) : 0.0);
+             onReflections);
+  fmt::print("  2 threads: the same rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the secondary rays at "
+             "{:.2f}x that\n",
+             bareSame.rays ? rate(bareSame, false) / rate(plainSame, false) : 0.0, bareSame.rays ? secondaryRate / rate(bareSame, false) : 0.0);
   fmt::print("  2 threads: adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n",
              ada3.seconds / bareRect.seconds);
   benchThermal(craft, suns, pitch_m);

@@ -83,6 +83,35 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
   return all;
 }
 
+/// Casts `rays` (origin and direction in the frame `scene` traverses, 6 floats a ray) as
+/// incoherent rtcIntersect16 packets of 16 over the threads; hits.
+inline std::uint64_t castIncoherent(const detail::RayScene& scene, const std::vector<float>& rays, int threads) {
+  const std::size_t n = rays.size() / 6;
+  std::uint64_t hits = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : hits) num_threads(threads)
+  for (std::size_t first = 0; first < n; first += 16) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    for (int lane = 0; lane < 16; ++lane) {
+      const std::size_t k = first + static_cast<std::size_t>(lane);
+      if (k >= n) {
+        detail::disableLane(rh, lane);
+        valid[lane] = 0;
+        continue;
+      }
+      const float* r = &rays[6 * k];
+      detail::setLane(rh, lane, Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]));
+      valid[lane] = -1;
+    }
+    rtcIntersect16(valid, scene.top(), &context, &rh);
+    for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+  }
+  return hits;
+}
+
 /// A plain scene of the model for one Sun direction, and what the tracer's uniform array casts.
 class PlainScene {
  public:
@@ -120,32 +149,7 @@ class PlainScene {
   }
 
   /// Casts the given reflections as incoherent packets of 16; hits.
-  std::uint64_t secondary(const std::vector<float>& rays, int threads) const {
-    const std::size_t n = rays.size() / 6;
-    std::uint64_t hits = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : hits) num_threads(threads)
-    for (std::size_t first = 0; first < n; first += 16) {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-      alignas(64) int valid[16];
-      alignas(64) RTCRayHit16 rh;
-      for (int lane = 0; lane < 16; ++lane) {
-        const std::size_t k = first + static_cast<std::size_t>(lane);
-        if (k >= n) {
-          detail::disableLane(rh, lane);
-          valid[lane] = 0;
-          continue;
-        }
-        const float* r = &rays[6 * k];
-        detail::setLane(rh, lane, Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]));
-        valid[lane] = -1;
-      }
-      rtcIntersect16(valid, scene_.top(), &context, &rh);
-      for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-    }
-    return hits;
-  }
+  std::uint64_t secondary(const std::vector<float>& rays, int threads) const { return castIncoherent(scene_, rays, threads); }
 
  private:
   /// The mirror reflection of a hit off a side that reflects specularly, from just off the

@@ -255,9 +255,9 @@ class PathTracer {
     int material;      // of the lit side
   };
 
-  /// Applies to the hit, refined in double (`h`, RayScene::refine), the force kernel of docs/conventions.md (with the optics of
-  /// the infrared for an infrared ray) and the component's thermal model, and books force, torque,
-  /// power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
+  /// Applies to the hit, refined in double (`h`, RayScene::refine), the force kernel of
+  /// docs/conventions.md (with the optics of the infrared for an infrared ray) and the component's
+  /// thermal model, and books force, torque, power. Infrared that a side absorbs is not re-emitted again; its momentum is thermal.
   ///
   /// With partials on, `dW` (count `nDW`) is the derivative of power_W, and the hit's derivative
   /// terms are booked too. A hit of zero power (derivative only) books nothing else.

@@ -44,7 +44,9 @@ inline std::optional<double> intersect(const AxialQuadric& q, const Vec3& o, con
   });
 }
 
-/// The root nearest Embree's float t (see nearestRoot).
+/// The root nearest Embree's float t (see nearestRoot). The tracer refines its hits with
+/// quadric_lanes.h, which restates this and outwardNormal lane by lane, bit for bit
+/// (QuadricLanes.EveryLaneIsTheScalarRefinementBitForBit): a change here is a change there.
 inline double refineHit(const AxialQuadric& q, const Vec3& o, const Vec3& d, double tHint) {
   const auto k = q.along(o, d);
   return nearestRoot(k.a, k.b, k.c, tHint);

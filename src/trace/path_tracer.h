@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -51,7 +52,10 @@ class PathTracer {
         settings_(settings), recordHits_(recordHits), tallyFacets_(tallyFacets), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
         infraredPixelPower_W_(settings.infraredResponse ? pixelPower_W_ : 0.0), partials_(partials),
         derivativeEscapes_(derivativeEscapes),
-        partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {}
+        partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {
+    for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
+    anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
+  }
 
   const PixelArray& pixelArray() const { return pa_; }
 
@@ -110,13 +114,13 @@ class PathTracer {
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
-    // The hits that arrive() books, refined together first: every one, or with a tally only
-    // those on curved shapes (never tallied; the rest are refined as they are booked).
+    // The hits on curved shapes (never tallied) refined together first; the rest as they are booked.
     Refined refined;
-    for (int lane = 0; lane < 16; ++lane)
-      if (valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID && (!tally || outlines_[rh.hit.geomID[lane]].facetOf.empty()))
-        refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
-    refined.refine(scene_);
+    if (anyCurved_) {
+      for (int lane = 0; lane < 16; ++lane)
+        if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
+      refined.refine(scene_);
+    }
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
@@ -201,18 +205,21 @@ class PathTracer {
     }
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
-    Refined refined;
-    for (int lane = 0; lane < n; ++lane)
-      if (rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
-    refined.refine(scene_);
+    Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
+    if (anyCurved_) {
+      for (int lane = 0; lane < n; ++lane)
+        if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
+      refined.refine(scene_);
+    }
     for (int lane = 0; lane < n; ++lane) {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       Flight& f = packet.lanes[lane];
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
       f.powerIR_W = infraredPixelPower_W_;
+      const EmbreeHit hit = hitOf(rh, lane);
       packet.live[lane] =
-          arrive(f, hitOf(rh, lane), refined.hit(lane), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
+          arrive(f, hit, refined.of(lane, *this, hit, f), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
     for (int lane = 0; lane < n; ++lane) {
@@ -398,10 +405,14 @@ class PathTracer {
     std::array<std::size_t, 16> entry{};
   };
 
-  /// The hits of a packet's lanes that are booked, refined together (RayScene::refineAll).
+  /// Hits of a packet's lanes refined together before they are booked (RayScene::refineAll): those
+  /// on curved shapes, whose refinement goes lane against lane. Nothing in it is set up until a
+  /// lane is added (a packet on meshes alone adds none).
   struct Refined {
     std::array<RayScene::HitQuery, 16> queries;
-    std::array<SurfaceHit, 16> hits;
+    // Room for the refined hits, left unset until refine() writes them (SurfaceHit is an
+    // aggregate: an implicit-lifetime type, which the room's bytes may hold).
+    alignas(SurfaceHit) unsigned char room[16 * sizeof(SurfaceHit)];
     std::array<int, 16> slotOf;  // lane -> query, or -1
     int count = 0;
     Refined() { slotOf.fill(-1); }
@@ -410,16 +421,22 @@ class PathTracer {
       queries[static_cast<std::size_t>(count++)] = {hit.instID, hit.geomID, hit.primID, static_cast<double>(hit.t), origin_B, dir_B};
     }
     void refine(const RayScene& scene) {
-      if (count > 0) scene.refineAll(queries.data(), count, hits.data());
+      if (count > 0) scene.refineAll(queries.data(), count, hits());
     }
     bool has(int lane) const { return slotOf[static_cast<std::size_t>(lane)] >= 0; }
     /// Lane `lane`'s refined hit (added).
-    const SurfaceHit& hit(int lane) const { return hits[static_cast<std::size_t>(slotOf[static_cast<std::size_t>(lane)])]; }
+    const SurfaceHit& hit(int lane) const { return hits()[slotOf[static_cast<std::size_t>(lane)]]; }
+    SurfaceHit* hits() { return std::launder(reinterpret_cast<SurfaceHit*>(room)); }
+    const SurfaceHit* hits() const { return std::launder(reinterpret_cast<const SurfaceHit*>(room)); }
     /// The same, or refined now for flight f if it was not added.
     SurfaceHit of(int lane, const PathTracer& tracer, const EmbreeHit& h, const Flight& f) const {
       return has(lane) ? hit(lane) : tracer.refineOne(h, f);
     }
   };
+
+  /// Whether a lane's hit is on a curved shape (no facets: never tallied); false for a lane that
+  /// hit nothing or was not cast (its geomID is RTC_INVALID_GEOMETRY_ID).
+  bool curved(unsigned geomID) const { return geomID < curvedOf_.size() && curvedOf_[geomID] != 0; }
 
   SurfaceHit refineOne(const EmbreeHit& hit, const Flight& f) const {
     return scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, f.origin, f.dir);
@@ -563,11 +580,12 @@ class PathTracer {
         for (int lane = 0; lane < 16; ++lane)
           if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
-      Refined refined;
-      for (int lane = 0; lane < 16; ++lane)
-        if (packet.live[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID)
-          refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
-      refined.refine(scene_);
+      Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
+      if (anyCurved_) {
+        for (int lane = 0; lane < 16; ++lane)
+          if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
+        refined.refine(scene_);
+      }
       for (int lane = 0; lane < 16; ++lane) {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];
@@ -578,7 +596,8 @@ class PathTracer {
           packet.live[lane] = false;
           continue;
         }
-        packet.live[lane] = arrive(f, hitOf(rh, lane), refined.hit(lane), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
+        const EmbreeHit hit = hitOf(rh, lane);
+        packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
       }
     }
   }
@@ -776,6 +795,8 @@ class PathTracer {
   const ParameterIndex* partials_;
   const DerivativeEscapes* derivativeEscapes_;
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
+  std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
+  bool anyCurved_ = false;               // any is (Refined)
 };
 
 }  // namespace pixsrp::detail

@@ -2,15 +2,9 @@
 
 #include <cmath>
 
-namespace pixsrp::detail {
+#include "support/lane_clones.h"
 
-// Where the compiler can, the lanes are also compiled for AVX2 and the processor picks the build
-// at load time. AVX2 alone, not FMA: every product and sum is rounded as in the scalar build.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define PIXSRP_LANE_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define PIXSRP_LANE_CLONES
-#endif
+namespace pixsrp::detail {
 
 PIXSRP_LANE_CLONES
 void refineQuadricLanes(int n, QuadricHitLanes& L) {

@@ -1,5 +1,7 @@
 #include "trace/smooth_leave.h"
 
+#include "trace/angle_below.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -20,17 +22,17 @@ constexpr double kRight = 0.5 * 3.14159265358979323846;
 /// within 1e-4 of the model's size, and the launch offset covers the start.
 constexpr double kGraze = 1e-3;
 
-double angle(const Vec3& x, const Vec3& y) { return std::acos(std::clamp(x.dot(y), -1.0, 1.0)); }
 
 }  // namespace
 
 SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B)
+                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed)
     : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
   leave_.resize(outlines.size());
   std::size_t smooth = 0;
   for (const auto& o : outlines) smooth += o.smoothOf.size();
-  if (smooth == 0 || static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork) return;  // none proven
+  if (!reflectionsFollowed || smooth == 0 || static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork)
+    return;  // none proven
   // Each component's bounding sphere, and those of its triangles kChunk at a time (with their
   // vertices), and of kChunk chunks at a time, for where the whole component's is too coarse.
   const auto ballOf = [&](std::size_t c, std::vector<std::uint32_t> vertices) {
@@ -241,8 +243,9 @@ bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflectio
 bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
   // A closed convex component lies wholly behind each of its own faces' planes: one that has the
   // patch ahead, and that every reflected direction points away from, separates them.
+  const AngleBelow awayFrom(r.axis, r.cone, kRight - kGraze);
   for (const Plane& f : faces_[c2]) {
-    if (!(angle(r.axis, f.normal) + r.cone < kRight - kGraze)) continue;
+    if (!awayFrom(f.normal)) continue;
     bool ahead = true;
     for (std::size_t i = 0; i < r.count && ahead; ++i) ahead = f.normal.dot(r.points[i]) > f.offset_m;
     if (ahead) return true;

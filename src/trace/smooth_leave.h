@@ -23,9 +23,10 @@ namespace pixsrp::detail {
 class SmoothLeaveProof {
  public:
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
-  /// every smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork.
+  /// every smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
+  /// or no reflection is followed (`reflectionsFollowed` false: no bounce), when nothing is proven.
   SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B);
+                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true);
 
   /// [component][triangle]: the first reflections off that smooth triangle all leave. Empty for a
   /// component without smooth surfaces, and for all when the work limit was passed.

@@ -201,7 +201,9 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
-  const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  // (Without a bounce no reflection is followed, and neither the tracer nor refinement asks
+  // whether one leaves: the smooth triangles' proofs, most of this set-up, are not made.)
+  const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, settings.bounces > 0);
   const detail::SmoothSurfaces smooth{impl_->outlines, posed, smoothLeave};
   std::optional<detail::DerivativeEscapes> derivativeEscapes;
   if (settings.partials) {

@@ -10,9 +10,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "pixsrp/geometry/shape.h"
 #include "test_util.h"
+#include "trace/angle_below.h"
 #include "trace/outline.h"
 #include "trace/smooth_leave.h"
 
@@ -145,6 +147,58 @@ TEST(SmoothReflections, ALoneConvexSphereReflectsEverythingAway) {
   std::size_t smooth = 0;
   EXPECT_EQ(provenAndChecked(outlines, Vec3(0.3, -0.2, 0.9).normalized(), &smooth), smooth);
   EXPECT_GT(smooth, 0u);
+}
+
+TEST(SmoothReflections, NothingIsProvenWhenNoReflectionIsFollowed) {
+  // Without a bounce the tracer follows no reflection and asks no proof: none is made, and the
+  // proof answers as one past its work limit does (nothing leaves), for triangles and patches.
+  Sphere s;
+  s.radius_m = 0.5;
+  const auto outlines = outlinesOf({tessellate(Shape(s), 32)});
+  const std::vector<Rigid3> pose(1, Rigid3::Identity());
+  const auto posed = detail::posedVertices(outlines, pose);
+  const Vec3 sun = Vec3(0.3, -0.2, 0.9).normalized();
+  const detail::SmoothLeaveProof made(outlines, pose, posed, sun), skipped(outlines, pose, posed, sun, false);
+  ASSERT_EQ(skipped.triangles().size(), 1u);
+  EXPECT_TRUE(skipped.triangles()[0].empty());
+  std::size_t t = 0;
+  while (!made.triangles()[0][t]) ++t;  // (the lone sphere proves every smooth triangle)
+  EXPECT_TRUE(made.patchLeaves(0, t, kCorners.data(), 3));
+  EXPECT_FALSE(skipped.patchLeaves(0, t, kCorners.data(), 3));
+}
+
+TEST(SmoothReflections, TheCosineTestOfAnAngleIsTheArcCosinesBitForBit) {
+  // AngleBelow decides angle(x, y) + spread < limit from a cosine; it must give the arc cosine's
+  // answer everywhere, also where y lies on the bound to the last bit, at grazing and at pi.
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), turn(0.0, kPi);
+  const auto randomUnit = [&]() {
+    Vec3 v;
+    do v = Vec3(unit(rng), unit(rng), unit(rng));
+    while (v.norm() < 0.1);
+    return Vec3(v.normalized());
+  };
+  std::size_t onTheBound = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 x = randomUnit();
+    const double spread = k % 5 == 0 ? 0.0 : 0.5 * turn(rng), limit = k % 7 == 0 ? kPi / 2 - 1e-3 : turn(rng);
+    const detail::AngleBelow below(x, spread, limit);
+    // A perpendicular of x to turn y about it: y at the bound, then a few bits to either side.
+    const Vec3 side = x.unitOrthogonal();
+    const double bound = limit - spread;
+    for (int step = -4; step <= 4; ++step) {
+      const double a = std::clamp(bound, 0.0, kPi) + step * 2e-16;
+      const Vec3 y = std::cos(a) * x + std::sin(a) * side;
+      ASSERT_EQ(below(y), detail::angle(x, y) + spread < limit) << k << " step " << step;
+      onTheBound += std::abs(x.dot(y) - std::cos(bound)) < 1e-12;
+    }
+    for (int r = 0; r < 8; ++r) {
+      const Vec3 y = randomUnit();
+      ASSERT_EQ(below(y), detail::angle(x, y) + spread < limit) << k;
+    }
+    for (const Vec3& y : {x, Vec3(-x), side}) ASSERT_EQ(below(y), detail::angle(x, y) + spread < limit) << k;
+  }
+  EXPECT_GT(onTheBound, 10000u);  // the margin's fallback was exercised
 }
 
 TEST(SmoothReflections, APartInTheReflectedLightIsNotProvenAway) {

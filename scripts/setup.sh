@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libembree-dev libassimp-dev libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev libssl-dev libgtest-dev libgmock-dev libcgal-dev
-          zlib1g-dev clang libomp-dev libclang-rt-14-dev libopenmpi-dev openmpi-bin python3-venv python3-dev)
+          zlib1g-dev clang libomp-dev libclang-rt-14-dev libopenmpi-dev openmpi-bin python3-venv python3-dev
+          qemu-user)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,6 +5,7 @@
 // refines a packet's hits with them, must give what refine() gives each hit.
 #include <embree3/rtcore.h>
 
+#include <cstdlib>
 #include <random>
 
 #include "geometry/shapes/axial_quadric.h"
@@ -131,6 +132,15 @@ TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
       EXPECT_EQ(all[k].smooth, one.smooth);
     }
   }
+}
+
+TEST(LaneClones, TheEmulatedMachineHasNoAVX2) {
+  // ctest's portable.without_avx2 runs the lane tests under qemu-x86_64 emulating a CPU without
+  // AVX2 (tests/run_without_avx2.sh), with PIXSRP_EXPECT_NO_AVX2 set: there the loader must pick
+  // the lane functions' baseline builds, which it does by this same CPU query.
+  if (!std::getenv("PIXSRP_EXPECT_NO_AVX2")) GTEST_SKIP() << "only under run_without_avx2.sh";
+  __builtin_cpu_init();
+  EXPECT_FALSE(__builtin_cpu_supports("avx2"));
 }
 
 }  // namespace

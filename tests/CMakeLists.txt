@@ -103,10 +103,13 @@ if(TARGET pixsrp_cli)
     add_test(NAME docs.commands COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:pixsrp_cli>)
     set_tests_properties(docs.commands PROPERTIES TIMEOUT 900)
   endif()
-  # The lane functions' baseline (SSE2) builds, under an emulated CPU without AVX2.
-  add_test(NAME portable.without_avx2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_without_avx2.sh $<TARGET_FILE:pixsrp_tests>
-                                              $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
-  set_tests_properties(portable.without_avx2 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # The lane functions' baseline (SSE2) builds, under an emulated CPU without AVX2 (not in the
+  # sanitizers' build: their shadow memory does not map under qemu-user).
+  if(NOT PIXSRP_SANITIZE)
+    add_test(NAME portable.without_avx2 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_without_avx2.sh $<TARGET_FILE:pixsrp_tests>
+                                                $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
+    set_tests_properties(portable.without_avx2 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
   add_test(NAME cli.force_json COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_force.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
   add_test(NAME cli.erp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_erp.sh $<TARGET_FILE:pixsrp_cli> ${PROJECT_SOURCE_DIR}/models)
 endif()

@@ -1,10 +1,10 @@
 #include "trace/smooth_leave.h"
 
-#include "trace/angle_below.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include "trace/angle_below.h"
 
 namespace pixsrp::detail {
 
@@ -21,7 +21,6 @@ constexpr double kRight = 0.5 * 3.14159265358979323846;
 /// ray then clears the float mesh Embree traces (1e-7 of the model's size off the double one)
 /// within 1e-4 of the model's size, and the launch offset covers the start.
 constexpr double kGraze = 1e-3;
-
 
 }  // namespace
 

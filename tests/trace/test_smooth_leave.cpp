@@ -162,7 +162,8 @@ TEST(SmoothReflections, NothingIsProvenWhenNoReflectionIsFollowed) {
   ASSERT_EQ(skipped.triangles().size(), 1u);
   EXPECT_TRUE(skipped.triangles()[0].empty());
   std::size_t t = 0;
-  while (!made.triangles()[0][t]) ++t;  // (the lone sphere proves every smooth triangle)
+  while (t < outlines[0].triangles.size() && !made.triangles()[0][t]) ++t;
+  ASSERT_LT(t, outlines[0].triangles.size());  // (the lone sphere proves every smooth triangle)
   EXPECT_TRUE(made.patchLeaves(0, t, kCorners.data(), 3));
   EXPECT_FALSE(skipped.patchLeaves(0, t, kCorners.data(), 3));
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <new>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "trace/accumulator.h"
@@ -116,11 +117,7 @@ class PathTracer {
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
     // The hits on curved shapes (never tallied) refined together first; the rest as they are booked.
     Refined refined;
-    if (anyCurved_) {
-      for (int lane = 0; lane < 16; ++lane)
-        if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
-      refined.refine(scene_);
-    }
+    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
@@ -206,11 +203,7 @@ class PathTracer {
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
     Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
-    if (anyCurved_) {
-      for (int lane = 0; lane < n; ++lane)
-        if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), origin[lane], pa_.dir);
-      refined.refine(scene_);
-    }
+    refineCurved(rh, n, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
     for (int lane = 0; lane < n; ++lane) {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -438,6 +431,20 @@ class PathTracer {
   /// hit nothing or was not cast (its geomID is RTC_INVALID_GEOMETRY_ID).
   bool curved(unsigned geomID) const { return geomID < curvedOf_.size() && curvedOf_[geomID] != 0; }
 
+  /// Adds to `refined` the lanes among the first n of `rh` whose hits are on curved shapes (lane
+  /// k's ray: rayOf(k), origin and direction in B) and refines them together; nothing for a model
+  /// without curved shapes.
+  template <class RayOf>
+  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf) const {
+    if (!anyCurved_) return;
+    for (int lane = 0; lane < n; ++lane)
+      if (curved(rh.hit.geomID[lane])) {
+        const auto [origin_B, dir_B] = rayOf(lane);
+        refined.add(lane, hitOf(rh, lane), origin_B, dir_B);
+      }
+    refined.refine(scene_);
+  }
+
   SurfaceHit refineOne(const EmbreeHit& hit, const Flight& f) const {
     return scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, f.origin, f.dir);
   }
@@ -581,11 +588,7 @@ class PathTracer {
           if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
       Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
-      if (anyCurved_) {
-        for (int lane = 0; lane < 16; ++lane)
-          if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
-        refined.refine(scene_);
-      }
+      refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); });
       for (int lane = 0; lane < 16; ++lane) {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];

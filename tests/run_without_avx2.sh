@@ -16,7 +16,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 PIXSRP_EXPECT_NO_AVX2=1 "${emulated[@]}" "$tests" --gtest_brief=1 \
-  --gtest_filter='LaneClones.*:SmoothStrikes.*:QuadricLanes.*:FacetTally.UniformArrayEqualsPixelByPixelBooking:SmoothMesh.CadOrbiterRayCountIsPinned:Sphere.RecordedHitsLieOnTheSurfaceWithRadialNormals'
+  --gtest_filter='LaneClones.*:SmoothStrikes.*:CurvedStrikes.*:QuadricLanes.*:FacetTally.UniformArrayEqualsPixelByPixelBooking:SmoothMesh.CadOrbiterRayCountIsPinned:Sphere.RecordedHitsLieOnTheSurfaceWithRadialNormals'
 
 # The same forces, bit for bit (the lines of time and version aside).
 same() {  # same NAME ARGS...

@@ -163,6 +163,9 @@ class RayScene {
   /// outlines given), for SmoothTriangle::strike in the component's frame: the body frame for a
   /// component fixed to the body (hitInstance invalid).
   SmoothTriangle smoothTriangle(unsigned geomID, unsigned primID) const;
+  /// Whether part primID of component geomID, a curved shape, is flat (a disc or a ring: one
+  /// normal for all its hits).
+  bool flatPart(unsigned geomID, unsigned primID) const { return std::holds_alternative<Disc>(parts_[geomID][primID].surface); }
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);

@@ -18,6 +18,13 @@
 // diffuse, the specular light that leaves untraced or escaping) is the same for every pixel and is
 // booked once, with N pixels' power. Each pixel's force and reflection are the bits it had when
 // booked alone; only the sums are re-associated.
+//
+// The parts of curved primitives fixed to the body are tallied too. A disc or ring is flat: it
+// is counted as a flat triangle is. A side (cylinder, cone, paraboloid, sphere) has a normal of
+// its own at each pixel, like a smooth triangle: its hits, refined lane against lane
+// (quadric_lanes.h), are struck lane against lane (curved_strikes.h) and summed into an entry of
+// the side and the face the light arrives on (both faces of a dish or a nozzle can be lit by the
+// same array), whose power ledger is booked once.
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +37,7 @@ class FacetTally {
  public:
   struct Entry {
     unsigned instID = 0, geomID = 0, primID = 0;
+    bool back = false;  // a curved side's entry of its back face (the key's fourth part; else false)
     std::uint64_t count = 0;
     std::int64_t sumU = 0, sumV = 0;  // pixel indices
     bool castsReflection = false;     // each pixel's reflection is followed as a ray
@@ -37,22 +45,25 @@ class FacetTally {
     double reflectedPower_W = 0.0;    // of one pixel
     double specular = 0.0;            // rho_s of the lit side
     std::uint32_t specularParam = 0;  // its specular reflectance's parameter (partials on)
-    // A triangle of a smooth surface (above): struck pixel by pixel, the sums kept here.
+    // A triangle of a smooth surface, or a curved side (above): struck pixel by pixel, the sums
+    // kept here.
     bool smooth = false;
+    bool curvedSide = false;
     bool front = true;  // the front side is lit
     int material = 0, otherMaterial = 0;  // of the lit side and of the other
     SmoothTriangle triangle;
     Vec3 force_N = Vec3::Zero(), torque_Nm = Vec3::Zero();
   };
 
-  /// The entry of triangle (instID, geomID, primID), or null if it is not there yet. (One side
-  /// of a triangle is lit by the parallel rays of the array.)
-  Entry* find(unsigned instID, unsigned geomID, unsigned primID) {
-    if (last_ < entries_.size() && matches(entries_[last_], instID, geomID, primID)) return &entries_[last_];
-    for (std::size_t slot = hash(instID, geomID, primID) & kMask;; slot = (slot + 1) & kMask) {
+  /// The entry of triangle or part (instID, geomID, primID), of its back face when `back` (a
+  /// curved side's), or null if it is not there yet. (One side of a triangle or a disc is lit by
+  /// the parallel rays of the array.)
+  Entry* find(unsigned instID, unsigned geomID, unsigned primID, bool back = false) {
+    if (last_ < entries_.size() && matches(entries_[last_], instID, geomID, primID, back)) return &entries_[last_];
+    for (std::size_t slot = hash(instID, geomID, primID, back) & kMask;; slot = (slot + 1) & kMask) {
       const std::int32_t k = table_[slot];
       if (k < 0) return nullptr;
-      if (matches(entries_[static_cast<std::size_t>(k)], instID, geomID, primID)) {
+      if (matches(entries_[static_cast<std::size_t>(k)], instID, geomID, primID, back)) {
         last_ = static_cast<std::size_t>(k);
         return &entries_[last_];
       }
@@ -60,7 +71,7 @@ class FacetTally {
   }
   /// Adds a new entry (find gave null); full() says when to book and clear.
   Entry& add(const Entry& e) {
-    std::size_t slot = hash(e.instID, e.geomID, e.primID) & kMask;
+    std::size_t slot = hash(e.instID, e.geomID, e.primID, e.back) & kMask;
     while (table_[slot] >= 0) slot = (slot + 1) & kMask;
     table_[slot] = static_cast<std::int32_t>(entries_.size());
     used_.push_back(slot);
@@ -81,11 +92,11 @@ class FacetTally {
 
  private:
   static constexpr std::size_t kSlots = 1024, kMask = kSlots - 1, kMaxEntries = kSlots / 2;
-  static bool matches(const Entry& e, unsigned instID, unsigned geomID, unsigned primID) {
-    return e.primID == primID && e.geomID == geomID && e.instID == instID;
+  static bool matches(const Entry& e, unsigned instID, unsigned geomID, unsigned primID, bool back) {
+    return e.primID == primID && e.geomID == geomID && e.instID == instID && e.back == back;
   }
-  static std::size_t hash(unsigned instID, unsigned geomID, unsigned primID) {
-    std::uint64_t h = static_cast<std::uint64_t>(primID) * 0x9E3779B97F4A7C15ull;
+  static std::size_t hash(unsigned instID, unsigned geomID, unsigned primID, bool back) {
+    std::uint64_t h = (2 * static_cast<std::uint64_t>(primID) + (back ? 1 : 0)) * 0x9E3779B97F4A7C15ull;
     h ^= (static_cast<std::uint64_t>(geomID) * 0xBF58476D1CE4E5B9ull) ^ (static_cast<std::uint64_t>(instID) * 0x94D049BB133111EBull);
     return static_cast<std::size_t>(h ^ (h >> 29));
   }

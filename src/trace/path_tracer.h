@@ -22,6 +22,7 @@
 #include "trace/ray_log.h"
 #include "trace/reemission.h"
 #include "trace/sample_path.h"
+#include "trace/curved_strikes.h"
 #include "trace/smooth_strikes.h"
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/trace/pixel_array.h"
@@ -114,18 +115,22 @@ class PathTracer {
     if (partials_) packet.dW.resize(16 * partialRoom_);
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
-    SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
-    // The hits on curved shapes (never tallied) refined together first; the rest as they are booked.
+    PendingStrikes pending;  // (tallied hits on smooth triangles and curved sides, struck after the loop)
+    // The hits on curved shapes refined together first (a tally's discs and rings are not: they
+    // are counted as flat triangles are); the rest as they are booked.
     Refined refined;
-    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
+    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, tally != nullptr);
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       if constexpr (std::is_same_v<Sink, Accumulator>)
-        if (tally && !refined.has(lane) &&
-            tallyHit(*tally, hitOf(rh, lane), origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
-          continue;
+        if (tally) {
+          const EmbreeHit hit = hitOf(rh, lane);
+          if (refined.has(lane) ? tallyCurvedSide(*tally, hit, refined.hit(lane), sink, packet, lane, pending, origin)
+                                : tallyHit(*tally, hit, origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
+            continue;
+        }
       Flight& f = packet.lanes[lane];
       f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
       f.powerIR_W = infraredPixelPower_W_;
@@ -145,14 +150,14 @@ class PathTracer {
 
   /// Books every triangle of `tally` as its pixels' hits: a flat one by arrive() once, at the mean
   /// pixel, with their summed power, which books the kernel and what leaves untraced or escaping;
-  /// a smooth one by its summed force and torque and the same ledger (bookSmooth). Reflections
+  /// a smooth one or a curved side by its summed force and torque and the same ledger (bookSummed). Reflections
   /// it would follow are not followed here: each pixel's was cast from its own hit (tallyHit).
   /// The tally is left empty.
   void bookTally(FacetTally& tally, Accumulator& acc) const {
     std::vector<ScatterSource> none;  // (no diffuse or thermal rays when tallying)
     for (const FacetTally::Entry& e : tally.entries()) {
-      if (e.smooth) {
-        bookSmooth(e, acc);
+      if (e.smooth || e.curvedSide) {
+        bookSummed(e, acc);
         continue;
       }
       const double n = static_cast<double>(e.count);
@@ -390,12 +395,14 @@ class PathTracer {
     std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
   };
 
-  /// A packet's lanes that hit smooth triangles of the tally, in lane order, with their entries:
-  /// struck together once the packet's hits are looked up (strikePending).
-  struct SmoothPending {
+  /// A packet's lanes that hit smooth triangles or curved sides of the tally, in lane order, with
+  /// their entries (and a curved side's refined hit): struck together once the packet's hits are
+  /// looked up (strikePending).
+  struct PendingStrikes {
     int count = 0;
     std::array<int, 16> lane{};
     std::array<std::size_t, 16> entry{};
+    std::array<const SurfaceHit*, 16> hit{};  // a curved side's (the packet's Refined), else null
   };
 
   /// Hits of a packet's lanes refined together before they are booked (RayScene::refineAll): those
@@ -432,13 +439,13 @@ class PathTracer {
   bool curved(unsigned geomID) const { return geomID < curvedOf_.size() && curvedOf_[geomID] != 0; }
 
   /// Adds to `refined` the lanes among the first n of `rh` whose hits are on curved shapes (lane
-  /// k's ray: rayOf(k), origin and direction in B) and refines them together; nothing for a model
-  /// without curved shapes.
+  /// k's ray: rayOf(k), origin and direction in B), but for those on flat parts when
+  /// `skipFlat`, and refines them together; nothing for a model without curved shapes.
   template <class RayOf>
-  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf) const {
+  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf, bool skipFlat = false) const {
     if (!anyCurved_) return;
     for (int lane = 0; lane < n; ++lane)
-      if (curved(rh.hit.geomID[lane])) {
+      if (curved(rh.hit.geomID[lane]) && !(skipFlat && scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]))) {
         const auto [origin_B, dir_B] = rayOf(lane);
         refined.add(lane, hitOf(rh, lane), origin_B, dir_B);
       }
@@ -606,17 +613,18 @@ class PathTracer {
   }
 
   /// Counts a primary hit of lane `lane` (from origins[lane]) into `tally` if it is on a flat
-  /// triangle, and sets up its reflection in the lane when it is followed; if it is on a triangle
-  /// of a smooth surface (facet_tally.h), leaves it in `pending` for strikePending (or strikes it
-  /// at once, partials on): true. Otherwise false (the hit is the caller's): a curved shape's part,
-  /// or a smooth triangle of an articulated group or of a component with a thermal model.
+  /// triangle or a curved shape's disc or ring, and sets up its reflection in the lane when it is
+  /// followed; if it is on a triangle of a smooth surface (facet_tally.h), leaves it in `pending`
+  /// for strikePending (or strikes it at once, partials on): true. Otherwise false (the hit is the
+  /// caller's): a curved side (tallyCurvedSide), or a smooth triangle of an articulated group or
+  /// of a component with a thermal model.
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3* origins, int u, int v, Accumulator& acc, Packet& packet, int lane,
-                SmoothPending& pending) const {
+                PendingStrikes& pending) const {
     // A triangle with an entry was found tallyable at its first hit; only a new one is looked at.
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
       const OutlineMesh& outline = outlines_[hit.geomID];
-      if (outline.facetOf.empty()) return false;
+      if (outline.facetOf.empty() && !scene_.flatPart(hit.geomID, hit.primID)) return false;
       const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
       if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return false;
       if (tally.full()) {
@@ -640,25 +648,60 @@ class PathTracer {
     e->sumV += v;
     if (e->castsReflection) {
       const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origins[lane], pa_.dir);
-      castReflection(*e, h.point_B, e->reflectedDir_B, e->reflectedPower_W, packet, lane);
+      castReflection(*e, h.point_B, e->normalLit_B, e->reflectedDir_B, e->reflectedPower_W, packet, lane);
     }
     return true;
   }
 
-  /// The tally's entry for the triangle of `hit`, first struck by the pixel at `origin`.
-  /// Parallel rays all strike a triangle on the same side: the side is the triangle's.
-  FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth) const {
+  /// Tallies a primary hit of lane `lane` on a curved shape, refined as `h`: on a side fixed to
+  /// the body, into the entry of the side and the face it lights, left in `pending` for
+  /// strikePending (or struck at once, partials on); on a disc or ring, as tallyHit counts it.
+  /// True when tallied; false (the hit is the caller's) on a side of an articulated group or of a
+  /// component with a thermal model.
+  bool tallyCurvedSide(FacetTally& tally, const EmbreeHit& hit, const SurfaceHit& h, Accumulator& acc, Packet& packet, int lane,
+                       PendingStrikes& pending, const Vec3* origins) const {
+    if (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on()) return false;
+    const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
+    FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID, !front);
+    if (!e) {
+      if (tally.full()) {
+        strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
+        bookTally(tally, acc);
+      }
+      e = &tally.add(freshEntry(hit, origins[lane], false, &h));
+    }
+    ++e->count;
+    if (partials_) {
+      strikeCurvedWithPartials(*e, hit, h, acc, packet, lane);
+    } else {
+      pending.lane[static_cast<std::size_t>(pending.count)] = lane;
+      pending.entry[static_cast<std::size_t>(pending.count)] = tally.indexOf(*e);
+      pending.hit[static_cast<std::size_t>(pending.count)] = &h;
+      ++pending.count;
+    }
+    return true;
+  }
+
+  /// The tally's entry for the triangle or part of `hit`, first struck by the pixel at `origin`
+  /// (refined as `*curvedSide` on a curved side). Parallel rays all strike a triangle or a disc on
+  /// the same side: the side is the triangle's; a curved side's entry is that of the face this
+  /// pixel lights, whose normal (the lit one at this pixel) is not the entry's.
+  FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth, const SurfaceHit* curvedSide = nullptr) const {
     FacetTally::Entry fresh;
     fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID;
     fresh.smooth = smooth;
+    fresh.curvedSide = curvedSide != nullptr;
     Vec3 frontNormal_B;
-    if (smooth) {
+    if (curvedSide) {
+      frontNormal_B = curvedSide->frontNormal_B;
+    } else if (smooth) {
       fresh.triangle = scene_.smoothTriangle(hit.geomID, hit.primID);
       frontNormal_B = fresh.triangle.plane.normal;
     } else {
       frontNormal_B = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir).frontNormal_B;
     }
     fresh.front = pa_.dir.dot(frontNormal_B) < 0.0;
+    fresh.back = fresh.curvedSide && !fresh.front;
     fresh.normalLit_B = fresh.front ? frontNormal_B : Vec3(-frontNormal_B);
     const Component& component = craft_.components[hit.geomID];
     fresh.material = component.materialOf(hit.primID, fresh.front);
@@ -687,13 +730,18 @@ class PathTracer {
     return {&e.triangle, pa_.dir, e.normalLit_B, e.front, optics.specular(), optics.diffuse(), pixelPower_W_, craft_.centerOfMass_m, e.castsReflection};
   }
 
+  /// What the pixels of a curved side's entry share, for strikeCurvedLanes.
+  CurvedStrikeSetup curvedSetup(const FacetTally::Entry& e) const {
+    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
+    return {pa_.dir, e.front, optics.specular(), optics.diffuse(), pixelPower_W_, craft_.centerOfMass_m, e.castsReflection};
+  }
+
   /// Strikes the pending lanes as strike() would strike each pixel (the same refinement, kernel
-  /// normal and kernel: smooth_strikes.h), entry by entry; sums each lane's force and torque into
-  /// its entry in lane order and sets up its reflection. The entries' power ledgers are booked by
-  /// bookTally. Leaves none pending.
-  void strikePending(FacetTally& tally, SmoothPending& pending, const Vec3* origins, Packet& packet) const {
+  /// normal and kernel: smooth_strikes.h, curved_strikes.h), entry by entry; sums each lane's
+  /// force and torque into its entry in lane order and sets up its reflection. The entries' power
+  /// ledgers are booked by bookTally. Leaves none pending.
+  void strikePending(FacetTally& tally, PendingStrikes& pending, const Vec3* origins, Packet& packet) const {
     std::array<bool, 16> done{};
-    SmoothStrikeLanes lanes;
     std::array<int, 16> members{};
     for (int i = 0; i < pending.count; ++i) {
       if (done[static_cast<std::size_t>(i)]) continue;
@@ -702,23 +750,51 @@ class PathTracer {
       for (int j = i; j < pending.count; ++j) {
         if (done[static_cast<std::size_t>(j)] || pending.entry[static_cast<std::size_t>(j)] != k) continue;
         done[static_cast<std::size_t>(j)] = true;
-        const int lane = pending.lane[static_cast<std::size_t>(j)];
-        const Vec3& o = origins[lane];
-        lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
-        members[static_cast<std::size_t>(m++)] = lane;
+        members[static_cast<std::size_t>(m)] = j;
+        ++m;
       }
       FacetTally::Entry& e = tally.entry(k);
-      strikeSmoothLanes(strikeSetup(e), m, lanes);
-      for (int q = 0; q < m; ++q) {
-        e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
-        e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
-        if (e.castsReflection)
-          castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]),
-                         Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
-                         members[static_cast<std::size_t>(q)]);
+      if (e.curvedSide) {
+        CurvedStrikeLanes lanes;
+        for (int q = 0; q < m; ++q) {
+          const SurfaceHit& h = *pending.hit[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])];
+          lanes.set(q, h.point_B, h.frontNormal_B);
+        }
+        strikeCurvedLanes(curvedSetup(e), m, lanes);
+        sumStrikes(e, m, lanes, pending, members, packet);
+      } else {
+        SmoothStrikeLanes lanes;
+        for (int q = 0; q < m; ++q) {
+          const Vec3& o = origins[pending.lane[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])]];
+          lanes.originX_B[q] = o.x(), lanes.originY_B[q] = o.y(), lanes.originZ_B[q] = o.z();
+        }
+        strikeSmoothLanes(strikeSetup(e), m, lanes);
+        sumStrikes(e, m, lanes, pending, members, packet);
       }
     }
     pending.count = 0;
+  }
+
+  /// Sums the m struck lanes of entry e (pending slots members[0 .. m-1]) into it in lane order
+  /// and sets up their reflections.
+  template <class Lanes>
+  void sumStrikes(FacetTally::Entry& e, int m, const Lanes& lanes, const PendingStrikes& pending, const std::array<int, 16>& members,
+                  Packet& packet) const {
+    for (int q = 0; q < m; ++q) {
+      e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
+      e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
+      if (e.castsReflection)
+        castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), launchNormal(e, lanes, q),
+                       Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
+                       pending.lane[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])]);
+    }
+  }
+
+  /// The normal a struck lane's reflection is launched along: a smooth triangle's own lit normal;
+  /// a curved side's lit normal at the lane's hit.
+  static Vec3 launchNormal(const FacetTally::Entry& e, const SmoothStrikeLanes&, int) { return e.normalLit_B; }
+  static Vec3 launchNormal(const FacetTally::Entry&, const CurvedStrikeLanes& lanes, int q) {
+    return {lanes.kernelX_B[q], lanes.kernelY_B[q], lanes.kernelZ_B[q]};
   }
 
   /// One pixel's hit on a smooth triangle of the tally with partials on: struck at once (its
@@ -736,26 +812,48 @@ class PathTracer {
                             pa_.dir, Vec3(one.kernelX_B[0], one.kernelY_B[0], one.kernelZ_B[0]), Vec3(point_B - craft_.centerOfMass_m)};
     bookHitPartials(hp, *partials_, craft_.materials, acc);
     if (e.castsReflection)
-      castReflection(e, point_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W, packet, lane);
+      castReflection(e, point_B, e.normalLit_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W,
+                     packet, lane);
   }
 
-  /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at `point_B`.
-  void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& dir_B, double power_W, Packet& packet, int lane) const {
+  /// One pixel's hit on a curved side of the tally with partials on (refined as `h`): struck at
+  /// once, as one lane of strikeCurvedLanes, its force and torque summed into the entry.
+  void strikeCurvedWithPartials(FacetTally::Entry& e, const EmbreeHit& hit, const SurfaceHit& h, Accumulator& acc, Packet& packet, int lane) const {
+    CurvedStrikeLanes one;
+    one.set(0, h.point_B, h.frontNormal_B);
+    strikeCurvedLanes(curvedSetup(e), 1, one);
+    e.force_N += Vec3(one.forceX_N[0], one.forceY_N[0], one.forceZ_N[0]);
+    e.torque_Nm += Vec3(one.torqueX_Nm[0], one.torqueY_Nm[0], one.torqueZ_Nm[0]);
+    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
+    const Vec3 normalLit_B(one.kernelX_B[0], one.kernelY_B[0], one.kernelZ_B[0]);
+    const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e.material, e.otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
+                            pa_.dir, normalLit_B, Vec3(h.point_B - craft_.centerOfMass_m)};
+    bookHitPartials(hp, *partials_, craft_.materials, acc);
+    if (e.castsReflection)
+      castReflection(e, h.point_B, normalLit_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W, packet,
+                     lane);
+  }
+
+  /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at
+  /// `point_B`, where the lit normal is `normalLit_B`.
+  void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& normalLit_B, const Vec3& dir_B, double power_W, Packet& packet,
+                      int lane) const {
     Flight& f = packet.lanes[lane];
-    f = pixelFlight(point_B + scene_.launchOffset_m() * e.normalLit_B, dir_B, power_W, 1);
+    f = pixelFlight(point_B + scene_.launchOffset_m() * normalLit_B, dir_B, power_W, 1);
     if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);
     packet.live[lane] = true;
   }
 
-  /// Books a smooth triangle's tally entry: its pixels' summed force and torque, and its power
-  /// ledger with their summed power as arrive() books each pixel's (incident, absorbed, diffuse
-  /// light untraced, specular light left untraced at the bounce limit or escaping).
-  void bookSmooth(const FacetTally::Entry& e, Accumulator& acc) const {
+  /// Books a smooth triangle's or a curved side's tally entry: its pixels' summed force and
+  /// torque, and its power ledger with their summed power as arrive() books each pixel's
+  /// (incident, absorbed, diffuse light untraced, specular light left untraced at the bounce
+  /// limit or escaping).
+  void bookSummed(const FacetTally::Entry& e, Accumulator& acc) const {
     const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
     const double power_W = static_cast<double>(e.count) * pixelPower_W_;
-    const unsigned surface = static_cast<unsigned>(outlines_[e.geomID].smoothOf[e.primID]);
+    const unsigned surface = e.smooth ? static_cast<unsigned>(outlines_[e.geomID].smoothOf[e.primID]) : e.primID;
     PathStep step{e.instID, e.geomID, surface, e.primID, e.front, true, 0, e.force_N, e.torque_Nm, power_W, power_W * optics.absorbed()};
-    step.smoothMesh = true;
+    step.smoothMesh = e.smooth;
     acc.addHit(step, 1.0, e.count);
     const double diffuse_W = power_W * optics.diffuse();
     if (diffuse_W > 0.0) acc.untraced(diffuse_W);

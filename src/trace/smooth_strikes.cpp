@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "pixsrp/constants.h"
 #include "support/lane_clones.h"
+#include "trace/kernel_lanes.h"
 
 namespace pixsrp::detail {
 
@@ -24,11 +24,8 @@ inline void strike(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lan
   const double n2x = tri.cornerNormal[2].x(), n2y = tri.cornerNormal[2].y(), n2z = tri.cornerNormal[2].z();
   const double sign = setup.front ? 1.0 : -1.0;  // the shading normal on the lit side: exact
   const double lx = setup.normalLit_B.x(), ly = setup.normalLit_B.y(), lz = setup.normalLit_B.z();
-  const double rhoS = setup.specular, rhoD = setup.diffuse;
-  const double momentum = setup.power_W / kSpeedOfLight_mps;  // [N]
-  const double keep = 1.0 - rhoS, twoRhoS = 2.0 * rhoS, diffuseTerm = (2.0 / 3.0) * rhoD;
-  const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
-  lanes.reflectedPower_W = setup.power_W * rhoS;
+  const LaneKernel kernel(setup.dir_B, setup.specular, setup.diffuse, setup.power_W, setup.centerOfMass_m);
+  lanes.reflectedPower_W = setup.power_W * setup.specular;
   for (int k = 0; k < n; ++k) {
     const double ox = lanes.originX_B[k], oy = lanes.originY_B[k], oz = lanes.originZ_B[k];
     // SmoothTriangle::strike.
@@ -58,25 +55,7 @@ inline void strike(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lan
     const double leaves = ((dx - twoC * sx) * lx + (dy - twoC * sy) * ly) + (dz - twoC * sz) * lz;
     const bool shade = smooth & (c < 0.0) & (leaves > 0.0);  // (no branch: the lanes go together)
     const double kx = shade ? sx : lx, ky = shade ? sy : ly, kz = shade ? sz : lz;
-    // interact().
-    const double cosTheta = -((dx * kx + dy * ky) + dz * kz);
-    const double coef = twoRhoS * cosTheta + diffuseTerm;
-    const double fx = momentum * (keep * dx - coef * kx), fy = momentum * (keep * dy - coef * ky), fz = momentum * (keep * dz - coef * kz);
-    // The torque about the centre of mass (Eigen's cross product, term by term).
-    const double ax = px - cx, ay = py - cy, az = pz - cz;
-    lanes.pointX_B[k] = px, lanes.pointY_B[k] = py, lanes.pointZ_B[k] = pz;
-    lanes.forceX_N[k] = fx, lanes.forceY_N[k] = fy, lanes.forceZ_N[k] = fz;
-    lanes.torqueX_Nm[k] = ay * fz - az * fy;
-    lanes.torqueY_Nm[k] = az * fx - ax * fz;
-    lanes.torqueZ_Nm[k] = ax * fy - ay * fx;
-    lanes.kernelX_B[k] = kx, lanes.kernelY_B[k] = ky, lanes.kernelZ_B[k] = kz;
-    if constexpr (kReflects) {
-      const double twoCos = 2.0 * cosTheta;
-      const double rx = dx + twoCos * kx, ry = dy + twoCos * ky, rz = dz + twoCos * kz;
-      const double r2 = (rx * rx + ry * ry) + rz * rz;
-      const double rNorm = std::sqrt(r2 > 0.0 ? r2 : 1.0);  // (Eigen leaves a zero vector as it is)
-      lanes.reflectedX_B[k] = rx / rNorm, lanes.reflectedY_B[k] = ry / rNorm, lanes.reflectedZ_B[k] = rz / rNorm;
-    }
+    kernel.strike<kReflects>(k, px, py, pz, kx, ky, kz, lanes);
   }
 }
 

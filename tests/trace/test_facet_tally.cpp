@@ -1,10 +1,15 @@
 // The pixels traced one by one (the uniform array, the adaptive array's 4 x 4 squares) tally their
-// primary hits on triangles (src/trace/facet_tally.h): each flat triangle booked once at its
-// pixels' mean, with their summed power; each smooth one with its pixels' summed force and
-// torque. That is the per-pixel sum re-associated: the same rays, hits and ledger, and force,
-// torque and power equal to rounding. A run that records the hit cloud, or one with
-// TraceExecution::tallyFacets off, books every pixel itself: the reference.
+// primary hits on triangles and on the parts of curved primitives (src/trace/facet_tally.h): each
+// flat triangle, disc or ring booked once at its pixels' mean, with their summed power; each
+// smooth triangle, and each face of a curved side, with its pixels' summed force and torque. That
+// is the per-pixel sum re-associated: the same rays, hits and ledger, and force, torque and power
+// equal to rounding. A run that records the hit cloud, or one with TraceExecution::tallyFacets
+// off, books every pixel itself: the reference.
 #include <fmt/format.h>
+
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sun.h"
@@ -47,11 +52,53 @@ void expectSamePartials(const SrpResult& tallied, const SrpResult& reference) {
   }
 }
 
-/// Calls check(model, sun) for three bundled models at three Suns.
+/// Curved parts the tally leaves to per-pixel booking beside ones it takes: a sun-tracking dish
+/// with a ring at its rim (an articulated group: the ring is counted, the dish booked pixel by
+/// pixel), a cylinder with a thermal model (its sides booked pixel by pixel, its caps counted),
+/// and a nozzle whose both faces the Sun lights (two entries of one side).
+constexpr const char* kCurvedMix = R"(
+name: curved parts, tallied and not
+units: m
+mass: 100.0
+center_of_mass: [0.1, -0.2, 0.05]
+materials:
+  white: {specular: 0.3, diffuse: 0.4, emissivity: 0.8}
+  grey:  {specular: 0.6, diffuse: 0.1}
+components:
+  - name: dish
+    paraboloid: {rim_center: [0, 2.0, 0.4], vertex: [0, 2.0, 0.0], radius: 0.7, facing: inward}
+    material: grey
+    back_material: white
+  - name: rim
+    disc: {center: [0, 2.0, 0.4], normal: [0, 0, 1], radius: 0.9, inner_radius: 0.7}
+    material: white
+  - name: drum
+    cylinder: {base: [0, 0, -0.5], top: [0, 0, 0.5], radius: 0.6, facing: outward, caps: true}
+    material: white
+    thermal: insulated
+  - name: nozzle
+    cone: {base: [0, -1.6, -0.6], apex: [0, -1.6, 0.2], radius: 0.4, facing: outward}
+    material: grey
+    back_material: white
+articulations:
+  - name: antenna
+    components: [dish, rim]
+    axis: [1, 0, 0]
+    pivot: [0, 2.0, 0]
+    normal: [0, 0, 1]
+    mode: sun_tracking
+)";
+
+/// Calls check(model, sun) for the bundled models with triangles and curved parts, and
+/// kCurvedMix, at three Suns.
 template <class Check>
 void forEachModelAndSun(Check check) {
-  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box"}) {
-    const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+  std::vector<std::pair<std::string, Spacecraft>> crafts;
+  for (const char* name : {"gnss_boxwing", "cad_orbiter", "minisat_box", "probe_curved", "contour_cylinder"})
+    crafts.emplace_back(name, loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
+  crafts.emplace_back("curved mix", parseSpacecraft(kCurvedMix, "curved_mix.yaml", "."));
+  for (auto& [name, craft] : crafts) {
+    const SrpModel model(std::move(craft));
     for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0), Vec3(Vec3::UnitX())}) {
       SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));
       check(model, sun);
@@ -94,10 +141,10 @@ TEST(FacetTally, AdaptiveArrayEqualsPixelByPixelBooking) {
 
 TEST(FacetTally, PartialsEqualPixelByPixelBooking) {
   // The derivatives too: a tallied flat triangle books its terms once with its pixels' power, a
-  // tallied smooth one each pixel's own (the CAD model), and each pixel's reflection carries its
-  // own power derivative, as before (zero-power ones included). Carrying them changes no bit of
-  // the tallied force.
-  for (const char* name : {"gnss_boxwing", "cad_orbiter"}) {
+  // tallied smooth one or curved side each pixel's own (the CAD model, the probe), and each
+  // pixel's reflection carries its own power derivative, as before (zero-power ones included).
+  // Carrying them changes no bit of the tallied force.
+  for (const char* name : {"gnss_boxwing", "cad_orbiter", "probe_curved"}) {
     const SrpModel model(loadSpacecraft(fmt::format("{}/{}.yaml", PIXSRP_MODELS, name)));
     for (const Vec3& sun : {sunFromEps(30.0), sunFromLatLon(-40.0, 125.0)}) {
       SCOPED_TRACE(fmt::format("{} sun {:.3f} {:.3f} {:.3f}", name, sun.x(), sun.y(), sun.z()));

@@ -8,3 +8,11 @@
 #else
 #define PIXSRP_LANE_CLONES
 #endif
+
+// What those functions call for each lane: always inlined, so that it is compiled into each build
+// of its caller (a call would leave the lanes to the baseline build, one at a time).
+#if defined(__GNUC__)
+#define PIXSRP_LANE_INLINE inline __attribute__((always_inline))
+#else
+#define PIXSRP_LANE_INLINE inline
+#endif

@@ -8,7 +8,7 @@ namespace pixsrp::detail {
 namespace {
 
 template <bool kReflects>
-inline void strike(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
+PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
   const double sign = setup.front ? 1.0 : -1.0;  // the lit face's normal: exact
   const LaneKernel kernel(setup.dir_B, setup.specular, setup.diffuse, setup.power_W, setup.centerOfMass_m);
   lanes.reflectedPower_W = setup.power_W * setup.specular;

@@ -10,6 +10,7 @@
 
 #include "pixsrp/constants.h"
 #include "pixsrp/vec.h"
+#include "support/lane_clones.h"
 
 namespace pixsrp::detail {
 
@@ -29,7 +30,7 @@ struct LaneKernel {
   /// Lane k of `lanes` (point*, force*, torque*, kernel* and, kReflects, reflected* arrays): the
   /// kernel at hit point p with kernel normal n (unit, on the lit side).
   template <bool kReflects, class Lanes>
-  void strike(int k, double px, double py, double pz, double kx, double ky, double kz, Lanes& lanes) const {
+  PIXSRP_LANE_INLINE void strike(int k, double px, double py, double pz, double kx, double ky, double kz, Lanes& lanes) const {
     // interact().
     const double cosTheta = -((dx * kx + dy * ky) + dz * kz);
     const double coef = twoRhoS * cosTheta + diffuseTerm;

@@ -10,7 +10,7 @@ namespace pixsrp::detail {
 namespace {
 
 template <bool kReflects>
-inline void strike(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lanes) {
+PIXSRP_LANE_INLINE void strike(const SmoothStrikeSetup& setup, int n, SmoothStrikeLanes& lanes) {
   const SmoothTriangle& tri = *setup.triangle;
   const double dx = setup.dir_B.x(), dy = setup.dir_B.y(), dz = setup.dir_B.z();
   const double nx = tri.plane.normal.x(), ny = tri.plane.normal.y(), nz = tri.plane.normal.z();

@@ -1,44 +1,51 @@
 #pragma once
-// The strikes of a packet's pixels on one side of a curved primitive (a cylinder's, cone's,
-// paraboloid's or sphere's, fixed to the body) for the facet tally, computed lane against lane
-// (internal). Each lane is what PathTracer::strike does for one pixel whose hit RayScene has
-// refined (refineQuadricLanes), to the bit: the lit side's normal, interact() and the torque arm
-// (kernel_lanes.h). What the side's pixels lit on one face share (the direction, that face's
-// optics, a pixel's power) is in the set-up; the hit point and the front normal are per lane.
-// CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to PathTracer::strike.
+// The primary hits of a packet's pixels on the sides of curved primitives fixed to the body (a
+// cylinder's, cone's, paraboloid's or sphere's), refined and struck lane against lane for the
+// facet tally (internal). Each lane is what RayScene::refine and PathTracer::strike do for one
+// pixel, to the bit: the root nearest Embree's t and the front normal there (refineQuadricLane,
+// quadric_lanes.h), the hit point, the face the light arrives on and that face's optics,
+// interact() and the torque arm (kernel_lanes.h). Each lane has its own side and both faces'
+// optics; what the packet shares (the direction, a pixel's power, the centre of mass) is in the
+// set-up. CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to the scalar path.
+#include "geometry/shapes/quadric_lanes.h"
 #include "pixsrp/vec.h"
 
 namespace pixsrp::detail {
 
-/// What the pixels lighting one face of a curved side share.
+/// What a packet's lanes share.
 struct CurvedStrikeSetup {
-  Vec3 dir_B;            // the array's direction
-  bool front;            // the front face is lit
-  double specular;       // rho_s of the lit face
-  double diffuse;        // rho_d
-  double power_W;        // of one pixel
+  Vec3 dir_B;      // the array's direction
+  double power_W;  // of one pixel
   Vec3 centerOfMass_m;
-  bool reflects;         // the reflections are cast (else reflected*_B are left unset)
+  bool reflects;   // the reflections are cast (else reflected*_B are left unset)
 };
 
-/// Up to 16 lanes: the refined hits in, their strikes out.
+/// Up to 16 lanes: each its side, ray (the array's direction) and Embree's t (`hits`) and both
+/// faces' optics in; the refined hit and its strike out.
 struct CurvedStrikeLanes {
   static constexpr int kLanes = 16;
-  alignas(32) double pointX_B[kLanes], pointY_B[kLanes], pointZ_B[kLanes];     // the hit (in; left as it is)
-  alignas(32) double normalX_B[kLanes], normalY_B[kLanes], normalZ_B[kLanes];  // unit front normal there (in)
+  QuadricHitLanes hits;  // (its t and front normal are written too)
+  alignas(32) double specularFront[kLanes], diffuseFront[kLanes], specularBack[kLanes], diffuseBack[kLanes];
+  alignas(32) double front[kLanes];  // 1 where the front face is lit, else 0
+  alignas(32) double pointX_B[kLanes], pointY_B[kLanes], pointZ_B[kLanes];  // the hit
   alignas(32) double forceX_N[kLanes], forceY_N[kLanes], forceZ_N[kLanes];
   alignas(32) double torqueX_Nm[kLanes], torqueY_Nm[kLanes], torqueZ_Nm[kLanes];  // about the centre of mass
   alignas(32) double reflectedX_B[kLanes], reflectedY_B[kLanes], reflectedZ_B[kLanes];  // unit
   alignas(32) double kernelX_B[kLanes], kernelY_B[kLanes], kernelZ_B[kLanes];  // the lit face's normal: the kernel's
-  double reflectedPower_W;  // the same for every lane
+  alignas(32) double reflectedPower_W[kLanes];
 
-  void set(int k, const Vec3& point_B, const Vec3& frontNormal_B) {
-    pointX_B[k] = point_B.x(), pointY_B[k] = point_B.y(), pointZ_B[k] = point_B.z();
-    normalX_B[k] = frontNormal_B.x(), normalY_B[k] = frontNormal_B.y(), normalZ_B[k] = frontNormal_B.z();
+  /// Lane k's optics: rho_s and rho_d of the front face and of the back.
+  void setOptics(int k, double specularF, double diffuseF, double specularB, double diffuseB) {
+    specularFront[k] = specularF, diffuseFront[k] = diffuseF, specularBack[k] = specularB, diffuseBack[k] = diffuseB;
   }
+  Vec3 point(int k) const { return {pointX_B[k], pointY_B[k], pointZ_B[k]}; }
+  Vec3 force(int k) const { return {forceX_N[k], forceY_N[k], forceZ_N[k]}; }
+  Vec3 torque(int k) const { return {torqueX_Nm[k], torqueY_Nm[k], torqueZ_Nm[k]}; }
+  Vec3 reflected(int k) const { return {reflectedX_B[k], reflectedY_B[k], reflectedZ_B[k]}; }
+  Vec3 kernel(int k) const { return {kernelX_B[k], kernelY_B[k], kernelZ_B[k]}; }
 };
 
-/// Strikes lanes 0 .. n-1 (n <= 16).
+/// Refines and strikes lanes 0 .. n-1 (n <= 16).
 void strikeCurvedLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes);
 
 }  // namespace pixsrp::detail

@@ -166,6 +166,8 @@ class RayScene {
   /// Whether part primID of component geomID, a curved shape, is flat (a disc or a ring: one
   /// normal for all its hits).
   bool flatPart(unsigned geomID, unsigned primID) const { return std::holds_alternative<Disc>(parts_[geomID][primID].surface); }
+  /// The parts of component geomID (a curved shape's; none for a mesh), in its own frame.
+  const std::vector<SurfacePart>& parts(unsigned geomID) const { return parts_[geomID]; }
 
  private:
   void addGeometry(RTCScene scene, int componentIndex);

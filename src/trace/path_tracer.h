@@ -57,6 +57,24 @@ class PathTracer {
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {
     for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
+    // The curved sides the tally takes (tallySideOf): those of components without a thermal model.
+    sides_.resize(outlines.size());
+    for (std::size_t c = 0; c < outlines.size(); ++c) {
+      if (!curvedOf_[c] || craft_.components[c].thermal.on()) continue;
+      const auto& parts = scene_.parts(static_cast<unsigned>(c));
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const auto* side = std::get_if<AxialQuadric>(&parts[k].surface);
+        if (!side) {
+          sides_[c].push_back({});
+          continue;
+        }
+        const Component& component = craft_.components[c];
+        const Optics& front = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), true))];
+        const Optics& back = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), false))];
+        sides_[c].push_back({side, parts[k].frontSign, front.specular(), front.diffuse(), back.specular(), back.diffuse()});
+        anySide_ = true;
+      }
+    }
   }
 
   const PixelArray& pixelArray() const { return pa_; }
@@ -115,11 +133,17 @@ class PathTracer {
     if (partials_) packet.dW.resize(16 * partialRoom_);
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
-    PendingStrikes pending;  // (tallied hits on smooth triangles and curved sides, struck after the loop)
-    // The hits on curved shapes refined together first (a tally's discs and rings are not: they
-    // are counted as flat triangles are); the rest as they are booked.
+    SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
+    // A tally's hits on curved sides refined and struck together (sides); the other hits on
+    // curved shapes refined together (but for a tally's discs and rings, counted as flat
+    // triangles are); the rest as they are booked.
+    CurvedStrikeLanes sides;
+    std::array<std::int8_t, 16> sideSlot;
+    sideSlot.fill(-1);
+    if (tally) strikeSides(rh, valid, origin, sides, sideSlot);
     Refined refined;
-    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, tally != nullptr);
+    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); },
+                 [&](int lane) { return tally && (sideSlot[lane] >= 0 || scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane])); });
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
@@ -127,8 +151,11 @@ class PathTracer {
       if constexpr (std::is_same_v<Sink, Accumulator>)
         if (tally) {
           const EmbreeHit hit = hitOf(rh, lane);
-          if (refined.has(lane) ? tallyCurvedSide(*tally, hit, refined.hit(lane), sink, packet, lane, pending, origin)
-                                : tallyHit(*tally, hit, origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
+          if (sideSlot[lane] >= 0) {
+            tallySide(*tally, hit, sides, sideSlot[lane], sink, packet, lane, pending, origin);
+            continue;
+          }
+          if (!refined.has(lane) && tallyHit(*tally, hit, origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
             continue;
         }
       Flight& f = packet.lanes[lane];
@@ -208,7 +235,7 @@ class PathTracer {
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
     Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
-    refineCurved(rh, n, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
+    refineCurved(rh, n, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, [](int) { return false; });
     for (int lane = 0; lane < n; ++lane) {
       recorders[static_cast<std::size_t>(lane)].ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -395,15 +422,45 @@ class PathTracer {
     std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
   };
 
-  /// A packet's lanes that hit smooth triangles or curved sides of the tally, in lane order, with
-  /// their entries (and a curved side's refined hit): struck together once the packet's hits are
-  /// looked up (strikePending).
-  struct PendingStrikes {
+  /// A packet's lanes that hit smooth triangles of the tally, in lane order, with their entries:
+  /// struck together once the packet's hits are looked up (strikePending).
+  struct SmoothPending {
     int count = 0;
     std::array<int, 16> lane{};
     std::array<std::size_t, 16> entry{};
-    std::array<const SurfaceHit*, 16> hit{};  // a curved side's (the packet's Refined), else null
   };
+
+  /// A curved side the tally takes: its quadric, which way its front faces, both faces' optics.
+  struct TalliedSide {
+    const AxialQuadric* side = nullptr;  // null: a disc or ring
+    double frontSign = 1.0;
+    double specularFront = 0.0, diffuseFront = 0.0, specularBack = 0.0, diffuseBack = 0.0;
+  };
+
+  /// The tallied side that lane `lane`'s hit is on, or null: a side of a curved shape fixed to the
+  /// body, without a thermal model (sides_).
+  const TalliedSide* tallySideOf(const RTCRayHit16& rh, int lane) const {
+    const unsigned geomID = rh.hit.geomID[lane];
+    if (!anySide_ || geomID >= sides_.size() || sides_[geomID].empty()) return nullptr;
+    if (scene_.hitInstance(rh.hit.instID[0][lane], geomID) != RTC_INVALID_GEOMETRY_ID) return nullptr;
+    const TalliedSide& s = sides_[geomID][rh.hit.primID[lane]];
+    return s.side ? &s : nullptr;
+  }
+
+  /// Refines and strikes together the packet's valid lanes on tallied sides (tallySideOf), into
+  /// `lanes`; sideSlot[lane] is each such lane's slot there.
+  void strikeSides(const RTCRayHit16& rh, const int* valid, const Vec3* origin, CurvedStrikeLanes& lanes, std::array<std::int8_t, 16>& sideSlot) const {
+    int n = 0;
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      const TalliedSide* s = tallySideOf(rh, lane);
+      if (!s) continue;
+      lanes.hits.set(n, *s->side, s->frontSign, origin[lane], pa_.dir, static_cast<double>(rh.ray.tfar[lane]));
+      lanes.setOptics(n, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
+      sideSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(n++);
+    }
+    if (n > 0) strikeCurvedLanes({pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}, n, lanes);
+  }
 
   /// Hits of a packet's lanes refined together before they are booked (RayScene::refineAll): those
   /// on curved shapes, whose refinement goes lane against lane. Nothing in it is set up until a
@@ -439,13 +496,13 @@ class PathTracer {
   bool curved(unsigned geomID) const { return geomID < curvedOf_.size() && curvedOf_[geomID] != 0; }
 
   /// Adds to `refined` the lanes among the first n of `rh` whose hits are on curved shapes (lane
-  /// k's ray: rayOf(k), origin and direction in B), but for those on flat parts when
-  /// `skipFlat`, and refines them together; nothing for a model without curved shapes.
-  template <class RayOf>
-  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf, bool skipFlat = false) const {
+  /// k's ray: rayOf(k), origin and direction in B), but for those skip(k) leaves out, and refines
+  /// them together; nothing for a model without curved shapes.
+  template <class RayOf, class Skip>
+  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf, Skip&& skip) const {
     if (!anyCurved_) return;
     for (int lane = 0; lane < n; ++lane)
-      if (curved(rh.hit.geomID[lane]) && !(skipFlat && scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]))) {
+      if (curved(rh.hit.geomID[lane]) && !skip(lane)) {
         const auto [origin_B, dir_B] = rayOf(lane);
         refined.add(lane, hitOf(rh, lane), origin_B, dir_B);
       }
@@ -595,7 +652,8 @@ class PathTracer {
           if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
       Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
-      refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); });
+      refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); },
+                   [](int) { return false; });
       for (int lane = 0; lane < 16; ++lane) {
         if (!packet.live[lane]) continue;
         Flight& f = packet.lanes[lane];
@@ -616,10 +674,10 @@ class PathTracer {
   /// triangle or a curved shape's disc or ring, and sets up its reflection in the lane when it is
   /// followed; if it is on a triangle of a smooth surface (facet_tally.h), leaves it in `pending`
   /// for strikePending (or strikes it at once, partials on): true. Otherwise false (the hit is the
-  /// caller's): a curved side (tallyCurvedSide), or a smooth triangle of an articulated group or
+  /// caller's): a curved side (strikeSides, tallySide), or a smooth triangle of an articulated group or
   /// of a component with a thermal model.
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3* origins, int u, int v, Accumulator& acc, Packet& packet, int lane,
-                PendingStrikes& pending) const {
+                SmoothPending& pending) const {
     // A triangle with an entry was found tallyable at its first hit; only a new one is looked at.
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
     if (!e) {
@@ -653,37 +711,37 @@ class PathTracer {
     return true;
   }
 
-  /// Tallies a primary hit of lane `lane` on a curved shape, refined as `h`: on a side fixed to
-  /// the body, into the entry of the side and the face it lights, left in `pending` for
-  /// strikePending (or struck at once, partials on); on a disc or ring, as tallyHit counts it.
-  /// True when tallied; false (the hit is the caller's) on a side of an articulated group or of a
-  /// component with a thermal model.
-  bool tallyCurvedSide(FacetTally& tally, const EmbreeHit& hit, const SurfaceHit& h, Accumulator& acc, Packet& packet, int lane,
-                       PendingStrikes& pending, const Vec3* origins) const {
-    if (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on()) return false;
-    const bool front = pa_.dir.dot(h.frontNormal_B) < 0.0;
+  /// Tallies the primary hit of lane `lane` on a curved side, refined and struck as slot k of
+  /// `sides` (strikeSides): into the entry of the side and the face it lights, its force and
+  /// torque summed there in lane order and its reflection set up (with partials on, its
+  /// derivative terms booked at once).
+  void tallySide(FacetTally& tally, const EmbreeHit& hit, const CurvedStrikeLanes& sides, int k, Accumulator& acc, Packet& packet, int lane,
+                 SmoothPending& pending, const Vec3* origins) const {
+    const bool front = sides.front[k] != 0.0;
     FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID, !front);
     if (!e) {
       if (tally.full()) {
         strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
         bookTally(tally, acc);
       }
+      SurfaceHit h;
+      h.frontNormal_B = sides.hits.normal(k);
       e = &tally.add(freshEntry(hit, origins[lane], false, &h));
     }
     ++e->count;
+    e->force_N += sides.force(k);
+    e->torque_Nm += sides.torque(k);
     if (partials_) {
-      strikeCurvedWithPartials(*e, hit, h, acc, packet, lane);
-    } else {
-      pending.lane[static_cast<std::size_t>(pending.count)] = lane;
-      pending.entry[static_cast<std::size_t>(pending.count)] = tally.indexOf(*e);
-      pending.hit[static_cast<std::size_t>(pending.count)] = &h;
-      ++pending.count;
+      const Optics& optics = optics_[static_cast<std::size_t>(e->material)];
+      const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e->material, e->otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
+                              pa_.dir, sides.kernel(k), Vec3(sides.point(k) - craft_.centerOfMass_m)};
+      bookHitPartials(hp, *partials_, craft_.materials, acc);
     }
-    return true;
+    if (e->castsReflection) castReflection(*e, sides.point(k), sides.kernel(k), sides.reflected(k), sides.reflectedPower_W[k], packet, lane);
   }
 
   /// The tally's entry for the triangle or part of `hit`, first struck by the pixel at `origin`
-  /// (refined as `*curvedSide` on a curved side). Parallel rays all strike a triangle or a disc on
+  /// (its front normal `curvedSide->frontNormal_B` on a curved side). Parallel rays all strike a triangle or a disc on
   /// the same side: the side is the triangle's; a curved side's entry is that of the face this
   /// pixel lights, whose normal (the lit one at this pixel) is not the entry's.
   FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth, const SurfaceHit* curvedSide = nullptr) const {
@@ -730,18 +788,13 @@ class PathTracer {
     return {&e.triangle, pa_.dir, e.normalLit_B, e.front, optics.specular(), optics.diffuse(), pixelPower_W_, craft_.centerOfMass_m, e.castsReflection};
   }
 
-  /// What the pixels of a curved side's entry share, for strikeCurvedLanes.
-  CurvedStrikeSetup curvedSetup(const FacetTally::Entry& e) const {
-    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
-    return {pa_.dir, e.front, optics.specular(), optics.diffuse(), pixelPower_W_, craft_.centerOfMass_m, e.castsReflection};
-  }
-
   /// Strikes the pending lanes as strike() would strike each pixel (the same refinement, kernel
-  /// normal and kernel: smooth_strikes.h, curved_strikes.h), entry by entry; sums each lane's
-  /// force and torque into its entry in lane order and sets up its reflection. The entries' power
-  /// ledgers are booked by bookTally. Leaves none pending.
-  void strikePending(FacetTally& tally, PendingStrikes& pending, const Vec3* origins, Packet& packet) const {
+  /// normal and kernel: smooth_strikes.h), entry by entry; sums each lane's force and torque into
+  /// its entry in lane order and sets up its reflection. The entries' power ledgers are booked by
+  /// bookTally. Leaves none pending.
+  void strikePending(FacetTally& tally, SmoothPending& pending, const Vec3* origins, Packet& packet) const {
     std::array<bool, 16> done{};
+    SmoothStrikeLanes lanes;
     std::array<int, 16> members{};
     for (int i = 0; i < pending.count; ++i) {
       if (done[static_cast<std::size_t>(i)]) continue;
@@ -750,51 +803,23 @@ class PathTracer {
       for (int j = i; j < pending.count; ++j) {
         if (done[static_cast<std::size_t>(j)] || pending.entry[static_cast<std::size_t>(j)] != k) continue;
         done[static_cast<std::size_t>(j)] = true;
-        members[static_cast<std::size_t>(m)] = j;
-        ++m;
+        const int lane = pending.lane[static_cast<std::size_t>(j)];
+        const Vec3& o = origins[lane];
+        lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
+        members[static_cast<std::size_t>(m++)] = lane;
       }
       FacetTally::Entry& e = tally.entry(k);
-      if (e.curvedSide) {
-        CurvedStrikeLanes lanes;
-        for (int q = 0; q < m; ++q) {
-          const SurfaceHit& h = *pending.hit[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])];
-          lanes.set(q, h.point_B, h.frontNormal_B);
-        }
-        strikeCurvedLanes(curvedSetup(e), m, lanes);
-        sumStrikes(e, m, lanes, pending, members, packet);
-      } else {
-        SmoothStrikeLanes lanes;
-        for (int q = 0; q < m; ++q) {
-          const Vec3& o = origins[pending.lane[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])]];
-          lanes.originX_B[q] = o.x(), lanes.originY_B[q] = o.y(), lanes.originZ_B[q] = o.z();
-        }
-        strikeSmoothLanes(strikeSetup(e), m, lanes);
-        sumStrikes(e, m, lanes, pending, members, packet);
+      strikeSmoothLanes(strikeSetup(e), m, lanes);
+      for (int q = 0; q < m; ++q) {
+        e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
+        e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
+        if (e.castsReflection)
+          castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), e.normalLit_B,
+                         Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
+                         members[static_cast<std::size_t>(q)]);
       }
     }
     pending.count = 0;
-  }
-
-  /// Sums the m struck lanes of entry e (pending slots members[0 .. m-1]) into it in lane order
-  /// and sets up their reflections.
-  template <class Lanes>
-  void sumStrikes(FacetTally::Entry& e, int m, const Lanes& lanes, const PendingStrikes& pending, const std::array<int, 16>& members,
-                  Packet& packet) const {
-    for (int q = 0; q < m; ++q) {
-      e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
-      e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
-      if (e.castsReflection)
-        castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), launchNormal(e, lanes, q),
-                       Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
-                       pending.lane[static_cast<std::size_t>(members[static_cast<std::size_t>(q)])]);
-    }
-  }
-
-  /// The normal a struck lane's reflection is launched along: a smooth triangle's own lit normal;
-  /// a curved side's lit normal at the lane's hit.
-  static Vec3 launchNormal(const FacetTally::Entry& e, const SmoothStrikeLanes&, int) { return e.normalLit_B; }
-  static Vec3 launchNormal(const FacetTally::Entry&, const CurvedStrikeLanes& lanes, int q) {
-    return {lanes.kernelX_B[q], lanes.kernelY_B[q], lanes.kernelZ_B[q]};
   }
 
   /// One pixel's hit on a smooth triangle of the tally with partials on: struck at once (its
@@ -814,24 +839,6 @@ class PathTracer {
     if (e.castsReflection)
       castReflection(e, point_B, e.normalLit_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W,
                      packet, lane);
-  }
-
-  /// One pixel's hit on a curved side of the tally with partials on (refined as `h`): struck at
-  /// once, as one lane of strikeCurvedLanes, its force and torque summed into the entry.
-  void strikeCurvedWithPartials(FacetTally::Entry& e, const EmbreeHit& hit, const SurfaceHit& h, Accumulator& acc, Packet& packet, int lane) const {
-    CurvedStrikeLanes one;
-    one.set(0, h.point_B, h.frontNormal_B);
-    strikeCurvedLanes(curvedSetup(e), 1, one);
-    e.force_N += Vec3(one.forceX_N[0], one.forceY_N[0], one.forceZ_N[0]);
-    e.torque_Nm += Vec3(one.torqueX_Nm[0], one.torqueY_Nm[0], one.torqueZ_Nm[0]);
-    const Optics& optics = optics_[static_cast<std::size_t>(e.material)];
-    const Vec3 normalLit_B(one.kernelX_B[0], one.kernelY_B[0], one.kernelZ_B[0]);
-    const HitForPartials hp{pixelPower_W_, nullptr, 0, &optics, e.material, e.otherMaterial, hit.geomID, &craft_.components[hit.geomID].thermal,
-                            pa_.dir, normalLit_B, Vec3(h.point_B - craft_.centerOfMass_m)};
-    bookHitPartials(hp, *partials_, craft_.materials, acc);
-    if (e.castsReflection)
-      castReflection(e, h.point_B, normalLit_B, Vec3(one.reflectedX_B[0], one.reflectedY_B[0], one.reflectedZ_B[0]), one.reflectedPower_W, packet,
-                     lane);
   }
 
   /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at
@@ -898,6 +905,8 @@ class PathTracer {
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)
+  std::vector<std::vector<TalliedSide>> sides_;  // per component, per part: the sides the tally takes (tallySideOf)
+  bool anySide_ = false;
 };
 
 }  // namespace pixsrp::detail

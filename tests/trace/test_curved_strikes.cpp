@@ -1,10 +1,12 @@
-// The facet tally strikes a packet's pixels on one face of a curved side lane against lane
-// (src/trace/curved_strikes.h). Each lane must be what PathTracer::strike gives one pixel whose
-// hit RayScene refined, bit for bit: the lit face's normal, the kernel (interact) and the torque
-// about the centre of mass. Whichever build of the lanes the processor runs (AVX2 or not), no
-// product or sum may be fused or reordered.
+// The facet tally refines and strikes a packet's primary hits on curved sides lane against lane
+// (src/trace/curved_strikes.h). Each lane must be, bit for bit, what one pixel gets on its own:
+// RayScene::refine's root and front normal (axial_quadric.h's arithmetic: QuadricLanes.* hold the
+// lanes to it), the hit point origin + t dir, PathTracer::strike's lit face and that face's
+// optics, the kernel (interact) and the torque about the centre of mass. Whichever build of the
+// lanes the processor runs (AVX2 or not), no product or sum may be fused or reordered.
 #include <random>
 
+#include "geometry/shapes/axial_quadric.h"
 #include "pixsrp/trace/optics.h"
 #include "test_util.h"
 #include "trace/curved_strikes.h"
@@ -12,6 +14,7 @@
 namespace pixsrp::test {
 namespace {
 
+using detail::AxialQuadric;
 using detail::CurvedStrikeLanes;
 using detail::CurvedStrikeSetup;
 
@@ -20,63 +23,92 @@ Vec3 randomUnit(std::mt19937_64& rng) {
   return Vec3(g(rng), g(rng), g(rng)).normalized();
 }
 
+/// A side of each kind (cylinder, cone, dish, sphere), placed at random.
+AxialQuadric randomSide(std::mt19937_64& rng, int kind) {
+  std::uniform_real_distribution<double> x(-1.0, 1.0), size(0.2, 2.0);
+  AxialQuadric q;
+  q.origin = Vec3(x(rng), x(rng), x(rng));
+  q.axis = randomUnit(rng);
+  const double r = size(rng), h = size(rng), k = r / h;
+  switch (kind) {
+    case 0: q.c0 = r * r, q.zMin = 0.0, q.zMax = h; break;
+    case 1: q.c0 = k * k * h * h, q.c1 = -2.0 * k * k * h, q.c2 = k * k, q.zMin = 0.0, q.zMax = h; break;
+    case 2: q.c1 = r * r / h, q.zMin = 0.0, q.zMax = h; break;
+    default: q.c0 = r * r, q.c2 = -1.0; break;
+  }
+  return q;
+}
+
 struct OnePixel {
-  Vec3 force_N, torque_Nm, reflected_B, normalLit_B;
+  double t;
+  Vec3 point_B, normalLit_B, force_N, torque_Nm, reflected_B;
+  bool front;
 };
 
-/// One pixel struck the way PathTracer::strike strikes a hit on a curved side.
-OnePixel strikeOne(const CurvedStrikeSetup& s, const Optics& optics, const Vec3& point_B, const Vec3& frontNormal_B) {
-  const bool front = s.dir_B.dot(frontNormal_B) < 0.0;
-  const Vec3 normalLit = front ? frontNormal_B : Vec3(-frontNormal_B);
-  const Interaction out = interact(optics, normalLit, s.dir_B, s.power_W);
-  return {out.force_N, (point_B - s.centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), normalLit};
+/// One pixel refined as RayScene::refine refines a side and struck as PathTracer::strike strikes it.
+OnePixel strikeOne(const CurvedStrikeSetup& s, const AxialQuadric& q, double frontSign, const Vec3& origin, double hint, const Optics& front,
+                   const Optics& back) {
+  const double t = detail::refineHit(q, origin, s.dir_B, hint);
+  const Vec3 point = origin + t * s.dir_B;
+  const Vec3 frontNormal = frontSign * detail::outwardNormal(q, point);
+  const bool lit = s.dir_B.dot(frontNormal) < 0.0;
+  const Vec3 normalLit = lit ? frontNormal : Vec3(-frontNormal);
+  const Interaction out = interact(lit ? front : back, normalLit, s.dir_B, s.power_W);
+  return {t, point, normalLit, out.force_N, (point - s.centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
 }
 
 TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
   std::mt19937_64 rng(20261222);
-  std::uniform_real_distribution<double> x(-2.0, 2.0), unit(0.0, 1.0);
-  int lanesChecked = 0, grazing = 0;
-  for (int trial = 0; trial < 600; ++trial) {
+  std::uniform_real_distribution<double> x(-2.0, 2.0), unit(0.0, 1.0), noise(-1e-4, 1e-4);
+  int lanesChecked = 0, backLit = 0;
+  for (int trial = 0; trial < 500; ++trial) {
     const Vec3 dir = randomUnit(rng);
-    const bool front = trial % 2 == 0;
-    Optics optics;
-    optics.reflectivity = unit(rng);
-    optics.specularity = trial % 7 == 0 ? 0.0 : unit(rng);
-    const CurvedStrikeSetup setup{dir, front, optics.specular(), optics.diffuse(), 1361.0 * 4e-6 * (1.0 + unit(rng)),
-                                  Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
+    const CurvedStrikeSetup setup{dir, 1361.0 * 4e-6 * (1.0 + unit(rng)), Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
     const int n = 1 + trial % 16;
     CurvedStrikeLanes lanes;
-    std::vector<Vec3> points, normals;
+    struct Lane {
+      AxialQuadric q;
+      double sign, hint;
+      Vec3 origin;
+      Optics front, back;
+    };
+    std::vector<Lane> in;
     for (int k = 0; k < n; ++k) {
-      // A front normal on the side of the face this entry is of; every fifth trial's lanes
-      // nearly grazing (the cosine of incidence a few bits from zero).
-      Vec3 normal = randomUnit(rng);
-      if (trial % 5 == 0) normal = (normal - normal.dot(dir) * dir + 1e-15 * unit(rng) * (front ? -dir : dir)).normalized();
-      if ((dir.dot(normal) < 0.0) != front) normal = -normal;
-      if (std::abs(dir.dot(normal)) < 1e-12) ++grazing;
-      points.push_back(Vec3(x(rng), x(rng), x(rng)));
-      normals.push_back(normal);
-      lanes.set(k, points.back(), normal);
+      Lane l;
+      l.q = randomSide(rng, (trial + k) % 4);
+      l.sign = k % 2 == 0 ? 1.0 : -1.0;
+      l.origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * dir;
+      l.front.reflectivity = unit(rng), l.front.specularity = k % 5 == 0 ? 0.0 : unit(rng);
+      l.back.reflectivity = unit(rng), l.back.specularity = unit(rng);
+      // Embree's float t: a root in float, nudged (or nowhere near one, a ray that missed by a hair).
+      const auto k2 = l.q.along(l.origin, dir);
+      const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
+      l.hint = roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+      lanes.hits.set(k, l.q, l.sign, l.origin, dir, l.hint);
+      lanes.setOptics(k, l.front.specular(), l.front.diffuse(), l.back.specular(), l.back.diffuse());
+      in.push_back(l);
     }
     detail::strikeCurvedLanes(setup, n, lanes);
-    EXPECT_EQ(lanes.reflectedPower_W, setup.power_W * optics.specular());
     for (int k = 0; k < n; ++k) {
-      const std::size_t i = static_cast<std::size_t>(k);
-      if ((dir.dot(normals[i]) < 0.0) != front) continue;  // (a grazing normal rounded to the other face)
-      const OnePixel one = strikeOne(setup, optics, points[i], normals[i]);
+      const Lane& l = in[static_cast<std::size_t>(k)];
+      const OnePixel one = strikeOne(setup, l.q, l.sign, l.origin, l.hint, l.front, l.back);
       SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
-      EXPECT_EQ(Vec3(lanes.pointX_B[k], lanes.pointY_B[k], lanes.pointZ_B[k]), points[i]);
-      EXPECT_EQ(Vec3(lanes.forceX_N[k], lanes.forceY_N[k], lanes.forceZ_N[k]), one.force_N);
-      EXPECT_EQ(Vec3(lanes.torqueX_Nm[k], lanes.torqueY_Nm[k], lanes.torqueZ_Nm[k]), one.torque_Nm);
-      EXPECT_EQ(Vec3(lanes.kernelX_B[k], lanes.kernelY_B[k], lanes.kernelZ_B[k]), one.normalLit_B);
+      EXPECT_EQ(lanes.hits.t[k], one.t);
+      EXPECT_EQ(lanes.point(k), one.point_B);
+      EXPECT_EQ(lanes.front[k] != 0.0, one.front);
+      EXPECT_EQ(lanes.kernel(k), one.normalLit_B);
+      EXPECT_EQ(lanes.force(k), one.force_N);
+      EXPECT_EQ(lanes.torque(k), one.torque_Nm);
+      EXPECT_EQ(lanes.reflectedPower_W[k], setup.power_W * (one.front ? l.front : l.back).specular());
       if (setup.reflects) {
-        EXPECT_EQ(Vec3(lanes.reflectedX_B[k], lanes.reflectedY_B[k], lanes.reflectedZ_B[k]), one.reflected_B);
+        EXPECT_EQ(lanes.reflected(k), one.reflected_B);
       }
+      backLit += one.front ? 0 : 1;
       ++lanesChecked;
     }
   }
   EXPECT_GT(lanesChecked, 4000);
-  EXPECT_GT(grazing, 100);
+  EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
 }
 
 }  // namespace

@@ -57,10 +57,11 @@ class PathTracer {
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {
     for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
-    // The curved sides the tally takes (tallySideOf): those of components without a thermal model.
+    // The curved sides the tally takes (tallySideOf): those of components fixed to the body
+    // without a thermal model.
     sides_.resize(outlines.size());
     for (std::size_t c = 0; c < outlines.size(); ++c) {
-      if (!curvedOf_[c] || craft_.components[c].thermal.on()) continue;
+      if (!curvedOf_[c] || craft_.components[c].thermal.on() || craft_.components[c].articulation >= 0) continue;
       const auto& parts = scene_.parts(static_cast<unsigned>(c));
       for (std::size_t k = 0; k < parts.size(); ++k) {
         const auto* side = std::get_if<AxialQuadric>(&parts[k].surface);
@@ -72,7 +73,6 @@ class PathTracer {
         const Optics& front = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), true))];
         const Optics& back = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), false))];
         sides_[c].push_back({side, parts[k].frontSign, front.specular(), front.diffuse(), back.specular(), back.diffuse()});
-        anySide_ = true;
       }
     }
   }
@@ -134,16 +134,25 @@ class PathTracer {
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
     const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
-    // A tally's hits on curved sides refined and struck together (sides); the other hits on
-    // curved shapes refined together (but for a tally's discs and rings, counted as flat
-    // triangles are); the rest as they are booked.
+    // The hits on curved shapes, in one pass over the lanes: a tally's on curved sides refined and
+    // struck together (sides, sideSlot[lane] a lane's slot there); its discs and rings counted as
+    // flat triangles are; the others refined together (refined). The rest as they are booked.
     CurvedStrikeLanes sides;
     std::array<std::int8_t, 16> sideSlot;
     sideSlot.fill(-1);
-    if (tally) strikeSides(rh, valid, origin, sides, sideSlot);
+    int sideCount = 0;
     Refined refined;
-    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); },
-                 [&](int lane) { return tally && (sideSlot[lane] >= 0 || scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane])); });
+    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, [&](int lane) {
+      if (!tally) return false;
+      if (const TalliedSide* s = tallySideOf(rh, lane)) {
+        sides.hits.set(sideCount, *s->side, s->frontSign, origin[lane], pa_.dir, static_cast<double>(rh.ray.tfar[lane]));
+        sides.setOptics(sideCount, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
+        sideSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(sideCount++);
+        return true;
+      }
+      return scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]);
+    });
+    if (sideCount > 0) strikeCurvedLanes({pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}, sideCount, sides);
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
@@ -437,29 +446,13 @@ class PathTracer {
     double specularFront = 0.0, diffuseFront = 0.0, specularBack = 0.0, diffuseBack = 0.0;
   };
 
-  /// The tallied side that lane `lane`'s hit is on, or null: a side of a curved shape fixed to the
-  /// body, without a thermal model (sides_).
+  /// The tallied side that lane `lane`'s hit (on a curved shape) is on, or null: a side of a
+  /// curved shape fixed to the body, without a thermal model (sides_).
   const TalliedSide* tallySideOf(const RTCRayHit16& rh, int lane) const {
-    const unsigned geomID = rh.hit.geomID[lane];
-    if (!anySide_ || geomID >= sides_.size() || sides_[geomID].empty()) return nullptr;
-    if (scene_.hitInstance(rh.hit.instID[0][lane], geomID) != RTC_INVALID_GEOMETRY_ID) return nullptr;
-    const TalliedSide& s = sides_[geomID][rh.hit.primID[lane]];
+    const std::vector<TalliedSide>& parts = sides_[rh.hit.geomID[lane]];
+    if (parts.empty()) return nullptr;
+    const TalliedSide& s = parts[rh.hit.primID[lane]];
     return s.side ? &s : nullptr;
-  }
-
-  /// Refines and strikes together the packet's valid lanes on tallied sides (tallySideOf), into
-  /// `lanes`; sideSlot[lane] is each such lane's slot there.
-  void strikeSides(const RTCRayHit16& rh, const int* valid, const Vec3* origin, CurvedStrikeLanes& lanes, std::array<std::int8_t, 16>& sideSlot) const {
-    int n = 0;
-    for (int lane = 0; lane < 16; ++lane) {
-      if (!valid[lane]) continue;
-      const TalliedSide* s = tallySideOf(rh, lane);
-      if (!s) continue;
-      lanes.hits.set(n, *s->side, s->frontSign, origin[lane], pa_.dir, static_cast<double>(rh.ray.tfar[lane]));
-      lanes.setOptics(n, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
-      sideSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(n++);
-    }
-    if (n > 0) strikeCurvedLanes({pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}, n, lanes);
   }
 
   /// Hits of a packet's lanes refined together before they are booked (RayScene::refineAll): those
@@ -496,13 +489,14 @@ class PathTracer {
   bool curved(unsigned geomID) const { return geomID < curvedOf_.size() && curvedOf_[geomID] != 0; }
 
   /// Adds to `refined` the lanes among the first n of `rh` whose hits are on curved shapes (lane
-  /// k's ray: rayOf(k), origin and direction in B), but for those skip(k) leaves out, and refines
-  /// them together; nothing for a model without curved shapes.
-  template <class RayOf, class Skip>
-  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf, Skip&& skip) const {
+  /// k's ray: rayOf(k), origin and direction in B), but for those the caller claims (claim(k),
+  /// asked of each such lane in lane order, true when the caller takes it), and refines them
+  /// together; nothing for a model without curved shapes.
+  template <class RayOf, class Claim>
+  void refineCurved(const RTCRayHit16& rh, int n, Refined& refined, RayOf&& rayOf, Claim&& claim) const {
     if (!anyCurved_) return;
     for (int lane = 0; lane < n; ++lane)
-      if (curved(rh.hit.geomID[lane]) && !skip(lane)) {
+      if (curved(rh.hit.geomID[lane]) && !claim(lane)) {
         const auto [origin_B, dir_B] = rayOf(lane);
         refined.add(lane, hitOf(rh, lane), origin_B, dir_B);
       }
@@ -674,7 +668,7 @@ class PathTracer {
   /// triangle or a curved shape's disc or ring, and sets up its reflection in the lane when it is
   /// followed; if it is on a triangle of a smooth surface (facet_tally.h), leaves it in `pending`
   /// for strikePending (or strikes it at once, partials on): true. Otherwise false (the hit is the
-  /// caller's): a curved side (strikeSides, tallySide), or a smooth triangle of an articulated group or
+  /// caller's): a curved side (tallySide), or a smooth triangle of an articulated group or
   /// of a component with a thermal model.
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3* origins, int u, int v, Accumulator& acc, Packet& packet, int lane,
                 SmoothPending& pending) const {
@@ -712,7 +706,7 @@ class PathTracer {
   }
 
   /// Tallies the primary hit of lane `lane` on a curved side, refined and struck as slot k of
-  /// `sides` (strikeSides): into the entry of the side and the face it lights, its force and
+  /// `sides` (tracePacket): into the entry of the side and the face it lights, its force and
   /// torque summed there in lane order and its reflection set up (with partials on, its
   /// derivative terms booked at once).
   void tallySide(FacetTally& tally, const EmbreeHit& hit, const CurvedStrikeLanes& sides, int k, Accumulator& acc, Packet& packet, int lane,
@@ -906,7 +900,6 @@ class PathTracer {
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)
   std::vector<std::vector<TalliedSide>> sides_;  // per component, per part: the sides the tally takes (tallySideOf)
-  bool anySide_ = false;
 };
 
 }  // namespace pixsrp::detail

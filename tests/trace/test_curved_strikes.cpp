@@ -8,6 +8,7 @@
 
 #include "geometry/shapes/axial_quadric.h"
 #include "pixsrp/trace/optics.h"
+#include "lane_test_util.h"
 #include "test_util.h"
 #include "trace/curved_strikes.h"
 
@@ -17,27 +18,6 @@ namespace {
 using detail::AxialQuadric;
 using detail::CurvedStrikeLanes;
 using detail::CurvedStrikeSetup;
-
-Vec3 randomUnit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
-}
-
-/// A side of each kind (cylinder, cone, dish, sphere), placed at random.
-AxialQuadric randomSide(std::mt19937_64& rng, int kind) {
-  std::uniform_real_distribution<double> x(-1.0, 1.0), size(0.2, 2.0);
-  AxialQuadric q;
-  q.origin = Vec3(x(rng), x(rng), x(rng));
-  q.axis = randomUnit(rng);
-  const double r = size(rng), h = size(rng), k = r / h;
-  switch (kind) {
-    case 0: q.c0 = r * r, q.zMin = 0.0, q.zMax = h; break;
-    case 1: q.c0 = k * k * h * h, q.c1 = -2.0 * k * k * h, q.c2 = k * k, q.zMin = 0.0, q.zMax = h; break;
-    case 2: q.c1 = r * r / h, q.zMin = 0.0, q.zMax = h; break;
-    default: q.c0 = r * r, q.c2 = -1.0; break;
-  }
-  return q;
-}
 
 struct OnePixel {
   double t;

@@ -7,6 +7,7 @@
 
 #include "pixsrp/constants.h"
 #include "pixsrp/trace/optics.h"
+#include "lane_test_util.h"
 #include "test_util.h"
 #include "trace/embree_scene.h"
 #include "trace/smooth_strikes.h"
@@ -17,11 +18,6 @@ namespace {
 using detail::SmoothStrikeLanes;
 using detail::SmoothStrikeSetup;
 using detail::SmoothTriangle;
-
-Vec3 randomUnit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
-}
 
 /// A triangle (a, b, c) with corner normals within about 40 deg of its own, some of them turned
 /// past the grazing direction so that both kernel normals occur.

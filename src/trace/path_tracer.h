@@ -61,7 +61,8 @@ class PathTracer {
     // without a thermal model.
     sides_.resize(outlines.size());
     for (std::size_t c = 0; c < outlines.size(); ++c) {
-      if (!curvedOf_[c] || craft_.components[c].thermal.on() || craft_.components[c].articulation >= 0) continue;
+      const Component& component = craft_.components[c];
+      if (!curvedOf_[c] || component.thermal.on() || component.articulation >= 0) continue;
       const auto& parts = scene_.parts(static_cast<unsigned>(c));
       for (std::size_t k = 0; k < parts.size(); ++k) {
         const auto* side = std::get_if<AxialQuadric>(&parts[k].surface);
@@ -69,7 +70,6 @@ class PathTracer {
           sides_[c].push_back({});
           continue;
         }
-        const Component& component = craft_.components[c];
         const Optics& front = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), true))];
         const Optics& back = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), false))];
         sides_[c].push_back({side, parts[k].frontSign, front.specular(), front.diffuse(), back.specular(), back.diffuse()});
@@ -718,9 +718,8 @@ class PathTracer {
         strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
         bookTally(tally, acc);
       }
-      SurfaceHit h;
-      h.frontNormal_B = sides.hits.normal(k);
-      e = &tally.add(freshEntry(hit, origins[lane], false, &h));
+      const Vec3 frontNormal_B = sides.hits.normal(k);
+      e = &tally.add(freshEntry(hit, origins[lane], false, &frontNormal_B));
     }
     ++e->count;
     e->force_N += sides.force(k);
@@ -735,17 +734,18 @@ class PathTracer {
   }
 
   /// The tally's entry for the triangle or part of `hit`, first struck by the pixel at `origin`
-  /// (its front normal `curvedSide->frontNormal_B` on a curved side). Parallel rays all strike a triangle or a disc on
-  /// the same side: the side is the triangle's; a curved side's entry is that of the face this
-  /// pixel lights, whose normal (the lit one at this pixel) is not the entry's.
-  FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth, const SurfaceHit* curvedSide = nullptr) const {
+  /// (on a curved side, `sideFrontNormal_B` is the side's front normal at that pixel's hit; null
+  /// otherwise). Parallel rays all strike a triangle or a disc on the same side: the side is the
+  /// triangle's; a curved side's entry is that of the face this pixel lights, whose normal (the lit
+  /// one at this pixel) is not the entry's.
+  FacetTally::Entry freshEntry(const EmbreeHit& hit, const Vec3& origin, bool smooth, const Vec3* sideFrontNormal_B = nullptr) const {
     FacetTally::Entry fresh;
     fresh.instID = hit.instID, fresh.geomID = hit.geomID, fresh.primID = hit.primID;
     fresh.smooth = smooth;
-    fresh.curvedSide = curvedSide != nullptr;
+    fresh.curvedSide = sideFrontNormal_B != nullptr;
     Vec3 frontNormal_B;
-    if (curvedSide) {
-      frontNormal_B = curvedSide->frontNormal_B;
+    if (sideFrontNormal_B) {
+      frontNormal_B = *sideFrontNormal_B;
     } else if (smooth) {
       fresh.triangle = scene_.smoothTriangle(hit.geomID, hit.primID);
       frontNormal_B = fresh.triangle.plane.normal;

@@ -66,7 +66,7 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
       const int u1 = std::min(u0 + kBlock, pa.countU), v1 = std::min(v0 + kBlock, pa.countV);
       for (int pv = v0; pv < v1; pv += 4)
         for (int pu = u0; pu < u1; pu += 4) {
-          detail::fillPrimaryPacket(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
+          detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
           rtcIntersect16(valid, scene.top(), &context, &rh);
           for (int lane = 0; lane < 16; ++lane) {
             if (!valid[lane]) continue;

@@ -30,6 +30,7 @@ add_executable(pixsrp_tests
   trace/test_facet_tally.cpp
   trace/test_smooth_strikes.cpp
   trace/test_curved_strikes.cpp
+  trace/test_primary_lanes.cpp
   trace/test_diffuse.cpp
   trace/test_curved_scene.cpp
   trace/test_edge_cases.cpp

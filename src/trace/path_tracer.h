@@ -17,6 +17,7 @@
 #include "trace/facet_tally.h"
 #include "trace/outline.h"
 #include "trace/path_partials.h"
+#include "trace/primary_lanes.h"
 #include "trace/primary_packet.h"
 #include "trace/random.h"
 #include "trace/ray_log.h"

@@ -1,7 +1,7 @@
 #pragma once
-// Packets of 16 rays (internal): the lanes of any packet, the 4 x 4-pixel packet shared by the tracer and
-// the bench's bare-Embree baseline, so that both cast exactly the same rays, and the packets of
-// sample points of the adaptive array.
+// Packets of 16 rays (internal): the lanes of any packet, the 4 x 4-pixel packet filled lane by lane
+// (the benches' plain loop; the tracer's own fill, primary_lanes.h, casts the same rays to the
+// bit), and the packets of sample points of the adaptive array.
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -48,10 +48,9 @@ inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, const V
   for (int lane = 0; lane < 16; ++lane) setLane(rh, lane, origin[lane] - sceneOrigin_B, pa.dir);
 }
 
-/// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3); pixels at or beyond
-/// (u1, v1) are invalid lanes.
-/// `origin` receives the lanes' origins in B.
-inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh,
+/// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3), one lane after the
+/// other; pixels at or beyond (u1, v1) are invalid lanes. `origin` receives the lanes' origins in B.
+inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh,
                               Vec3* origin) {
   for (int lane = 0; lane < 16; ++lane) {
     const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
@@ -63,9 +62,9 @@ inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int 
     if (!valid[lane]) disableLane(rh, lane);
 }
 
-inline void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
+inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
   Vec3 origin[16];
-  fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
+  fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
 }
 
 }  // namespace pixsrp::detail

@@ -436,8 +436,8 @@ class PathTracer {
   /// struck together once the packet's hits are looked up (strikePending).
   struct SmoothPending {
     int count = 0;
-    std::array<int, 16> lane{};
-    std::array<std::size_t, 16> entry{};
+    std::array<int, 16> lane;  // (the first `count` set; not cleared for every packet)
+    std::array<std::size_t, 16> entry;
   };
 
   /// A curved side the tally takes: its quadric, which way its front faces, both faces' optics.
@@ -635,12 +635,13 @@ class PathTracer {
         }
         valid[lane] = packet.live[lane] ? -1 : 0;
         if (!packet.live[lane]) {
-          disableLane(rh, lane);
+          setLaneRay(rh, lane, Vec3::Zero(), Vec3::UnitZ());  // (disableLane's ray)
           continue;
         }
         ++liveCount;
-        setLane(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
+        setLaneRay(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
+      finishLanes(valid, rh);  // (the lanes' other fields, by their valid flags)
       if (liveCount == 0) return;
       if (SecondaryRayLog* log = secondaryRayLog.load(std::memory_order_relaxed))  // (the benches' yardstick only)
         for (int lane = 0; lane < 16; ++lane)

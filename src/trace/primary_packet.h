@@ -13,14 +13,19 @@ namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
 
-/// Lane `lane` of `rh`: a ray from `origin` along `dir`, nothing hit yet.
-inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
+/// The origin and direction of lane `lane` of `rh`, rounded to float.
+inline void setLaneRay(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
   rh.ray.org_x[lane] = static_cast<float>(origin.x());
   rh.ray.org_y[lane] = static_cast<float>(origin.y());
   rh.ray.org_z[lane] = static_cast<float>(origin.z());
   rh.ray.dir_x[lane] = static_cast<float>(dir.x());
   rh.ray.dir_y[lane] = static_cast<float>(dir.y());
   rh.ray.dir_z[lane] = static_cast<float>(dir.z());
+}
+
+/// Lane `lane` of `rh`: a ray from `origin` along `dir`, nothing hit yet.
+inline void setLane(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
+  setLaneRay(rh, lane, origin, dir);
   rh.ray.tnear[lane] = 0.0f;
   rh.ray.tfar[lane] = INFINITY;
   rh.ray.time[lane] = 0.0f;
@@ -40,6 +45,23 @@ inline void disableLane(RTCRayHit16& rh, int lane) {
   rh.ray.tnear[lane] = 1.0f;
   rh.ray.tfar[lane] = 0.0f;
   rh.ray.mask[lane] = 0u;
+}
+
+/// The fields of every lane of `rh` but its origin and direction, by its valid flag: setLane's
+/// for a valid lane, disableLane's for another (whose origin and direction the caller sets, with
+/// setLaneRay, to zero and +Z). Field after field over the 16 lanes, which the compiler does several at a time.
+inline void finishLanes(const int* valid, RTCRayHit16& rh) {
+  for (int lane = 0; lane < 16; ++lane) {
+    const bool in = valid[lane] != 0;
+    rh.ray.tnear[lane] = in ? 0.0f : 1.0f;
+    rh.ray.tfar[lane] = in ? INFINITY : 0.0f;
+    rh.ray.time[lane] = 0.0f;
+    rh.ray.mask[lane] = in ? 0xFFFFFFFFu : 0u;
+    rh.ray.id[lane] = static_cast<unsigned>(lane);
+    rh.ray.flags[lane] = 0;
+    rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+  }
 }
 
 /// Fills `rh` with rays along the array's direction from origin[0 .. 15] (in B), given to Embree

@@ -2,7 +2,9 @@
 // (coherent rtcIntersect16 over the whole pixel array of the projected bounding box, no force
 // kernel) and against a plain loop (plain_loop.h: a flat scene without robust mode) over the
 // rectangle, over the uniform array's own rays, over the mirror reflections of those rays and
-// over the tracer's own secondary rays (recorded, trace/ray_log.h), incoherent: rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
+// over the tracer's own secondary rays (recorded, trace/ray_log.h), incoherent; and bare Embree
+// (the tracer's own robust scene) over the uniform array's rays and the tracer's secondary rays,
+// the floor under the tracer's ratios: rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
 // (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive
 // one; then the ratios of docs/speed.md. Prints figures; asserts nothing but that the tracer on
 // 1 and 2 threads sees the same primary hits (the plain loop, without robust mode, may not).
@@ -95,14 +97,14 @@ int benchModel(const std::string& path, double pitch_m) {
   fmt::print("  {:<34} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
              "Mrays/s", "s/dir", "fill", "1->2");
   bool agree = true;
-  enum class Kind { Bare, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, BareTracerSecondaries, Tracer };
+  enum class Kind { Bare, BareTight, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, BareTracerSecondaries, Tracer };
   struct Run {
     const char* name;
     Kind kind;
     bool adaptive;
     int bounces;
   };
-  Figures figures[10][2];
+  Figures figures[11][2];
   const Run runs[] = {{"bare Embree, rectangle", Kind::Bare, false, 0},
                       {"plain loop, rectangle", Kind::PlainRectangle, false, 0},
                       {"plain loop, uniform array's rays", Kind::PlainTight, false, 0},
@@ -112,7 +114,8 @@ int benchModel(const std::string& path, double pitch_m) {
                       {"adaptive, primary (0 bounces)", Kind::Tracer, true, 0},
                       {"adaptive, 3 bounces", Kind::Tracer, true, 3},
                       {"plain loop, tracer's secondaries (incoh.)", Kind::PlainTracerSecondaries, false, 0},
-                      {"bare Embree, tracer's secondaries (incoh.)", Kind::BareTracerSecondaries, false, 0}};
+                      {"bare Embree, tracer's secondaries (incoh.)", Kind::BareTracerSecondaries, false, 0},
+                      {"bare Embree, uniform array's rays", Kind::BareTight, false, 0}};
   std::vector<std::vector<float>> reflections(suns.size());
   for (std::size_t d = 0; d < suns.size(); ++d) reflections[d] = plain[d]->primary(true, 1, true).reflected;
   // The very rays the tracer casts after the primary ones (uniform array, 3 bounces), recorded
@@ -140,6 +143,12 @@ int benchModel(const std::string& path, double pitch_m) {
           f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, [](int, const RTCRayHit16&, int) {}).hits;
           f.seconds += seconds(t1);
           f.rays += pa.size(), f.primaryRays += pa.size();
+        } else if (run.kind == Kind::BareTight) {  // the plain loop's cast, in the tracer's own scene
+          bare.setPose(poseFor(craft, sun));
+          const auto t1 = Clock::now();
+          const auto cast = bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
+          f.seconds += seconds(t1);
+          f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
         } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {
           const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
           f.seconds += seconds(t0);
@@ -183,12 +192,18 @@ int benchModel(const std::string& path, double pitch_m) {
     return static_cast<double>(primary ? f.primaryRays : f.rays) / f.seconds;
   };
   const Figures &plainTight = figures[2][1], &plainRefl = figures[3][1], &uni0 = figures[4][1], &uni3 = figures[5][1],
-                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1], &bareSame = figures[9][1];
+                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1], &bareSame = figures[9][1],
+                &bareTight = figures[10][1];
   const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
   const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
   fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); primary hits: tracer {} / "
              "plain loop {}\n",
              rate(uni0, true) / rate(plainTight, true), uni0.primaryHits, plainTight.primaryHits);
+  // The floor under that ratio: the same rays, filled as the plain loop fills them, in the
+  // tracer's own scene (robust mode, articulations as the tracer has them) with no work at a hit.
+  fmt::print("  2 threads: the same primary rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the "
+             "uniform primary pass at {:.2f}x that\n",
+             rate(bareTight, true) / rate(plainTight, true), rate(uni0, true) / rate(bareTight, true));
   // (The plain loop reflects only its hits on triangles: a model of curved shapes alone has none.)
   const std::string onReflections =
       plainRefl.rays ? fmt::format("{:.2f}x", secondaryRate / rate(plainRefl, false)) : std::string("- (none: no hits on triangles)");

@@ -128,6 +128,8 @@ class PlainScene {
     footprint_ = std::make_unique<detail::Footprint>(outlines_, tracers.bodyFromComponent(), posed, pa_, false);
   }
   const PixelArray& pixelArray() const { return pa_; }
+  /// The 64 x 64-pixel blocks the tracer's uniform array casts.
+  const detail::Footprint& footprint() const { return *footprint_; }
   const detail::RayScene& scene() const { return scene_; }
 
   struct Cast {

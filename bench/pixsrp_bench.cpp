@@ -146,7 +146,8 @@ int benchModel(const std::string& path, double pitch_m) {
         } else if (run.kind == Kind::BareTight) {  // the plain loop's cast, in the tracer's own scene
           bare.setPose(poseFor(craft, sun));
           const auto t1 = Clock::now();
-          const auto cast = bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
+          const auto cast =
+              bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
           f.seconds += seconds(t1);
           f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
         } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {

@@ -69,11 +69,11 @@ add_library(pixsrp::pixsrp ALIAS pixsrp)
 # curved shapes' intersections it is forced. The arithmetic is the same (no FMA in this target),
 # so are the results, to the bit.
 set_source_files_properties(${PIXSRP_TRACE_SOURCES} ${PIXSRP_SHAPE_SOURCES} PROPERTIES COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
-# The lanes (trace/smooth_strikes.cpp, curved_strikes.cpp, primary_lanes.cpp, geometry/shapes/quadric_lanes.cpp) vectorise only where
-# the compiler may take a square root without setting errno, evaluate both arms of a select and
-# assume the default rounding (CGAL's target asks for -frounding-math; the tracer never changes
-# the rounding mode): none changes a result's bits. Out of link-time optimisation, which would
-# compile them with the library's options.
+# The lanes (trace/smooth_strikes.cpp, curved_strikes.cpp, primary_lanes.cpp,
+# geometry/shapes/quadric_lanes.cpp) vectorise only where the compiler may take a square root
+# without setting errno, evaluate both arms of a select and assume the default rounding (CGAL's
+# target asks for -frounding-math; the tracer never changes the rounding mode): none changes a
+# result's bits. Out of link-time optimisation, which would compile them with the library's options.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(trace/smooth_strikes.cpp trace/curved_strikes.cpp trace/primary_lanes.cpp geometry/shapes/quadric_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math;-fno-lto")
 endif()

@@ -49,7 +49,8 @@ inline void disableLane(RTCRayHit16& rh, int lane) {
 
 /// The fields of every lane of `rh` but its origin and direction, by its valid flag: setLane's
 /// for a valid lane, disableLane's for another (whose origin and direction the caller sets, with
-/// setLaneRay, to zero and +Z). Field after field over the 16 lanes, which the compiler does several at a time.
+/// setLaneRay, to zero and +Z). Field after field over the 16 lanes, which the compiler does
+/// several at a time.
 inline void finishLanes(const int* valid, RTCRayHit16& rh) {
   for (int lane = 0; lane < 16; ++lane) {
     const bool in = valid[lane] != 0;
@@ -72,8 +73,8 @@ inline void fillParallelPacket(const PixelArray& pa, const Vec3* origin, const V
 
 /// Fills `rh` and `valid` with the rays of pixels (pu .. pu+3, pv .. pv+3), one lane after the
 /// other; pixels at or beyond (u1, v1) are invalid lanes. `origin` receives the lanes' origins in B.
-inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh,
-                              Vec3* origin) {
+inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid,
+                                        RTCRayHit16& rh, Vec3* origin) {
   for (int lane = 0; lane < 16; ++lane) {
     const int i = pu + lane % kPacketSide, j = pv + lane / kPacketSide;
     valid[lane] = (i < u1 && j < v1) ? -1 : 0;
@@ -84,7 +85,8 @@ inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, in
     if (!valid[lane]) disableLane(rh, lane);
 }
 
-inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh) {
+inline void fillPrimaryPacketLaneByLane(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid,
+                                        RTCRayHit16& rh) {
   Vec3 origin[16];
   fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
 }

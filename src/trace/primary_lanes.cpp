@@ -1,17 +1,17 @@
 #include "trace/primary_lanes.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "support/lane_clones.h"
+#include "trace/primary_packet.h"
 
 namespace pixsrp::detail {
 
 // Each lane is PixelArray::center_m's arithmetic, component by component in the order Eigen
 // evaluates it ((first + (i p) u) + (j p) v), less the scene's origin, rounded to float: the same
-// bits as setLane(origin - sceneOrigin_B). The invalid lanes are disableLane's ray. Written as
-// loops over the 16 lanes so that each instruction-set build computes them 2, 4 at a time
-// (PrimaryLanes.TheFillIsTheLaneByLaneFillBitForBit holds the bits).
+// bits as setLane(origin - sceneOrigin_B); the other fields are finishLanes'. The invalid lanes
+// are disableLane's ray. Written as loops over the 16 lanes so that each instruction-set build
+// computes them 2, 4 at a time (PrimaryLanes.TheFillIsTheLaneByLaneFillBitForBit holds the bits).
 PIXSRP_LANE_CLONES
 void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh,
                        Vec3* origin) {
@@ -40,15 +40,8 @@ void fillPrimaryPacket(const PixelArray& pa, int pu, int pv, int u1, int v1, con
     rh.ray.dir_x[lane] = in ? dx : 0.0f;
     rh.ray.dir_y[lane] = in ? dy : 0.0f;
     rh.ray.dir_z[lane] = in ? dz : 1.0f;
-    rh.ray.tnear[lane] = in ? 0.0f : 1.0f;
-    rh.ray.tfar[lane] = in ? INFINITY : 0.0f;
-    rh.ray.time[lane] = 0.0f;
-    rh.ray.mask[lane] = in ? 0xFFFFFFFFu : 0u;
-    rh.ray.id[lane] = static_cast<unsigned>(lane);
-    rh.ray.flags[lane] = 0;
-    rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
   }
+  finishLanes(valid, rh);
   for (int lane = 0; lane < 16; ++lane) origin[lane] = Vec3(ox[lane], oy[lane], oz[lane]);
 }
 

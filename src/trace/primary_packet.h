@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "pixsrp/trace/pixel_array.h"
+#include "support/lane_clones.h"
 
 namespace pixsrp::detail {
 
@@ -50,8 +51,8 @@ inline void disableLane(RTCRayHit16& rh, int lane) {
 /// The fields of every lane of `rh` but its origin and direction, by its valid flag: setLane's
 /// for a valid lane, disableLane's for another (whose origin and direction the caller sets, with
 /// setLaneRay, to zero and +Z). Field after field over the 16 lanes, which the compiler does
-/// several at a time.
-inline void finishLanes(const int* valid, RTCRayHit16& rh) {
+/// several at a time (inlined into each build of a caller with lane clones).
+PIXSRP_LANE_INLINE void finishLanes(const int* valid, RTCRayHit16& rh) {
   for (int lane = 0; lane < 16; ++lane) {
     const bool in = valid[lane] != 0;
     rh.ray.tnear[lane] = in ? 0.0f : 1.0f;

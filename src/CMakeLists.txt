@@ -5,6 +5,7 @@ set(PIXSRP_SHAPE_SOURCES
   geometry/shapes/cylinder.cpp
   geometry/shapes/disc.cpp
   geometry/shapes/paraboloid.cpp
+  geometry/shapes/part_hit_lanes.cpp
   geometry/shapes/quadric_lanes.cpp
   geometry/shapes/sphere.cpp
   geometry/shapes/triangle_mesh.cpp
@@ -70,12 +71,15 @@ add_library(pixsrp::pixsrp ALIAS pixsrp)
 # so are the results, to the bit.
 set_source_files_properties(${PIXSRP_TRACE_SOURCES} ${PIXSRP_SHAPE_SOURCES} PROPERTIES COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
 # The lanes (trace/smooth_strikes.cpp, curved_strikes.cpp, primary_lanes.cpp,
-# geometry/shapes/quadric_lanes.cpp) vectorise only where the compiler may take a square root
-# without setting errno, evaluate both arms of a select and assume the default rounding (CGAL's
-# target asks for -frounding-math; the tracer never changes the rounding mode): none changes a
-# result's bits. Out of link-time optimisation, which would compile them with the library's options.
+# geometry/shapes/quadric_lanes.cpp, part_hit_lanes.cpp) vectorise only where the compiler may
+# take a square root without setting errno, evaluate both arms of a select and assume the default
+# rounding (CGAL's target asks for -frounding-math; the tracer never changes the rounding mode):
+# none changes a result's bits. Out of link-time optimisation, which would compile them with the
+# library's options.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(trace/smooth_strikes.cpp trace/curved_strikes.cpp trace/primary_lanes.cpp geometry/shapes/quadric_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math;-fno-lto")
+  set_source_files_properties(trace/smooth_strikes.cpp trace/curved_strikes.cpp trace/primary_lanes.cpp
+                              geometry/shapes/quadric_lanes.cpp geometry/shapes/part_hit_lanes.cpp
+                              PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fno-rounding-math;-fno-lto")
 endif()
 target_include_directories(pixsrp PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -8,6 +8,7 @@ add_executable(pixsrp_tests
   geometry/test_input_errors.cpp
   geometry/test_check.cpp
   geometry/test_silhouette.cpp
+  geometry/test_part_hit_lanes.cpp
   geometry/test_quadric_lanes.cpp
   trace/test_optics.cpp
   trace/test_kink_rule.cpp

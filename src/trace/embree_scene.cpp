@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/shapes/part_hit_lanes.h"
 #include "geometry/shapes/quadric_lanes.h"
 
 namespace pixsrp::detail {
@@ -47,36 +48,49 @@ void boundsOf(const RTCBoundsFunctionArguments* args) {
   out->upper_y = static_cast<float>(b.hi.y() + pad), out->upper_z = static_cast<float>(b.hi.z() + pad);
 }
 
-std::optional<double> intersectPart(const SurfacePart& part, const Vec3& o, const Vec3& d, double tMin, double tMax) {
-  if (const auto* q = std::get_if<AxialQuadric>(&part.surface)) return intersect(*q, o, d, tMin, tMax);
-  return intersect(std::get<Disc>(part.surface), 0, o, d, tMin, tMax);
+/// Tests rays first .. first + n - 1 (n <= 16) of the N that Embree hands a callback against
+/// `part`, lane against lane (part_hit_lanes.h); the answers are in `lanes`.
+void intersectLanes(const SurfacePart& part, const Vec3& shift_B, RTCRayN* ray, unsigned N, unsigned first, int n, PartRayLanes& lanes) {
+  lanes.originX = &RTCRayN_org_x(ray, N, first), lanes.originY = &RTCRayN_org_y(ray, N, first), lanes.originZ = &RTCRayN_org_z(ray, N, first);
+  lanes.dirX = &RTCRayN_dir_x(ray, N, first), lanes.dirY = &RTCRayN_dir_y(ray, N, first), lanes.dirZ = &RTCRayN_dir_z(ray, N, first);
+  lanes.tMin = &RTCRayN_tnear(ray, N, first), lanes.tMax = &RTCRayN_tfar(ray, N, first);
+  lanes.shift_B = shift_B;
+  if (const auto* q = std::get_if<AxialQuadric>(&part.surface))
+    intersectSideLanes(*q, n, lanes);
+  else
+    intersectDiscLanes(std::get<Disc>(part.surface), n, lanes);
 }
 
+// Embree hands a callback the rays that reached one part, N at a time (8 or 16 from a packet, 1
+// from a single ray), with their valid flags; they are tested 16 at a time, each ray as the
+// scalar intersect() would test it, and only the valid ones answered.
 void intersectN(const RTCIntersectFunctionNArguments* args) {
   const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
   const SurfacePart& part = user.parts[args->primID];
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
   const unsigned n = args->N;
-  for (unsigned i = 0; i < n; ++i) {
-    if (args->valid[i] == 0) continue;
-    // The ray is in the recentred frame Embree sees; the part is where the file put it.
-    const Vec3 o = Vec3(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)) + user.sceneOrigin_B;
-    const Vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-    const auto t = intersectPart(part, o, d, RTCRayN_tnear(ray, n, i), RTCRayN_tfar(ray, n, i));
-    if (!t) continue;
-    RTCRayN_tfar(ray, n, i) = static_cast<float>(*t);
-    // The tracer takes the normal from its own double-precision refinement, never from Embree, so
-    // Ng is only a placeholder facing the ray: no normal is computed for the many hits that a
-    // nearer one later replaces.
-    RTCHitN_Ng_x(hit, n, i) = -static_cast<float>(d.x());
-    RTCHitN_Ng_y(hit, n, i) = -static_cast<float>(d.y());
-    RTCHitN_Ng_z(hit, n, i) = -static_cast<float>(d.z());
-    RTCHitN_u(hit, n, i) = 0.0f;
-    RTCHitN_v(hit, n, i) = 0.0f;
-    RTCHitN_primID(hit, n, i) = args->primID;
-    RTCHitN_geomID(hit, n, i) = args->geomID;
-    RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+  PartRayLanes lanes;
+  for (unsigned first = 0; first < n; first += PartRayLanes::kLanes) {
+    const int count = static_cast<int>(std::min<unsigned>(PartRayLanes::kLanes, n - first));
+    // (The ray is in the recentred frame Embree sees; the part is where the file put it.)
+    intersectLanes(part, user.sceneOrigin_B, ray, n, first, count, lanes);
+    for (int k = 0; k < count; ++k) {
+      const unsigned i = first + static_cast<unsigned>(k);
+      if (args->valid[i] == 0 || !lanes.hit(k)) continue;
+      RTCRayN_tfar(ray, n, i) = static_cast<float>(lanes.t[k]);
+      // The tracer takes the normal from its own double-precision refinement, never from Embree,
+      // so Ng is only a placeholder facing the ray: no normal is computed for the many hits that
+      // a nearer one later replaces.
+      RTCHitN_Ng_x(hit, n, i) = -RTCRayN_dir_x(ray, n, i);
+      RTCHitN_Ng_y(hit, n, i) = -RTCRayN_dir_y(ray, n, i);
+      RTCHitN_Ng_z(hit, n, i) = -RTCRayN_dir_z(ray, n, i);
+      RTCHitN_u(hit, n, i) = 0.0f;
+      RTCHitN_v(hit, n, i) = 0.0f;
+      RTCHitN_primID(hit, n, i) = args->primID;
+      RTCHitN_geomID(hit, n, i) = args->geomID;
+      RTCHitN_instID(hit, n, i, 0) = args->context->instID[0];
+    }
   }
 }
 
@@ -84,12 +98,14 @@ void occludedN(const RTCOccludedFunctionNArguments* args) {
   const auto& user = *static_cast<const UserGeometry*>(args->geometryUserPtr);
   const SurfacePart& part = user.parts[args->primID];
   const unsigned n = args->N;
-  for (unsigned i = 0; i < n; ++i) {
-    if (args->valid[i] == 0) continue;
-    const Vec3 o = Vec3(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i)) + user.sceneOrigin_B;
-    const Vec3 d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
-    if (intersectPart(part, o, d, RTCRayN_tnear(args->ray, n, i), RTCRayN_tfar(args->ray, n, i)))
-      RTCRayN_tfar(args->ray, n, i) = -INFINITY;
+  PartRayLanes lanes;
+  for (unsigned first = 0; first < n; first += PartRayLanes::kLanes) {
+    const int count = static_cast<int>(std::min<unsigned>(PartRayLanes::kLanes, n - first));
+    intersectLanes(part, user.sceneOrigin_B, args->ray, n, first, count, lanes);
+    for (int k = 0; k < count; ++k) {
+      const unsigned i = first + static_cast<unsigned>(k);
+      if (args->valid[i] != 0 && lanes.hit(k)) RTCRayN_tfar(args->ray, n, i) = -INFINITY;
+    }
   }
 }
 

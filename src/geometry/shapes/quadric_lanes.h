@@ -40,6 +40,26 @@ struct QuadricHitLanes {
   Vec3 normal(int k) const { return {normalX[k], normalY[k], normalZ[k]}; }
 };
 
+/// AxialQuadric::along for one lane, written out as Eigen evaluates it: the ray split along and
+/// across the axis (axial()), from its origin less the side's (rx, ry, rz), its direction, the
+/// side's unit axis and coefficients; the quadratic's a, b, c and the ray's oa, da along the axis.
+/// The lanes that refine a side's hits (below) and those that test a callback's rays against a
+/// side (part_hit_lanes.cpp) both take it.
+struct AlongLane {
+  double a, b, c, oa, da;
+};
+PIXSRP_LANE_INLINE AlongLane alongLane(double rx, double ry, double rz, double dx, double dy, double dz, double ax, double ay, double az,
+                                       double c0, double c1, double c2) {
+  const double oa = (rx * ax + ry * ay) + rz * az;
+  const double da = (dx * ax + dy * ay) + dz * az;
+  const double opx = rx - oa * ax, opy = ry - oa * ay, opz = rz - oa * az;
+  const double dpx = dx - da * ax, dpy = dy - da * ay, dpz = dz - da * az;
+  const double a = ((dpx * dpx + dpy * dpy) + dpz * dpz) - c2 * da * da;
+  const double b = (2.0 * ((opx * dpx + opy * dpy) + opz * dpz) - c1 * da) - 2.0 * c2 * oa * da;
+  const double c = ((((opx * opx + opy * opy) + opz * opz) - c0) - c1 * oa) - c2 * oa * oa;
+  return {a, b, c, oa, da};
+}
+
 /// Refines lanes 0 .. n-1 (n <= 16).
 void refineQuadricLanes(int n, QuadricHitLanes& lanes);
 
@@ -49,15 +69,8 @@ PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k) {
   const double ax = L.axisX[k], ay = L.axisY[k], az = L.axisZ[k];
   const double dx = L.dirX[k], dy = L.dirY[k], dz = L.dirZ[k];
   const double c0 = L.c0[k], c1 = L.c1[k], c2 = L.c2[k];
-  // AxialQuadric::along: the ray split along and across the axis (axial()).
   const double rx = L.originX[k] - L.baseX[k], ry = L.originY[k] - L.baseY[k], rz = L.originZ[k] - L.baseZ[k];
-  const double oa = (rx * ax + ry * ay) + rz * az;
-  const double da = (dx * ax + dy * ay) + dz * az;
-  const double opx = rx - oa * ax, opy = ry - oa * ay, opz = rz - oa * az;
-  const double dpx = dx - da * ax, dpy = dy - da * ay, dpz = dz - da * az;
-  const double a = ((dpx * dpx + dpy * dpy) + dpz * dpz) - c2 * da * da;
-  const double b = (2.0 * ((opx * dpx + opy * dpy) + opz * dpz) - c1 * da) - 2.0 * c2 * oa * da;
-  const double c = ((((opx * opx + opy * opy) + opz * opz) - c0) - c1 * oa) - c2 * oa * oa;
+  const auto [a, b, c, oa, da] = alongLane(rx, ry, rz, dx, dy, dz, ax, ay, az, c0, c1, c2);
   // nearestRoot: the discriminant clamped at zero (std::max keeps a NaN), every candidate
   // computed and taken only where nearestRoot would consider it (no branch: the lanes go together).
   const double hint = L.tHint[k];

@@ -4,10 +4,14 @@
 // rectangle, over the uniform array's own rays, over the mirror reflections of those rays and
 // over the tracer's own secondary rays (recorded, trace/ray_log.h), incoherent; and bare Embree
 // (the tracer's own robust scene) over the uniform array's rays and the tracer's secondary rays,
-// the floor under the tracer's ratios: rays cast, primary rays/s, all rays/s with 3 bounces, seconds per direction, fill ratio
-// (primary hits / primary rays cast), with 1 and 2 threads; the uniform array and the adaptive
-// one; then the ratios of docs/speed.md. Prints figures; asserts nothing but that the tracer on
-// 1 and 2 threads sees the same primary hits (the plain loop, without robust mode, may not).
+// the floor under the tracer's ratios: rays cast, primary rays/s, all rays/s with 3 bounces,
+// seconds per direction, fill ratio (primary hits / primary rays cast), with 1 and 2 threads; the
+// uniform array and the adaptive one; then the ratios of docs/speed.md on 1 thread and on 2.
+// Prints figures; asserts nothing but that the tracer on 1 and 2 threads sees the same primary
+// hits (the plain loop, without robust mode, may not).
+//   pixsrp_bench [MODEL.yaml ...] [PITCH] [--rounds N]
+// With --rounds N every line runs N times, round after round, and its fastest round is printed
+// (and makes the ratios): this machine's speed drifts by 2-3x within minutes.
 // For a model with thermal models or emitters, also the cost of thermal re-radiation: the same
 // directions with it off (a copy of the model without thermal models and emitters), on, and traced
 // with 8 infrared rays, interleaved and the fastest of 5 rounds kept, and the Monte Carlo scatter of
@@ -82,7 +86,7 @@ std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin
   return rays;
 }
 
-int benchModel(const std::string& path, double pitch_m) {
+int benchModel(const std::string& path, double pitch_m, int rounds) {
   const Spacecraft craft = loadSpacecraft(path);
   const SrpModel model{Spacecraft(craft)};
   detail::RayScene bare(craft, 0);
@@ -129,94 +133,105 @@ int benchModel(const std::string& path, double pitch_m) {
     bare.setPose(poseFor(craft, suns[d]));
     tracerSecondariesBare[d] = inFrame(rays_B, bare.sceneOrigin_B());
   }
-  for (std::size_t r = 0; r < std::size(runs); ++r) {
-    const Run& run = runs[r];
-    for (int threads = 1; threads <= 2; ++threads) {
-      Figures& f = figures[r][threads - 1];
-      for (std::size_t d = 0; d < suns.size(); ++d) {
-        const Vec3& sun = suns[d];
-        const auto t0 = Clock::now();
-        if (run.kind == Kind::Bare) {
-          bare.setPose(poseFor(craft, sun));
-          const PixelArray pa = makePixelArray(bare.posedBounds(), sun, pitch_m);
-          const auto t1 = Clock::now();
-          f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, [](int, const RTCRayHit16&, int) {}).hits;
-          f.seconds += seconds(t1);
-          f.rays += pa.size(), f.primaryRays += pa.size();
-        } else if (run.kind == Kind::BareTight) {  // the plain loop's cast, in the tracer's own scene
-          bare.setPose(poseFor(craft, sun));
-          const auto t1 = Clock::now();
-          const auto cast =
-              bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
-          f.seconds += seconds(t1);
-          f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
-        } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {
-          const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
-          f.seconds += seconds(t0);
-          f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
-        } else if (run.kind == Kind::BareTracerSecondaries) {
-          bare.setPose(poseFor(craft, sun));
-          const auto t1 = Clock::now();
-          f.primaryHits += bench::castIncoherent(bare, tracerSecondariesBare[d], threads);
-          f.seconds += seconds(t1);
-          f.rays += tracerSecondariesBare[d].size() / 6;
-        } else if (run.kind == Kind::PlainTracerSecondaries) {
-          const std::uint64_t hits = plain[d]->secondary(tracerSecondaries[d], threads);
-          f.seconds += seconds(t0);
-          f.rays += tracerSecondaries[d].size() / 6, f.primaryHits += hits;
-        } else if (run.kind == Kind::PlainReflections) {
-          const std::uint64_t hits = plain[d]->secondary(reflections[d], threads);
-          f.seconds += seconds(t0);
-          f.rays += reflections[d].size() / 6, f.primaryHits += hits;
-        } else {
-          TraceSettings s;
-          s.pitch_m = pitch_m;
-          s.bounces = run.bounces;
-          s.adaptive = run.adaptive;
-          TraceExecution execution;
-          execution.threads = threads;
-          const SrpResult res = model.compute(sun, s, execution);
-          f.seconds += seconds(t0);
-          f.rays += res.rays, f.primaryRays += res.primaryRays;
-          f.primaryHits += run.adaptive ? 0 : res.hitsPerBounce[0];  // adaptive: fill not defined per ray
+  // Every line once a round, rounds one after the other, and each line's fastest round kept: this
+  // machine's speed drifts by 2-3x, and the fastest round is the one least disturbed.
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t r = 0; r < std::size(runs); ++r) {
+      const Run& run = runs[r];
+      for (int threads = 1; threads <= 2; ++threads) {
+        Figures f;
+        for (std::size_t d = 0; d < suns.size(); ++d) {
+          const Vec3& sun = suns[d];
+          const auto t0 = Clock::now();
+          if (run.kind == Kind::Bare) {
+            bare.setPose(poseFor(craft, sun));
+            const PixelArray pa = makePixelArray(bare.posedBounds(), sun, pitch_m);
+            const auto t1 = Clock::now();
+            f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, [](int, const RTCRayHit16&, int) {}).hits;
+            f.seconds += seconds(t1);
+            f.rays += pa.size(), f.primaryRays += pa.size();
+          } else if (run.kind == Kind::BareTight) {  // the plain loop's cast, in the tracer's own scene
+            bare.setPose(poseFor(craft, sun));
+            const auto t1 = Clock::now();
+            const auto cast =
+                bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
+            f.seconds += seconds(t1);
+            f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
+          } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {
+            const auto cast = plain[d]->primary(run.kind == Kind::PlainTight, threads);
+            f.seconds += seconds(t0);
+            f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
+          } else if (run.kind == Kind::BareTracerSecondaries) {
+            bare.setPose(poseFor(craft, sun));
+            const auto t1 = Clock::now();
+            f.primaryHits += bench::castIncoherent(bare, tracerSecondariesBare[d], threads);
+            f.seconds += seconds(t1);
+            f.rays += tracerSecondariesBare[d].size() / 6;
+          } else if (run.kind == Kind::PlainTracerSecondaries) {
+            const std::uint64_t hits = plain[d]->secondary(tracerSecondaries[d], threads);
+            f.seconds += seconds(t0);
+            f.rays += tracerSecondaries[d].size() / 6, f.primaryHits += hits;
+          } else if (run.kind == Kind::PlainReflections) {
+            const std::uint64_t hits = plain[d]->secondary(reflections[d], threads);
+            f.seconds += seconds(t0);
+            f.rays += reflections[d].size() / 6, f.primaryHits += hits;
+          } else {
+            TraceSettings s;
+            s.pitch_m = pitch_m;
+            s.bounces = run.bounces;
+            s.adaptive = run.adaptive;
+            TraceExecution execution;
+            execution.threads = threads;
+            const SrpResult res = model.compute(sun, s, execution);
+            f.seconds += seconds(t0);
+            f.rays += res.rays, f.primaryRays += res.primaryRays;
+            f.primaryHits += run.adaptive ? 0 : res.hitsPerBounce[0];  // adaptive: fill not defined per ray
+          }
         }
+        Figures& best = figures[r][threads - 1];
+        if (round == 0 || f.seconds < best.seconds) best = f;
       }
     }
+  }
+  for (std::size_t r = 0; r < std::size(runs); ++r)
     for (int threads = 1; threads <= 2; ++threads) {
-      const std::string label = fmt::format("{}; {}", run.name, threads);
+      const std::string label = fmt::format("{}; {}", runs[r].name, threads);
       print(label.c_str(), figures[r][threads - 1], figures[r][0], n);
     }
-  }
   agree = figures[4][0].primaryHits == figures[4][1].primaryHits;  // the plain loop, not robust, may differ by a few
-  // The issue-19 ratios, on 2 threads.
+  // The issue-19 ratios, on 1 thread and on 2.
   auto rate = [](const Figures& f, bool primary) {
     return static_cast<double>(primary ? f.primaryRays : f.rays) / f.seconds;
   };
-  const Figures &plainTight = figures[2][1], &plainRefl = figures[3][1], &uni0 = figures[4][1], &uni3 = figures[5][1],
-                &ada3 = figures[7][1], &bareRect = figures[0][1], &plainSame = figures[8][1], &bareSame = figures[9][1],
-                &bareTight = figures[10][1];
-  const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
-  const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
-  fmt::print("  2 threads: uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); primary hits: tracer {} / "
-             "plain loop {}\n",
-             rate(uni0, true) / rate(plainTight, true), uni0.primaryHits, plainTight.primaryHits);
-  // The floor under that ratio: the same rays, filled as the plain loop fills them, in the
-  // tracer's own scene (robust mode, articulations as the tracer has them) with no work at a hit.
-  fmt::print("  2 threads: the same primary rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the "
-             "uniform primary pass at {:.2f}x that\n",
-             rate(bareTight, true) / rate(plainTight, true), rate(uni0, true) / rate(bareTight, true));
-  // (The plain loop reflects only its hits on triangles: a model of curved shapes alone has none.)
-  const std::string onReflections =
-      plainRefl.rays ? fmt::format("{:.2f}x", secondaryRate / rate(plainRefl, false)) : std::string("- (none: no hits on triangles)");
-  fmt::print("  2 threads: secondary rays ({:.0f} a direction; the plain loop cast {:.0f} of them) at {:.2f}x the plain loop's rays/s "
-             "on the same rays, incoherent (target 0.8); against its rays/s on mirror reflections of its own hits: {}\n",
-             secondaryRays / n, static_cast<double>(plainSame.rays) / n, plainSame.rays ? secondaryRate / rate(plainSame, false) : 0.0,
-             onReflections);
-  fmt::print("  2 threads: the same rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the secondary rays at "
-             "{:.2f}x that\n",
-             bareSame.rays ? rate(bareSame, false) / rate(plainSame, false) : 0.0, bareSame.rays ? secondaryRate / rate(bareSame, false) : 0.0);
-  fmt::print("  2 threads: adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n",
-             ada3.seconds / bareRect.seconds);
+  for (int t = 0; t < 2; ++t) {
+    const Figures &plainTight = figures[2][t], &plainRefl = figures[3][t], &uni0 = figures[4][t], &uni3 = figures[5][t],
+                  &ada3 = figures[7][t], &bareRect = figures[0][t], &plainSame = figures[8][t], &bareSame = figures[9][t],
+                  &bareTight = figures[10][t];
+    const char* on = t == 0 ? "1 thread:  " : "2 threads: ";
+    const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
+    const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
+    fmt::print("  {}uniform primary at {:.2f}x the plain loop's rays/s on the same rays (target 0.8); primary hits: tracer {} / "
+               "plain loop {}\n",
+               on, rate(uni0, true) / rate(plainTight, true), uni0.primaryHits, plainTight.primaryHits);
+    // The floor under that ratio: the same rays, filled as the plain loop fills them, in the
+    // tracer's own scene (robust mode, articulations as the tracer has them) with no work at a hit.
+    fmt::print("  {}the same primary rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the "
+               "uniform primary pass at {:.2f}x that\n",
+               on, rate(bareTight, true) / rate(plainTight, true), rate(uni0, true) / rate(bareTight, true));
+    // (The plain loop reflects only its hits on triangles: a model of curved shapes alone has none.)
+    const std::string onReflections =
+        plainRefl.rays ? fmt::format("{:.2f}x", secondaryRate / rate(plainRefl, false)) : std::string("- (none: no hits on triangles)");
+    fmt::print("  {}secondary rays ({:.0f} a direction; the plain loop cast {:.0f} of them) at {:.2f}x the plain loop's rays/s "
+               "on the same rays, incoherent (target 0.8); against its rays/s on mirror reflections of its own hits: {}\n",
+               on, secondaryRays / n, static_cast<double>(plainSame.rays) / n,
+               plainSame.rays ? secondaryRate / rate(plainSame, false) : 0.0, onReflections);
+    fmt::print("  {}the same rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the secondary rays "
+               "at {:.2f}x that\n",
+               on, bareSame.rays ? rate(bareSame, false) / rate(plainSame, false) : 0.0,
+               bareSame.rays ? secondaryRate / rate(bareSame, false) : 0.0);
+    fmt::print("  {}adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n", on,
+               ada3.seconds / bareRect.seconds);
+  }
   benchThermal(craft, suns, pitch_m);
   return agree ? 0 : 1;
 }
@@ -284,16 +299,19 @@ void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double
 
 int main(int argc, char** argv) {
   double pitch_m = 1e-3;
+  int rounds = 1;
   std::vector<std::string> models;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.find(".yaml") != std::string::npos || a.find(".yml") != std::string::npos) models.push_back(a);
+    if (a == "--rounds" && i + 1 < argc) rounds = std::max(1, std::stoi(argv[++i]));
+    else if (a.find(".yaml") != std::string::npos || a.find(".yml") != std::string::npos) models.push_back(a);
     else pitch_m = parseLength_m(a);
   }
   if (models.empty()) models = {PIXSRP_MODELS "/gnss_boxwing.yaml", PIXSRP_MODELS "/probe_curved.yaml", PIXSRP_MODELS "/cad_orbiter.yaml"};
-  fmt::print("pixsrp bench: {} hardware threads; adaptive fill column is blank (its samples stand for many pixels)\n",
-             omp_get_num_procs());
+  fmt::print("pixsrp bench: {} hardware threads; {} round(s), each line's fastest kept; adaptive fill column is blank (its samples "
+             "stand for many pixels)\n",
+             omp_get_num_procs(), rounds);
   int status = 0;
-  for (const auto& m : models) status |= benchModel(m, pitch_m);
+  for (const auto& m : models) status |= benchModel(m, pitch_m, rounds);
   return status;
 }

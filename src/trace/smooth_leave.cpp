@@ -155,6 +155,7 @@ bool SmoothLeaveProof::reflectionsOf(std::size_t c, std::size_t t, const std::ar
   const bool interpolatedOnly = angle(-dir_, mean) + spread < kRight && angle(r.axis, r.litFlat) + 2.0 * spread < kRight;
   if (!interpolatedOnly) spread = std::max(spread, angle(r.litFlat, mean));
   r.cone = 2.0 * spread;
+  r.cosCone = std::cos(r.cone), r.sinCone = std::sin(r.cone);
   r.centre = Vec3::Zero();
   for (std::size_t i = 0; i < count; ++i) r.centre += r.points[i];
   r.centre /= static_cast<double>(count);
@@ -217,8 +218,8 @@ bool SmoothLeaveProof::ballClear(const Ball& b, const Reflections& r) const {
   const Vec3 toBall = b.centre_B - r.centre;
   const double distance = toBall.norm();
   if (distance <= b.radius_m + r.radius_m) return false;
-  const double reach = r.cone + std::asin(std::min(1.0, b.radius_m / (distance - r.radius_m))) + std::asin(std::min(1.0, r.radius_m / distance));
-  return angle(toBall / distance, r.axis) > reach * (1.0 + 1e-9) + 1e-12;
+  return angleBeyondReach(toBall / distance, r.axis, r.cone, r.cosCone, r.sinCone, std::min(1.0, b.radius_m / (distance - r.radius_m)),
+                          std::min(1.0, r.radius_m / distance));
 }
 
 bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflections& r) const {

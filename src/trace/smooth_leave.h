@@ -63,7 +63,7 @@ class SmoothLeaveProof {
     std::array<Vec3, 8> points;
     std::size_t count = 0;
     Vec3 centre, litFlat, axis;
-    double radius_m = 0.0, cone = 0.0;
+    double radius_m = 0.0, cone = 0.0, cosCone = 1.0, sinCone = 0.0;
     double side = 1.0;  // +1: the front side is lit
   };
   /// The reflections off triangle t of component c between the points at `weights`; false when

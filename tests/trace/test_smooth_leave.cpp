@@ -202,6 +202,58 @@ TEST(SmoothReflections, TheCosineTestOfAnAngleIsTheArcCosinesBitForBit) {
   EXPECT_GT(onTheBound, 10000u);  // the margin's fallback was exercised
 }
 
+TEST(SmoothReflections, TheCosineTestOfABallsReachIsTheArcSinesBitForBit) {
+  // angleBeyondReach decides angle(x, y) > (cone + asin a + asin b)(1 + 1e-9) + 1e-12 from the
+  // cosine of the sum; it must give the arc sines' and cosine's answer everywhere: with y on that
+  // bound to the last bit, on the edges of the cosine's margin, at a or b of 0 or 1 (or a a few
+  // bits below 1, where 1 - a^2 is mostly rounding), and where the reach passes pi (where only
+  // the arc sines can answer).
+  const auto exact = [](const Vec3& x, const Vec3& y, double cone, double a, double b) {
+    const double reach = cone + std::asin(a) + std::asin(b);
+    return detail::angle(x, y) > reach * (1.0 + 1e-9) + 1e-12;
+  };
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  const auto randomUnit = [&]() {
+    Vec3 v;
+    do v = Vec3(unit(rng), unit(rng), unit(rng));
+    while (v.norm() < 0.1);
+    return Vec3(v.normalized());
+  };
+  std::size_t onTheBound = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 x = randomUnit();
+    const double cone = k % 5 == 0 ? 0.0 : 1.5 * fraction(rng);
+    const double a = k % 7 == 0    ? 0.0
+                     : k % 11 == 0 ? 1.0
+                     : k % 19 == 0 ? std::nextafter(1.0, 0.0) - (k % 4) * 0x1p-53
+                     : k % 3 == 0  ? 1e-4 * fraction(rng)
+                                   : fraction(rng);
+    const double b = k % 13 == 0 ? 0.0 : k % 17 == 0 ? 1.0 : 0.3 * fraction(rng);
+    const double cosCone = std::cos(cone), sinCone = std::sin(cone);
+    const double reach = cone + std::asin(a) + std::asin(b), bound = reach * (1.0 + 1e-9) + 1e-12;
+    const Vec3 side = x.unitOrthogonal();
+    const auto check = [&](const Vec3& y) {
+      ASSERT_EQ(detail::angleBeyondReach(x, y, cone, cosCone, sinCone, a, b), exact(x, y, cone, a, b)) << k;
+    };
+    // y at the bound and a few bits to either side; at the edges of the margin in cos(reach).
+    for (const double at : {bound, reach}) {
+      for (int step = -4; step <= 4; ++step) {
+        const double turn = std::clamp(at, 0.0, kPi) + step * 2e-16;
+        check(std::cos(turn) * x + std::sin(turn) * side);
+        onTheBound += std::abs(std::cos(turn) - std::cos(bound)) < 1e-12;
+      }
+    }
+    for (const double offset : {-1.1e-8, -1e-8, -0.9e-8, 0.9e-8, 1e-8, 1.1e-8}) {
+      const double c = std::clamp(std::cos(reach) + offset, -1.0, 1.0);
+      check(c * x + std::sqrt(std::max(0.0, 1.0 - c * c)) * side);
+    }
+    for (int r = 0; r < 8; ++r) check(randomUnit());
+    for (const Vec3& y : {x, Vec3(-x), side}) check(y);
+  }
+  EXPECT_GT(onTheBound, 10000u);  // the margin's fallback was exercised
+}
+
 TEST(SmoothReflections, APartInTheReflectedLightIsNotProvenAway) {
   // The Sun along +Z, a sphere at the origin, and a small ball 3 m out along the mirror
   // reflection of sunlight off one of the sphere's triangles, the one facing most nearly 45 deg up

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "pixsrp/geometry/shape.h"
+#include "lane_test_util.h"
 #include "test_util.h"
 #include "trace/angle_below.h"
 #include "trace/outline.h"
@@ -172,16 +173,10 @@ TEST(SmoothReflections, TheCosineTestOfAnAngleIsTheArcCosinesBitForBit) {
   // AngleBelow decides angle(x, y) + spread < limit from a cosine; it must give the arc cosine's
   // answer everywhere, also where y lies on the bound to the last bit, at grazing and at pi.
   std::mt19937_64 rng(19);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), turn(0.0, kPi);
-  const auto randomUnit = [&]() {
-    Vec3 v;
-    do v = Vec3(unit(rng), unit(rng), unit(rng));
-    while (v.norm() < 0.1);
-    return Vec3(v.normalized());
-  };
+  std::uniform_real_distribution<double> turn(0.0, kPi);
   std::size_t onTheBound = 0;
   for (int k = 0; k < 20000; ++k) {
-    const Vec3 x = randomUnit();
+    const Vec3 x = randomUnit(rng);
     const double spread = k % 5 == 0 ? 0.0 : 0.5 * turn(rng), limit = k % 7 == 0 ? kPi / 2 - 1e-3 : turn(rng);
     const detail::AngleBelow below(x, spread, limit);
     // A perpendicular of x to turn y about it: y at the bound, then a few bits to either side.
@@ -194,7 +189,7 @@ TEST(SmoothReflections, TheCosineTestOfAnAngleIsTheArcCosinesBitForBit) {
       onTheBound += std::abs(x.dot(y) - std::cos(bound)) < 1e-12;
     }
     for (int r = 0; r < 8; ++r) {
-      const Vec3 y = randomUnit();
+      const Vec3 y = randomUnit(rng);
       ASSERT_EQ(below(y), detail::angle(x, y) + spread < limit) << k;
     }
     for (const Vec3& y : {x, Vec3(-x), side}) ASSERT_EQ(below(y), detail::angle(x, y) + spread < limit) << k;
@@ -213,16 +208,10 @@ TEST(SmoothReflections, TheCosineTestOfABallsReachIsTheArcSinesBitForBit) {
     return detail::angle(x, y) > reach * (1.0 + 1e-9) + 1e-12;
   };
   std::mt19937_64 rng(23);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  const auto randomUnit = [&]() {
-    Vec3 v;
-    do v = Vec3(unit(rng), unit(rng), unit(rng));
-    while (v.norm() < 0.1);
-    return Vec3(v.normalized());
-  };
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
   std::size_t onTheBound = 0;
   for (int k = 0; k < 20000; ++k) {
-    const Vec3 x = randomUnit();
+    const Vec3 x = randomUnit(rng);
     const double cone = k % 5 == 0 ? 0.0 : 1.5 * fraction(rng);
     const double a = k % 7 == 0    ? 0.0
                      : k % 11 == 0 ? 1.0
@@ -248,7 +237,7 @@ TEST(SmoothReflections, TheCosineTestOfABallsReachIsTheArcSinesBitForBit) {
       const double c = std::clamp(std::cos(reach) + offset, -1.0, 1.0);
       check(c * x + std::sqrt(std::max(0.0, 1.0 - c * c)) * side);
     }
-    for (int r = 0; r < 8; ++r) check(randomUnit());
+    for (int r = 0; r < 8; ++r) check(randomUnit(rng));
     for (const Vec3& y : {x, Vec3(-x), side}) check(y);
   }
   EXPECT_GT(onTheBound, 10000u);  // the margin's fallback was exercised

@@ -101,14 +101,24 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
   fmt::print("  {:<34} {:>12} {:>12} {:>10} {:>10} {:>9} {:>7} {:>7}\n", "(per direction; threads)", "rays cast", "primary", "Mprim/s",
              "Mrays/s", "s/dir", "fill", "1->2");
   bool agree = true;
-  enum class Kind { Bare, BareTight, PlainRectangle, PlainTight, PlainReflections, PlainTracerSecondaries, BareTracerSecondaries, Tracer };
+  enum class Kind {
+    Bare,
+    BareTight,
+    BareTightAsTracer,
+    PlainRectangle,
+    PlainTight,
+    PlainReflections,
+    PlainTracerSecondaries,
+    BareTracerSecondaries,
+    Tracer
+  };
   struct Run {
     const char* name;
     Kind kind;
     bool adaptive;
     int bounces;
   };
-  Figures figures[11][2];
+  Figures figures[12][2];
   const Run runs[] = {{"bare Embree, rectangle", Kind::Bare, false, 0},
                       {"plain loop, rectangle", Kind::PlainRectangle, false, 0},
                       {"plain loop, uniform array's rays", Kind::PlainTight, false, 0},
@@ -119,7 +129,8 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
                       {"adaptive, 3 bounces", Kind::Tracer, true, 3},
                       {"plain loop, tracer's secondaries (incoh.)", Kind::PlainTracerSecondaries, false, 0},
                       {"bare Embree, tracer's secondaries (incoh.)", Kind::BareTracerSecondaries, false, 0},
-                      {"bare Embree, uniform array's rays", Kind::BareTight, false, 0}};
+                      {"bare Embree, uniform array's rays", Kind::BareTight, false, 0},
+                      {"bare Embree, same, cast as the tracer", Kind::BareTightAsTracer, false, 0}};
   std::vector<std::vector<float>> reflections(suns.size());
   for (std::size_t d = 0; d < suns.size(); ++d) reflections[d] = plain[d]->primary(true, 1, true).reflected;
   // The very rays the tracer casts after the primary ones (uniform array, 3 bounces), recorded
@@ -147,14 +158,15 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
             bare.setPose(poseFor(craft, sun));
             const PixelArray pa = makePixelArray(bare.posedBounds(), sun, pitch_m);
             const auto t1 = Clock::now();
-            f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, [](int, const RTCRayHit16&, int) {}).hits;
+            f.primaryHits += bench::castPrimary(bare, pa, nullptr, threads, false, [](int, const RTCRayHit16&, int) {}).hits;
             f.seconds += seconds(t1);
             f.rays += pa.size(), f.primaryRays += pa.size();
-          } else if (run.kind == Kind::BareTight) {  // the plain loop's cast, in the tracer's own scene
+          } else if (run.kind == Kind::BareTight || run.kind == Kind::BareTightAsTracer) {
+            // The plain loop's cast in the tracer's own scene; or the tracer's fill and cast too.
             bare.setPose(poseFor(craft, sun));
             const auto t1 = Clock::now();
-            const auto cast =
-                bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads, [](int, const RTCRayHit16&, int) {});
+            const auto cast = bench::castPrimary(bare, plain[d]->pixelArray(), &plain[d]->footprint(), threads,
+                                                 run.kind == Kind::BareTightAsTracer, [](int, const RTCRayHit16&, int) {});
             f.seconds += seconds(t1);
             f.rays += cast.rays, f.primaryRays += cast.rays, f.primaryHits += cast.hits;
           } else if (run.kind == Kind::PlainRectangle || run.kind == Kind::PlainTight) {
@@ -206,7 +218,7 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
   for (int t = 0; t < 2; ++t) {
     const Figures &plainTight = figures[2][t], &plainRefl = figures[3][t], &uni0 = figures[4][t], &uni3 = figures[5][t],
                   &ada3 = figures[7][t], &bareRect = figures[0][t], &plainSame = figures[8][t], &bareSame = figures[9][t],
-                  &bareTight = figures[10][t];
+                  &bareTight = figures[10][t], &bareAsTracer = figures[11][t];
     const char* on = t == 0 ? "1 thread:  " : "2 threads: ";
     const double secondaryRays = static_cast<double>(uni3.rays - uni0.rays), secondarySeconds = uni3.seconds - uni0.seconds;
     const double secondaryRate = secondarySeconds > 0.0 ? secondaryRays / secondarySeconds : 0.0;
@@ -218,6 +230,12 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
     fmt::print("  {}the same primary rays cast in the tracer's own scene (robust) at {:.2f}x the plain loop's rays/s; the "
                "uniform primary pass at {:.2f}x that\n",
                on, rate(bareTight, true) / rate(plainTight, true), rate(uni0, true) / rate(bareTight, true));
+    // The same, filled and cast as the tracer fills and casts them (two 8-wide packets where this
+    // machine's Embree has no 16-wide traversal): the tracer's own floor.
+    fmt::print("  {}the same primary rays filled and cast as the tracer does ({}) at {:.2f}x the plain loop's rays/s; the "
+               "uniform primary pass at {:.2f}x that\n",
+               on, bare.castsHalves() ? "two 8-wide packets" : "one 16-wide packet", rate(bareAsTracer, true) / rate(plainTight, true),
+               rate(uni0, true) / rate(bareAsTracer, true));
     // (The plain loop reflects only its hits on triangles: a model of curved shapes alone has none.)
     const std::string onReflections =
         plainRefl.rays ? fmt::format("{:.2f}x", secondaryRate / rate(plainRefl, false)) : std::string("- (none: no hits on triangles)");

@@ -15,6 +15,8 @@
 #include "trace/embree_scene.h"
 #include "trace/footprint.h"
 #include "trace/outline.h"
+#include "trace/primary_cast.h"
+#include "trace/primary_lanes.h"
 #include "trace/primary_packet.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
@@ -44,8 +46,12 @@ struct PrimaryCast {
 /// The pixel array's primary rays in coherent rtcIntersect16 packets of 4 x 4 pixels, block by
 /// 64 x 64-pixel block over the threads: every block, or (`tight`) only those the footprint marks
 /// occupied, as the tracer's uniform array casts them. `onHit(thread, rh, lane)` sees each hit.
+/// With `asTracer`, the packets are filled and cast as the tracer does (primary_lanes.h: as two
+/// 8-wide packets where the scene casts halves, primary_cast.h), else one lane after the other as
+/// ../shared/tools/embree-probe does.
 template <class OnHit>
-PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, const detail::Footprint* tight, int threads, OnHit&& onHit) {
+PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, const detail::Footprint* tight, int threads, bool asTracer,
+                        OnHit&& onHit) {
   constexpr int kBlock = detail::Footprint::kBlock;
   const int blocksU = (pa.countU + kBlock - 1) / kBlock, blocksV = (pa.countV + kBlock - 1) / kBlock;
   std::vector<PrimaryCast> perThread(static_cast<std::size_t>(threads));
@@ -66,8 +72,19 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
       const int u1 = std::min(u0 + kBlock, pa.countU), v1 = std::min(v0 + kBlock, pa.countV);
       for (int pv = v0; pv < v1; pv += 4)
         for (int pu = u0; pu < u1; pu += 4) {
-          detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
-          rtcIntersect16(valid, scene.top(), &context, &rh);
+          if (asTracer && scene.castsHalves()) {
+            alignas(64) RTCRayHit8 halves[2];
+            Vec3 origin[16];
+            detail::fillPrimaryHalves(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, halves, origin);
+            detail::castHalves(valid, scene.top(), &context, halves, rh);
+          } else if (asTracer) {
+            Vec3 origin[16];
+            detail::fillPrimaryPacket(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh, origin);
+            rtcIntersect16(valid, scene.top(), &context, &rh);
+          } else {
+            detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
+            rtcIntersect16(valid, scene.top(), &context, &rh);
+          }
           for (int lane = 0; lane < 16; ++lane) {
             if (!valid[lane]) continue;
             ++mine.rays;
@@ -141,7 +158,7 @@ class PlainScene {
   /// 64 x 64 blocks the uniform array casts (`tight`: the same rays as the tracer's primary pass).
   Cast primary(bool tight, int threads, bool keepReflections = false) const {
     std::vector<std::vector<float>> reflected(static_cast<std::size_t>(threads));
-    const PrimaryCast counts = castPrimary(scene_, pa_, tight ? footprint_.get() : nullptr, threads, [&](int thread, const RTCRayHit16& rh, int lane) {
+    const PrimaryCast counts = castPrimary(scene_, pa_, tight ? footprint_.get() : nullptr, threads, false, [&](int thread, const RTCRayHit16& rh, int lane) {
       if (keepReflections) reflect(rh, lane, reflected[static_cast<std::size_t>(thread)]);
     });
     Cast all;

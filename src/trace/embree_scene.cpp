@@ -168,6 +168,8 @@ void RayScene::addGeometry(RTCScene scene, int c) {
 RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<OutlineMesh>* outlines, bool robust)
     : craft_(craft), outlines_(outlines), device_(threads), top_(device_.get()), robust_(robust) {
   const int nComponents = static_cast<int>(craft.components.size());
+  castsHalves_ = rtcGetDeviceProperty(device_.get(), RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) == 0 &&
+                 rtcGetDeviceProperty(device_.get(), RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
   // Embree traverses in float in a frame centred on the model (B shifted by sceneOrigin_B_), so
   // that a model written far from its frame's origin keeps float precision at its own scale.
   const Bounds3 all = craft.bounds();

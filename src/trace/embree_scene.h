@@ -127,6 +127,9 @@ class RayScene {
   void setPose(const std::vector<Rigid3>& bodyFromGroup);
 
   RTCScene top() const { return top_.get(); }
+  /// Whether this machine's Embree traverses 8-ray packets natively and not 16-ray ones (no
+  /// AVX-512): the tracer then casts its 16-ray primary packets as two 8-ray ones (primary_cast.h).
+  bool castsHalves() const { return castsHalves_; }
   /// The instance ID a hit on component `geomID` stands for: `components.size() + k` for a
   /// component of articulation k, whether flattened or instanced; `embreeInstID` (invalid) for
   /// one fixed to the body.
@@ -198,6 +201,7 @@ class RayScene {
   std::vector<std::vector<SurfacePart>> parts_;    // per component, per part of an analytic shape
   std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
   bool robust_ = true;
+  bool castsHalves_ = false;
   Vec3 sceneOrigin_B_ = Vec3::Zero();
   Bounds3 staticBounds_;
   Bounds3 posedBounds_;

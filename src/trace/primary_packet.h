@@ -14,8 +14,9 @@ namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
 
-/// The origin and direction of lane `lane` of `rh`, rounded to float.
-inline void setLaneRay(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
+/// The origin and direction of lane `lane` of `rh` (an RTCRayHit16 or RTCRayHit8), rounded to float.
+template <class RayHit>
+inline void setLaneRay(RayHit& rh, int lane, const Vec3& origin, const Vec3& dir) {
   rh.ray.org_x[lane] = static_cast<float>(origin.x());
   rh.ray.org_y[lane] = static_cast<float>(origin.y());
   rh.ray.org_z[lane] = static_cast<float>(origin.z());
@@ -50,21 +51,26 @@ inline void disableLane(RTCRayHit16& rh, int lane) {
 
 /// The fields of every lane of `rh` but its origin and direction, by its valid flag: setLane's
 /// for a valid lane, disableLane's for another (whose origin and direction the caller sets, with
-/// setLaneRay, to zero and +Z). Field after field over the 16 lanes, which the compiler does
-/// several at a time (inlined into each build of a caller with lane clones).
-PIXSRP_LANE_INLINE void finishLanes(const int* valid, RTCRayHit16& rh) {
-  for (int lane = 0; lane < 16; ++lane) {
+/// setLaneRay, to zero and +Z). Field after field over the lanes, which the compiler does
+/// several at a time (inlined into each build of a caller with lane clones). `rh` is an
+/// RTCRayHit16 or, as lanes firstId .. firstId + 7 of a packet, an RTCRayHit8 (valid: its lanes'
+/// flags; a lane's ray ID is its lane in the packet).
+template <int width, class RayHit>
+PIXSRP_LANE_INLINE void finishLanes(const int* valid, int firstId, RayHit& rh) {
+  for (int lane = 0; lane < width; ++lane) {
     const bool in = valid[lane] != 0;
     rh.ray.tnear[lane] = in ? 0.0f : 1.0f;
     rh.ray.tfar[lane] = in ? INFINITY : 0.0f;
     rh.ray.time[lane] = 0.0f;
     rh.ray.mask[lane] = in ? 0xFFFFFFFFu : 0u;
-    rh.ray.id[lane] = static_cast<unsigned>(lane);
+    rh.ray.id[lane] = static_cast<unsigned>(firstId + lane);
     rh.ray.flags[lane] = 0;
     rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
   }
 }
+
+PIXSRP_LANE_INLINE void finishLanes(const int* valid, RTCRayHit16& rh) { finishLanes<16>(valid, 0, rh); }
 
 /// Fills `rh` with rays along the array's direction from origin[0 .. 15] (in B), given to Embree
 /// in the scene's recentred frame (RayScene::sceneOrigin_B).

@@ -1,12 +1,18 @@
 // The tracer fills its 4 x 4-pixel packets lane against lane (src/trace/primary_lanes.h); the
 // benches' plain loop fills them one lane after the other (primary_packet.h). Both must cast the
 // same rays to the bit, and give the tracer the same pixel centres, whichever build of the lanes
-// the processor runs (AVX2 or not): no product or sum fused or reordered.
+// the processor runs (AVX2 or not): no product or sum fused or reordered. Where Embree has no
+// 16-wide traversal the tracer fills and casts a packet as its two 8-wide halves
+// (primary_cast.h): the same rays, and the same hits as the 16-wide cast.
 #include <cstring>
 #include <random>
+#include <string>
 
 #include "lane_test_util.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
 #include "test_util.h"
+#include "trace/embree_scene.h"
+#include "trace/primary_cast.h"
 #include "trace/primary_lanes.h"
 #include "trace/primary_packet.h"
 
@@ -57,6 +63,98 @@ TEST(PrimaryLanes, TheFillIsTheLaneByLaneFillBitForBit) {
   }
   EXPECT_EQ(packets, 400 * 9);
   EXPECT_GT(invalidLanes, 1000);  // the edges were exercised
+}
+
+// Word `field` (the structures' fields in order, one 32-bit word a lane) of lane `lane` of a
+// packet of `width` lanes.
+template <int width, class RayHit>
+std::uint32_t wordOf(const RayHit& rh, int field, int lane) {
+  std::uint32_t w;
+  std::memcpy(&w, reinterpret_cast<const unsigned char*>(&rh) + 4 * (width * field + lane), 4);
+  return w;
+}
+
+TEST(PrimaryLanes, TheHalvesAreTheLaneByLaneFillBitForBit) {
+  static_assert(sizeof(RTCRayHit16) == 20 * 16 * 4 && sizeof(RTCRayHit8) == 20 * 8 * 4);
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> x(-3.0, 3.0), pitch(1e-4, 2e-2);
+  std::uniform_int_distribution<int> count(1, 900);
+  int packets = 0, invalidLanes = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Bounds3 bounds;
+    bounds.extend(Vec3(x(rng), x(rng), x(rng)));
+    bounds.extend(Vec3(x(rng), x(rng), x(rng)));
+    PixelArray pa = makePixelArray(bounds, randomUnit(rng), pitch(rng));
+    pa.countU = count(rng), pa.countV = count(rng);
+    const Vec3 sceneOrigin_B(x(rng), x(rng), x(rng));
+    const int u1 = pa.countU, v1 = pa.countV;
+    const int pus[] = {0, (u1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, u1 - 1)(rng)};
+    const int pvs[] = {0, (v1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, v1 - 1)(rng)};
+    for (int pu : pus)
+      for (int pv : pvs) {
+        alignas(64) int validHalves[16], validOne[16];
+        alignas(64) RTCRayHit8 halves[2];
+        alignas(64) RTCRayHit16 one;
+        std::memset(halves, 0x5a, sizeof(halves));
+        std::memset(&one, 0x5a, sizeof(one));
+        Vec3 originHalves[16], originOne[16];
+        detail::fillPrimaryHalves(pa, pu, pv, u1, v1, sceneOrigin_B, validHalves, halves, originHalves);
+        detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, sceneOrigin_B, validOne, one, originOne);
+        for (int lane = 0; lane < 16; ++lane) {
+          SCOPED_TRACE(testing::Message() << "trial " << trial << " packet (" << pu << ", " << pv << ") lane " << lane);
+          ASSERT_EQ(validHalves[lane], validOne[lane]);
+          invalidLanes += validOne[lane] == 0;
+          for (int k = 0; k < 3; ++k) ASSERT_TRUE(sameBits(originHalves[lane][k], originOne[lane][k]));
+          // The ray's 12 fields, and the hit's geomID and instID (the fields Embree reads).
+          for (int field : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 18, 19})
+            ASSERT_EQ((wordOf<8>(halves[lane / 8], field, lane % 8)), (wordOf<16>(one, field, lane))) << "field " << field;
+        }
+        ++packets;
+      }
+  }
+  EXPECT_EQ(packets, 400 * 9);
+  EXPECT_GT(invalidLanes, 1000);
+}
+
+TEST(PrimaryLanes, TheHalvesCastFindsTheHitsOfTheWholePacketsCast) {
+  // Meshes (the CAD model), curved parts in callbacks (the probe) and articulated wings as
+  // instances (the box-wing), lit from many directions; every packet of a coarse array.
+  std::mt19937_64 rng(23);
+  int hits = 0, halvesSkipped = 0;
+  for (const char* name : {"cad_orbiter.yaml", "probe_curved.yaml", "gnss_boxwing.yaml"}) {
+    const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + name);
+    const detail::RayScene scene(craft, 1);
+    for (int d = 0; d < 6; ++d) {
+      const PixelArray pa = makePixelArray(craft.bounds(), randomUnit(rng), 0.02);
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      for (int pv = 0; pv < pa.countV; pv += 4)
+        for (int pu = 0; pu < pa.countU; pu += 4) {
+          alignas(64) int valid[16], validHalves[16];
+          alignas(64) RTCRayHit16 whole, fromHalves;
+          alignas(64) RTCRayHit8 halves[2];
+          Vec3 origin[16];
+          detail::fillPrimaryPacket(pa, pu, pv, pa.countU, pa.countV, scene.sceneOrigin_B(), valid, whole, origin);
+          rtcIntersect16(valid, scene.top(), &context, &whole);
+          detail::fillPrimaryHalves(pa, pu, pv, pa.countU, pa.countV, scene.sceneOrigin_B(), validHalves, halves, origin);
+          detail::castHalves(validHalves, scene.top(), &context, halves, fromHalves);
+          halvesSkipped += (validHalves[8] == 0);
+          for (int lane = 0; lane < 16; ++lane) {
+            if (!valid[lane]) continue;
+            SCOPED_TRACE(testing::Message() << name << " direction " << d << " packet (" << pu << ", " << pv << ") lane " << lane);
+            ASSERT_EQ(fromHalves.hit.geomID[lane], whole.hit.geomID[lane]);
+            if (whole.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+            ++hits;
+            ASSERT_TRUE(sameBits(fromHalves.ray.tfar[lane], whole.ray.tfar[lane]));
+            ASSERT_EQ(fromHalves.hit.primID[lane], whole.hit.primID[lane]);
+            ASSERT_EQ(fromHalves.hit.instID[0][lane], whole.hit.instID[0][lane]);
+          }
+        }
+    }
+  }
+  EXPECT_GT(hits, 300000);
+  EXPECT_GT(halvesSkipped, 100);  // a packet on the array's far edge with only its first half valid
 }
 
 }  // namespace

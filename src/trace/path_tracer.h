@@ -235,18 +235,9 @@ class PathTracer {
       origin[lane] = pa_.at_m(x[k], y[k]);
       valid[lane] = lane < n ? -1 : 0;
     }
-    if (scene_.castsHalves()) {  // (the same rays: setLane's, and disableLane's beyond n)
-      alignas(64) RTCRayHit8 halves[2];
-      for (int lane = 0; lane < 16; ++lane)
-        setLaneRay(halves[lane / 8], lane % 8, lane < n ? Vec3(origin[lane] - scene_.sceneOrigin_B()) : Vec3::Zero(),
-                   lane < n ? pa_.dir : Vec3::UnitZ());
-      finishHalves(valid, halves);
-      castHalves(valid, scene_.top(), &context, halves, rh);
-    } else {
-      fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
-      for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
-      rtcIntersect16(valid, scene_.top(), &context, &rh);
-    }
+    fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
+    for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
+    rtcIntersect16(valid, scene_.top(), &context, &rh);
     // Lane k records into its own run of bounces + 1 slots (a sample path has no more steps),
     // and the steps it took are appended to the pool in lane order afterwards. (The slots are
     // scratch: setting aside and zeroing runs of the pool itself was half of this function's time.)
@@ -637,12 +628,6 @@ class PathTracer {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
-    alignas(64) RTCRayHit8 halves[2];  // (the packet's rays as two 8-wide packets: castsHalves)
-    const bool castsHalves = scene_.castsHalves();
-    const auto setRay = [&](int lane, const Vec3& origin, const Vec3& dir) {
-      if (castsHalves) setLaneRay(halves[lane / 8], lane % 8, origin, dir);
-      else setLaneRay(rh, lane, origin, dir);
-    };
     for (;;) {
       int liveCount = 0;
       for (int lane = 0; lane < 16; ++lane) {
@@ -657,21 +642,18 @@ class PathTracer {
         }
         valid[lane] = packet.live[lane] ? -1 : 0;
         if (!packet.live[lane]) {
-          setRay(lane, Vec3::Zero(), Vec3::UnitZ());  // (disableLane's ray)
+          setLaneRay(rh, lane, Vec3::Zero(), Vec3::UnitZ());  // (disableLane's ray)
           continue;
         }
         ++liveCount;
-        setRay(lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
+        setLaneRay(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
-      // (the lanes' other fields, by their valid flags)
-      if (castsHalves) finishHalves(valid, halves);
-      else finishLanes(valid, rh);
+      finishLanes(valid, rh);  // (the lanes' other fields, by their valid flags)
       if (liveCount == 0) return;
       if (SecondaryRayLog* log = secondaryRayLog.load(std::memory_order_relaxed))  // (the benches' yardstick only)
         for (int lane = 0; lane < 16; ++lane)
           if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
-      if (castsHalves) castHalves(valid, scene_.top(), &context, halves, rh);
-      else rtcIntersect16(valid, scene_.top(), &context, &rh);
+      rtcIntersect16(valid, scene_.top(), &context, &rh);
       Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
       refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); },
                    [](int) { return false; });

@@ -1,26 +1,17 @@
 #pragma once
-// The cast of the tracer's packets of 16 rays (internal) on a machine whose Embree traverses 8
+// The cast of the tracer's 4 x 4-pixel packets (internal) on a machine whose Embree traverses 8
 // rays natively and not 16 (no AVX-512: RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED is 0). There
 // Embree serves rtcIntersect16 by gathering the packet into 8-wide packets, casting those and
-// scattering the hits back; the tracer fills the two 8-wide packets itself (lanes 0-7 and 8-15:
-// the very rays and the same packets; fillPrimaryHalves for the 4 x 4-pixel packets, setLaneRay
-// and finishHalves for the others) and casts them with rtcIntersect8, which skips that gather
-// and scatter. The hits are the same: the tracer's outputs do not change (docs/speed.md,
-// sixteenth release).
+// scattering the hits back; the tracer fills the two 8-wide packets itself (fillPrimaryHalves:
+// lanes 0-7 and 8-15, the very rays and the same packets) and casts them with rtcIntersect8,
+// which skips that gather and scatter. The hits are the same: the tracer's outputs do not change
+// (docs/speed.md, sixteenth release). The incoherent reflections and the adaptive array's
+// sample packets are still cast whole: there the halves measured no faster.
 #include <embree3/rtcore.h>
 
 #include <cstring>
 
-#include "trace/primary_packet.h"
-
 namespace pixsrp::detail {
-
-/// The fields of both halves but their rays' origins and directions, by the packet's 16 valid
-/// flags: finishLanes' (a lane's ray ID its lane in the packet).
-inline void finishHalves(const int* valid, RTCRayHit8* halves) {
-  finishLanes<8>(valid, 0, halves[0]);
-  finishLanes<8>(valid + 8, 8, halves[1]);
-}
 
 /// Casts halves[0] and halves[1] (valid: the packet's 16 flags, 8 a half), each as one
 /// rtcIntersect8, a half without a valid lane not at all, and writes into `rh` what the tracer

@@ -14,9 +14,8 @@ namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
 
-/// The origin and direction of lane `lane` of `rh` (an RTCRayHit16 or RTCRayHit8), rounded to float.
-template <class RayHit>
-inline void setLaneRay(RayHit& rh, int lane, const Vec3& origin, const Vec3& dir) {
+/// The origin and direction of lane `lane` of `rh`, rounded to float.
+inline void setLaneRay(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {
   rh.ray.org_x[lane] = static_cast<float>(origin.x());
   rh.ray.org_y[lane] = static_cast<float>(origin.y());
   rh.ray.org_z[lane] = static_cast<float>(origin.z());

@@ -16,7 +16,6 @@
 #include "trace/footprint.h"
 #include "trace/outline.h"
 #include "trace/primary_cast.h"
-#include "trace/primary_lanes.h"
 #include "trace/primary_packet.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
@@ -72,15 +71,9 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
       const int u1 = std::min(u0 + kBlock, pa.countU), v1 = std::min(v0 + kBlock, pa.countV);
       for (int pv = v0; pv < v1; pv += 4)
         for (int pu = u0; pu < u1; pu += 4) {
-          if (asTracer && scene.castsHalves()) {
-            alignas(64) RTCRayHit8 halves[2];
+          if (asTracer) {
             Vec3 origin[16];
-            detail::fillPrimaryHalves(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, halves, origin);
-            detail::castHalves(valid, scene.top(), &context, halves, rh);
-          } else if (asTracer) {
-            Vec3 origin[16];
-            detail::fillPrimaryPacket(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh, origin);
-            rtcIntersect16(valid, scene.top(), &context, &rh);
+            detail::fillAndCastPrimary(scene.castsHalves(), scene.top(), &context, pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh, origin);
           } else {
             detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
             rtcIntersect16(valid, scene.top(), &context, &rh);

@@ -18,7 +18,6 @@
 #include "trace/outline.h"
 #include "trace/path_partials.h"
 #include "trace/primary_cast.h"
-#include "trace/primary_lanes.h"
 #include "trace/primary_packet.h"
 #include "trace/random.h"
 #include "trace/ray_log.h"
@@ -129,14 +128,7 @@ class PathTracer {
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
     Vec3 origin[16];
-    if (scene_.castsHalves()) {
-      alignas(64) RTCRayHit8 halves[2];
-      fillPrimaryHalves(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, halves, origin);
-      castHalves(valid, scene_.top(), &context, halves, rh);
-    } else {
-      fillPrimaryPacket(pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
-      rtcIntersect16(valid, scene_.top(), &context, &rh);
-    }
+    fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.

@@ -11,6 +11,8 @@
 
 #include <cstring>
 
+#include "trace/primary_lanes.h"
+
 namespace pixsrp::detail {
 
 /// Casts halves[0] and halves[1] (valid: the packet's 16 flags, 8 a half), each as one
@@ -28,6 +30,21 @@ inline void castHalves(const int* valid, RTCScene scene, RTCIntersectContext* co
     std::memcpy(rh.hit.primID + 8 * h, halves[h].hit.primID, sizeof halves[h].hit.primID);
     std::memcpy(rh.hit.geomID + 8 * h, halves[h].hit.geomID, sizeof halves[h].hit.geomID);
     std::memcpy(rh.hit.instID[0] + 8 * h, halves[h].hit.instID[0], sizeof halves[h].hit.instID[0]);
+  }
+}
+
+/// Pixels (pu .. pu+3, pv .. pv+3) of `pa` filled lane against lane and cast in `scene` as the
+/// tracer casts them: as two 8-wide halves where `halves` (RayScene::castsHalves), else as one
+/// rtcIntersect16. `valid`, `origin` and the hits in `rh` as fillPrimaryPacket and castHalves leave them.
+inline void fillAndCastPrimary(bool halves, RTCScene scene, RTCIntersectContext* context, const PixelArray& pa, int pu, int pv, int u1,
+                               int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh, Vec3* origin) {
+  if (halves) {
+    alignas(64) RTCRayHit8 packets[2];
+    fillPrimaryHalves(pa, pu, pv, u1, v1, sceneOrigin_B, valid, packets, origin);
+    castHalves(valid, scene, context, packets, rh);
+  } else {
+    fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
+    rtcIntersect16(valid, scene, context, &rh);
   }
 }
 

@@ -4,6 +4,7 @@
 // the processor runs (AVX2 or not): no product or sum fused or reordered. Where Embree has no
 // 16-wide traversal the tracer fills and casts a packet as its two 8-wide halves
 // (primary_cast.h): the same rays, and the same hits as the 16-wide cast.
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <string>
@@ -24,11 +25,16 @@ bool sameBits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
-TEST(PrimaryLanes, TheFillIsTheLaneByLaneFillBitForBit) {
-  std::mt19937_64 rng(20261222);
+/// Calls check(trial, pa, pu, pv, sceneOrigin_B) on 400 random pixel arrays (random bounds, Sun,
+/// pitch and size) and scene origins drawn from `seed`, at nine packets of each: a packet inside,
+/// one on each far edge and one on the far corner (lanes beyond the array's u1 or v1). Stops at a
+/// fatal failure; returns the packets checked.
+template <class Check>
+int forEachFillCase(std::uint64_t seed, Check&& check) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> x(-3.0, 3.0), pitch(1e-4, 2e-2);
   std::uniform_int_distribution<int> count(1, 900);
-  int packets = 0, invalidLanes = 0;
+  int packets = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Vec3 sun = randomUnit(rng);
     Bounds3 bounds;
@@ -37,30 +43,38 @@ TEST(PrimaryLanes, TheFillIsTheLaneByLaneFillBitForBit) {
     PixelArray pa = makePixelArray(bounds, sun, pitch(rng));
     pa.countU = count(rng), pa.countV = count(rng);
     const Vec3 sceneOrigin_B(x(rng), x(rng), x(rng));
-    // A packet inside, one on each far edge and one on the far corner (lanes beyond u1 or v1).
     const int u1 = pa.countU, v1 = pa.countV;
     const int pus[] = {0, (u1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, u1 - 1)(rng)};
     const int pvs[] = {0, (v1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, v1 - 1)(rng)};
     for (int pu : pus)
       for (int pv : pvs) {
-        alignas(64) int validLanes[16], validOne[16];
-        alignas(64) RTCRayHit16 lanes, one;
-        std::memset(&lanes, 0x5a, sizeof(lanes));
-        std::memset(&one, 0x5a, sizeof(one));
-        Vec3 originLanes[16], originOne[16];
-        detail::fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, validLanes, lanes, originLanes);
-        detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, sceneOrigin_B, validOne, one, originOne);
-        for (int lane = 0; lane < 16; ++lane) {
-          ASSERT_EQ(validLanes[lane], validOne[lane]) << "trial " << trial << " lane " << lane;
-          invalidLanes += validOne[lane] == 0;
-          for (int k = 0; k < 3; ++k) ASSERT_TRUE(sameBits(originLanes[lane][k], originOne[lane][k])) << "trial " << trial << " lane " << lane;
-        }
-        ASSERT_TRUE(sameBits(lanes.ray, one.ray)) << "trial " << trial << " packet (" << pu << ", " << pv << ")";
-        ASSERT_TRUE(sameBits(lanes.hit.geomID, one.hit.geomID));
-        ASSERT_TRUE(sameBits(lanes.hit.instID[0], one.hit.instID[0]));
+        check(trial, pa, pu, pv, sceneOrigin_B);
+        if (testing::Test::HasFatalFailure()) return packets;
         ++packets;
       }
   }
+  return packets;
+}
+
+TEST(PrimaryLanes, TheFillIsTheLaneByLaneFillBitForBit) {
+  int invalidLanes = 0;
+  const int packets = forEachFillCase(20261222, [&](int trial, const PixelArray& pa, int pu, int pv, const Vec3& sceneOrigin_B) {
+    alignas(64) int validLanes[16], validOne[16];
+    alignas(64) RTCRayHit16 lanes, one;
+    std::memset(&lanes, 0x5a, sizeof(lanes));
+    std::memset(&one, 0x5a, sizeof(one));
+    Vec3 originLanes[16], originOne[16];
+    detail::fillPrimaryPacket(pa, pu, pv, pa.countU, pa.countV, sceneOrigin_B, validLanes, lanes, originLanes);
+    detail::fillPrimaryPacketLaneByLane(pa, pu, pv, pa.countU, pa.countV, sceneOrigin_B, validOne, one, originOne);
+    for (int lane = 0; lane < 16; ++lane) {
+      ASSERT_EQ(validLanes[lane], validOne[lane]) << "trial " << trial << " lane " << lane;
+      invalidLanes += validOne[lane] == 0;
+      for (int k = 0; k < 3; ++k) ASSERT_TRUE(sameBits(originLanes[lane][k], originOne[lane][k])) << "trial " << trial << " lane " << lane;
+    }
+    ASSERT_TRUE(sameBits(lanes.ray, one.ray)) << "trial " << trial << " packet (" << pu << ", " << pv << ")";
+    ASSERT_TRUE(sameBits(lanes.hit.geomID, one.hit.geomID));
+    ASSERT_TRUE(sameBits(lanes.hit.instID[0], one.hit.instID[0]));
+  });
   EXPECT_EQ(packets, 400 * 9);
   EXPECT_GT(invalidLanes, 1000);  // the edges were exercised
 }
@@ -76,42 +90,26 @@ std::uint32_t wordOf(const RayHit& rh, int field, int lane) {
 
 TEST(PrimaryLanes, TheHalvesAreTheLaneByLaneFillBitForBit) {
   static_assert(sizeof(RTCRayHit16) == 20 * 16 * 4 && sizeof(RTCRayHit8) == 20 * 8 * 4);
-  std::mt19937_64 rng(20261223);
-  std::uniform_real_distribution<double> x(-3.0, 3.0), pitch(1e-4, 2e-2);
-  std::uniform_int_distribution<int> count(1, 900);
-  int packets = 0, invalidLanes = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    Bounds3 bounds;
-    bounds.extend(Vec3(x(rng), x(rng), x(rng)));
-    bounds.extend(Vec3(x(rng), x(rng), x(rng)));
-    PixelArray pa = makePixelArray(bounds, randomUnit(rng), pitch(rng));
-    pa.countU = count(rng), pa.countV = count(rng);
-    const Vec3 sceneOrigin_B(x(rng), x(rng), x(rng));
-    const int u1 = pa.countU, v1 = pa.countV;
-    const int pus[] = {0, (u1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, u1 - 1)(rng)};
-    const int pvs[] = {0, (v1 - 1) / 4 * 4, std::uniform_int_distribution<int>(0, v1 - 1)(rng)};
-    for (int pu : pus)
-      for (int pv : pvs) {
-        alignas(64) int validHalves[16], validOne[16];
-        alignas(64) RTCRayHit8 halves[2];
-        alignas(64) RTCRayHit16 one;
-        std::memset(halves, 0x5a, sizeof(halves));
-        std::memset(&one, 0x5a, sizeof(one));
-        Vec3 originHalves[16], originOne[16];
-        detail::fillPrimaryHalves(pa, pu, pv, u1, v1, sceneOrigin_B, validHalves, halves, originHalves);
-        detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, sceneOrigin_B, validOne, one, originOne);
-        for (int lane = 0; lane < 16; ++lane) {
-          SCOPED_TRACE(testing::Message() << "trial " << trial << " packet (" << pu << ", " << pv << ") lane " << lane);
-          ASSERT_EQ(validHalves[lane], validOne[lane]);
-          invalidLanes += validOne[lane] == 0;
-          for (int k = 0; k < 3; ++k) ASSERT_TRUE(sameBits(originHalves[lane][k], originOne[lane][k]));
-          // The ray's 12 fields, and the hit's geomID and instID (the fields Embree reads).
-          for (int field : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 18, 19})
-            ASSERT_EQ((wordOf<8>(halves[lane / 8], field, lane % 8)), (wordOf<16>(one, field, lane))) << "field " << field;
-        }
-        ++packets;
-      }
-  }
+  int invalidLanes = 0;
+  const int packets = forEachFillCase(20261223, [&](int trial, const PixelArray& pa, int pu, int pv, const Vec3& sceneOrigin_B) {
+    alignas(64) int validHalves[16], validOne[16];
+    alignas(64) RTCRayHit8 halves[2];
+    alignas(64) RTCRayHit16 one;
+    std::memset(halves, 0x5a, sizeof(halves));
+    std::memset(&one, 0x5a, sizeof(one));
+    Vec3 originHalves[16], originOne[16];
+    detail::fillPrimaryHalves(pa, pu, pv, pa.countU, pa.countV, sceneOrigin_B, validHalves, halves, originHalves);
+    detail::fillPrimaryPacketLaneByLane(pa, pu, pv, pa.countU, pa.countV, sceneOrigin_B, validOne, one, originOne);
+    for (int lane = 0; lane < 16; ++lane) {
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " packet (" << pu << ", " << pv << ") lane " << lane);
+      ASSERT_EQ(validHalves[lane], validOne[lane]);
+      invalidLanes += validOne[lane] == 0;
+      for (int k = 0; k < 3; ++k) ASSERT_TRUE(sameBits(originHalves[lane][k], originOne[lane][k]));
+      // The ray's 12 fields, and the hit's geomID and instID (the fields Embree reads).
+      for (int field : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 18, 19})
+        ASSERT_EQ((wordOf<8>(halves[lane / 8], field, lane % 8)), (wordOf<16>(one, field, lane))) << "field " << field;
+    }
+  });
   EXPECT_EQ(packets, 400 * 9);
   EXPECT_GT(invalidLanes, 1000);
 }

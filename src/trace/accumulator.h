@@ -163,6 +163,11 @@ struct alignas(64) Accumulator {
     ++rays;
     if (primary) ++primaryRays;
   }
+  /// The same as `n` calls of ray(true).
+  void countPrimaryRays(std::uint64_t n) {
+    rays += n;
+    primaryRays += n;
+  }
 
   /// Becomes a copy of `o`'s sums and takes its hit records without copying them.
   void takeFrom(Accumulator& o) {

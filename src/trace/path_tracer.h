@@ -129,6 +129,7 @@ class PathTracer {
     alignas(64) RTCRayHit16 rh;
     Vec3 origin[16];
     fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
+    if (countIfAllMiss(rh, valid, sink)) return;
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
     // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
@@ -153,7 +154,10 @@ class PathTracer {
       return scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]);
     });
     if (sideCount > 0) strikeCurvedLanes({pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}, sideCount, sides);
-    for (int lane = 0; lane < 16; ++lane) {
+    bool tallied = false;  // (the whole packet at once)
+    if constexpr (std::is_same_v<Sink, Accumulator>)
+      tallied = tally && sideCount == 0 && refined.count == 0 && tallyWholePacket(*tally, rh, valid, origin, pu, pv, sink, packet, pending);
+    for (int lane = 0; lane < 16 && !tallied; ++lane) {
       if (!valid[lane]) continue;
       sink.ray(true);
       if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
@@ -665,6 +669,21 @@ class PathTracer {
     }
   }
 
+  /// Counts the cast lanes of a primary packet (`rh`; lanes not `valid` were not cast) as rays of
+  /// `sink` if none of them hit anything, which is all tracePacket would do with it (a primary ray
+  /// that misses books no power): true. False, with nothing counted, if any lane hit.
+  template <class Sink>
+  static bool countIfAllMiss(const RTCRayHit16& rh, const int* valid, Sink& sink) {
+    int cast = 0;
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      if (rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) return false;
+      ++cast;
+    }
+    for (int k = 0; k < cast; ++k) sink.ray(true);
+    return true;
+  }
+
   /// Counts a primary hit of lane `lane` (from origins[lane]) into `tally` if it is on a flat
   /// triangle or a curved shape's disc or ring, and sets up its reflection in the lane when it is
   /// followed; if it is on a triangle of a smooth surface (facet_tally.h), leaves it in `pending`
@@ -673,35 +692,87 @@ class PathTracer {
   /// of a component with a thermal model.
   bool tallyHit(FacetTally& tally, const EmbreeHit& hit, const Vec3* origins, int u, int v, Accumulator& acc, Packet& packet, int lane,
                 SmoothPending& pending) const {
+    FacetTally::Entry* e = tallyEntry(tally, hit, origins[lane], acc, packet, pending, origins);
+    if (!e) return false;
+    tallyLane(tally, *e, hit, origins[lane], u, v, acc, packet, lane, pending);
+    return true;
+  }
+
+  /// The entry of the triangle or flat part `hit` is on, added (first struck from `origin`) if it
+  /// has none yet, booking the tally first when it is full; null, with nothing done, if the hit
+  /// cannot be tallied (tallyHit).
+  FacetTally::Entry* tallyEntry(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, Accumulator& acc, Packet& packet,
+                                SmoothPending& pending, const Vec3* origins) const {
     // A triangle with an entry was found tallyable at its first hit; only a new one is looked at.
-    FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID);
-    if (!e) {
-      const OutlineMesh& outline = outlines_[hit.geomID];
-      if (outline.facetOf.empty() && !scene_.flatPart(hit.geomID, hit.primID)) return false;
-      const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
-      if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return false;
-      if (tally.full()) {
-        strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
-        bookTally(tally, acc);
-      }
-      e = &tally.add(freshEntry(hit, origins[lane], smooth));
+    if (FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID)) return e;
+    return addTallyEntry(tally, hit, origin, acc, packet, pending, origins);
+  }
+  /// tallyEntry for a triangle or part with no entry yet (kept out of line: the lane loops call
+  /// tallyEntry for every hit, and most find their entry).
+  [[gnu::noinline]] FacetTally::Entry* addTallyEntry(FacetTally& tally, const EmbreeHit& hit, const Vec3& origin, Accumulator& acc,
+                                                     Packet& packet, SmoothPending& pending, const Vec3* origins) const {
+    const OutlineMesh& outline = outlines_[hit.geomID];
+    if (outline.facetOf.empty() && !scene_.flatPart(hit.geomID, hit.primID)) return nullptr;
+    const bool smooth = !outline.smoothOf.empty() && outline.smoothOf[hit.primID] >= 0;
+    if (smooth && (hit.instID != RTC_INVALID_GEOMETRY_ID || craft_.components[hit.geomID].thermal.on())) return nullptr;
+    if (tally.full()) {
+      strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
+      bookTally(tally, acc);
     }
-    ++e->count;
-    if (e->smooth) {
+    return &tally.add(freshEntry(hit, origin, smooth));
+  }
+
+  /// Counts lane `lane`'s primary hit (from `origin`, pixel (u, v)) into its entry `e` (tallyHit).
+  void tallyLane(FacetTally& tally, FacetTally::Entry& e, const EmbreeHit& hit, const Vec3& origin, int u, int v, Accumulator& acc,
+                 Packet& packet, int lane, SmoothPending& pending) const {
+    ++e.count;
+    if (e.smooth) {
       if (partials_) {
-        strikeSmoothWithPartials(*e, hit, origins[lane], acc, packet, lane);
+        strikeSmoothWithPartials(e, hit, origin, acc, packet, lane);
       } else {
         pending.lane[static_cast<std::size_t>(pending.count)] = lane;
-        pending.entry[static_cast<std::size_t>(pending.count)] = tally.indexOf(*e);
+        pending.entry[static_cast<std::size_t>(pending.count)] = tally.indexOf(e);
         ++pending.count;
       }
-      return true;
+      return;
     }
-    e->sumU += u;
-    e->sumV += v;
-    if (e->castsReflection) {
-      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origins[lane], pa_.dir);
-      castReflection(*e, h.point_B, e->normalLit_B, e->reflectedDir_B, e->reflectedPower_W, packet, lane);
+    e.sumU += u;
+    e.sumV += v;
+    if (e.castsReflection) {
+      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
+      castReflection(e, h.point_B, e.normalLit_B, e.reflectedDir_B, e.reflectedPower_W, packet, lane);
+    }
+  }
+
+  /// tracePacket's lane loop for a packet whose hits (`rh`; lanes not `valid` were not cast) are
+  /// all on one triangle or flat part that the tally takes, the usual case (a 4 x 4-pixel packet
+  /// is much smaller than a facet of a CAD mesh): its entry found once, every cast lane counted,
+  /// every hit tallied in lane order as tallyHit would, so the sums are the same bits. False, with
+  /// nothing done, for any other packet (hits on two surfaces, none, or one not tallied).
+  bool tallyWholePacket(FacetTally& tally, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int pu, int pv, Accumulator& acc,
+                        Packet& packet, SmoothPending& pending) const {
+    int first = -1, cast = 0;
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      ++cast;
+      const unsigned geomID = rh.hit.geomID[lane];
+      if (geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      if (first < 0) {
+        first = lane;
+      } else if (geomID != rh.hit.geomID[first] || rh.hit.primID[lane] != rh.hit.primID[first] ||
+                 rh.hit.instID[0][lane] != rh.hit.instID[0][first]) {
+        return false;
+      }
+    }
+    if (first < 0) return false;
+    EmbreeHit hit = hitOf(rh, first);
+    FacetTally::Entry* e = tallyEntry(tally, hit, origins[first], acc, packet, pending, origins);
+    if (!e) return false;
+    acc.countPrimaryRays(static_cast<std::uint64_t>(cast));
+    for (int lane = first; lane < 16; ++lane) {
+      if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      hit.t = rh.ray.tfar[lane];
+      tallyLane(tally, *e, hit, origins[lane], pu + lane % kPacketSide, pv + lane / kPacketSide, acc, packet, lane, pending);
     }
     return true;
   }
@@ -805,14 +876,20 @@ class PathTracer {
       }
       FacetTally::Entry& e = tally.entry(k);
       strikeSmoothLanes(strikeSetup(e), m, lanes);
+      // Summed in lane order, component by component (what e.force_N += ... a lane does).
+      double fx = e.force_N.x(), fy = e.force_N.y(), fz = e.force_N.z();
+      double tx = e.torque_Nm.x(), ty = e.torque_Nm.y(), tz = e.torque_Nm.z();
       for (int q = 0; q < m; ++q) {
-        e.force_N += Vec3(lanes.forceX_N[q], lanes.forceY_N[q], lanes.forceZ_N[q]);
-        e.torque_Nm += Vec3(lanes.torqueX_Nm[q], lanes.torqueY_Nm[q], lanes.torqueZ_Nm[q]);
-        if (e.castsReflection)
+        fx += lanes.forceX_N[q], fy += lanes.forceY_N[q], fz += lanes.forceZ_N[q];
+        tx += lanes.torqueX_Nm[q], ty += lanes.torqueY_Nm[q], tz += lanes.torqueZ_Nm[q];
+      }
+      e.force_N = Vec3(fx, fy, fz);
+      e.torque_Nm = Vec3(tx, ty, tz);
+      if (e.castsReflection)
+        for (int q = 0; q < m; ++q)
           castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), e.normalLit_B,
                          Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
                          members[static_cast<std::size_t>(q)]);
-      }
     }
     pending.count = 0;
   }

@@ -769,6 +769,33 @@ class PathTracer {
     FacetTally::Entry* e = tallyEntry(tally, hit, origins[first], acc, packet, pending, origins);
     if (!e) return false;
     acc.countPrimaryRays(static_cast<std::uint64_t>(cast));
+    if (e->smooth && !partials_) {
+      // Struck here, not left pending: this packet's other hits are all on the same triangle.
+      SmoothStrikeLanes lanes;
+      std::array<int, 16> members{};
+      int m = 0;
+      for (int lane = first; lane < 16; ++lane) {
+        if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+        const Vec3& o = origins[lane];
+        lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
+        members[static_cast<std::size_t>(m++)] = lane;
+      }
+      e->count += static_cast<std::uint64_t>(m);
+      strikeSmoothGroup(*e, m, lanes, members, packet);
+      return true;
+    }
+    if (!e->smooth && !e->castsReflection) {
+      // Counted at once: the count and the pixel sums are integers, whatever their order.
+      std::int64_t m = 0, sumU = 0, sumV = 0;
+      for (int lane = first; lane < 16; ++lane) {
+        const std::int64_t hits = valid[lane] != 0 && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+        m += hits, sumU += hits * (pu + lane % kPacketSide), sumV += hits * (pv + lane / kPacketSide);
+      }
+      e->count += static_cast<std::uint64_t>(m);
+      e->sumU += sumU;
+      e->sumV += sumV;
+      return true;
+    }
     for (int lane = first; lane < 16; ++lane) {
       if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
       hit.t = rh.ray.tfar[lane];
@@ -874,24 +901,29 @@ class PathTracer {
         lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
         members[static_cast<std::size_t>(m++)] = lane;
       }
-      FacetTally::Entry& e = tally.entry(k);
-      strikeSmoothLanes(strikeSetup(e), m, lanes);
-      // Summed in lane order, component by component (what e.force_N += ... a lane does).
-      double fx = e.force_N.x(), fy = e.force_N.y(), fz = e.force_N.z();
-      double tx = e.torque_Nm.x(), ty = e.torque_Nm.y(), tz = e.torque_Nm.z();
-      for (int q = 0; q < m; ++q) {
-        fx += lanes.forceX_N[q], fy += lanes.forceY_N[q], fz += lanes.forceZ_N[q];
-        tx += lanes.torqueX_Nm[q], ty += lanes.torqueY_Nm[q], tz += lanes.torqueZ_Nm[q];
-      }
-      e.force_N = Vec3(fx, fy, fz);
-      e.torque_Nm = Vec3(tx, ty, tz);
-      if (e.castsReflection)
-        for (int q = 0; q < m; ++q)
-          castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), e.normalLit_B,
-                         Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
-                         members[static_cast<std::size_t>(q)]);
+      strikeSmoothGroup(tally.entry(k), m, lanes, members, packet);
     }
     pending.count = 0;
+  }
+
+  /// Strikes lanes 0 .. m-1 of `lanes` (their origins set; packet lanes members[q]) on the smooth
+  /// triangle of entry `e`, sums their forces and torques into it in lane order, component by
+  /// component (what e.force_N += ... a lane does), and sets up their reflections.
+  void strikeSmoothGroup(FacetTally::Entry& e, int m, SmoothStrikeLanes& lanes, const std::array<int, 16>& members, Packet& packet) const {
+    strikeSmoothLanes(strikeSetup(e), m, lanes);
+    double fx = e.force_N.x(), fy = e.force_N.y(), fz = e.force_N.z();
+    double tx = e.torque_Nm.x(), ty = e.torque_Nm.y(), tz = e.torque_Nm.z();
+    for (int q = 0; q < m; ++q) {
+      fx += lanes.forceX_N[q], fy += lanes.forceY_N[q], fz += lanes.forceZ_N[q];
+      tx += lanes.torqueX_Nm[q], ty += lanes.torqueY_Nm[q], tz += lanes.torqueZ_Nm[q];
+    }
+    e.force_N = Vec3(fx, fy, fz);
+    e.torque_Nm = Vec3(tx, ty, tz);
+    if (e.castsReflection)
+      for (int q = 0; q < m; ++q)
+        castReflection(e, Vec3(lanes.pointX_B[q], lanes.pointY_B[q], lanes.pointZ_B[q]), e.normalLit_B,
+                       Vec3(lanes.reflectedX_B[q], lanes.reflectedY_B[q], lanes.reflectedZ_B[q]), lanes.reflectedPower_W, packet,
+                       members[static_cast<std::size_t>(q)]);
   }
 
   /// One pixel's hit on a smooth triangle of the tally with partials on: struck at once (its

@@ -8,22 +8,43 @@ namespace pixsrp::detail {
 
 namespace {
 
-template <bool kReflects>
-PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
+/// Lane k's own side and optics (strikeCurvedLanes).
+struct EachLanesSide {
+  const CurvedStrikeLanes& lanes;
+  PIXSRP_LANE_INLINE QuadricSideLane side(int k) const { return sideLane(lanes.hits, k); }
+  PIXSRP_LANE_INLINE double specularFront(int k) const { return lanes.specularFront[k]; }
+  PIXSRP_LANE_INLINE double diffuseFront(int k) const { return lanes.diffuseFront[k]; }
+  PIXSRP_LANE_INLINE double specularBack(int k) const { return lanes.specularBack[k]; }
+  PIXSRP_LANE_INLINE double diffuseBack(int k) const { return lanes.diffuseBack[k]; }
+};
+/// One side and its optics for every lane (strikeCurvedSideLanes).
+struct OneSide {
+  QuadricSideLane s;
+  CurvedSide all;
+  PIXSRP_LANE_INLINE const QuadricSideLane& side(int) const { return s; }
+  PIXSRP_LANE_INLINE double specularFront(int) const { return all.specularFront; }
+  PIXSRP_LANE_INLINE double diffuseFront(int) const { return all.diffuseFront; }
+  PIXSRP_LANE_INLINE double specularBack(int) const { return all.specularBack; }
+  PIXSRP_LANE_INLINE double diffuseBack(int) const { return all.diffuseBack; }
+};
+
+template <bool kReflects, class Sides>
+PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, const Sides& sides, int n, CurvedStrikeLanes& lanes) {
   const double dx = setup.dir_B.x(), dy = setup.dir_B.y(), dz = setup.dir_B.z();
   const double momentum = setup.power_W / kSpeedOfLight_mps;  // [N]
   const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
   QuadricHitLanes& h = lanes.hits;
   for (int k = 0; k < n; ++k) {
-    refineQuadricLane(h, k);
+    const QuadricSideLane side = sides.side(k);
+    refineQuadricLane(h, k, side);
     // RayScene::refineAll's hit point, and PathTracer::strike's lit face (exact: a sign).
     const double t = h.t[k];
-    const double px = h.originX[k] + t * h.dirX[k], py = h.originY[k] + t * h.dirY[k], pz = h.originZ[k] + t * h.dirZ[k];
+    const double px = h.originX[k] + t * side.dirX, py = h.originY[k] + t * side.dirY, pz = h.originZ[k] + t * side.dirZ;
     const double nx = h.normalX[k], ny = h.normalY[k], nz = h.normalZ[k];
     const bool front = ((dx * nx + dy * ny) + dz * nz) < 0.0;
     const double sign = front ? 1.0 : -1.0;
-    const double specular = front ? lanes.specularFront[k] : lanes.specularBack[k];
-    const double diffuse = front ? lanes.diffuseFront[k] : lanes.diffuseBack[k];
+    const double specular = front ? sides.specularFront(k) : sides.specularBack(k);
+    const double diffuse = front ? sides.diffuseFront(k) : sides.diffuseBack(k);
     lanes.front[k] = front ? 1.0 : 0.0;
     lanes.reflectedPower_W[k] = setup.power_W * specular;
     strikeLane<kReflects>(k, px, py, pz, sign * nx, sign * ny, sign * nz, dx, dy, dz, momentum, 1.0 - specular, 2.0 * specular,
@@ -35,10 +56,20 @@ PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, int n, CurvedStri
 
 PIXSRP_LANE_CLONES
 void strikeCurvedLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
+  const EachLanesSide sides{lanes};
   if (setup.reflects)
-    strike<true>(setup, n, lanes);
+    strike<true>(setup, sides, n, lanes);
   else
-    strike<false>(setup, n, lanes);
+    strike<false>(setup, sides, n, lanes);
+}
+
+PIXSRP_LANE_CLONES
+void strikeCurvedSideLanes(const CurvedStrikeSetup& setup, const CurvedSide& side, int n, CurvedStrikeLanes& lanes) {
+  const OneSide sides{sideLane(*side.side, side.frontSign, setup.dir_B), side};
+  if (setup.reflects)
+    strike<true>(setup, sides, n, lanes);
+  else
+    strike<false>(setup, sides, n, lanes);
 }
 
 }  // namespace pixsrp::detail

@@ -48,4 +48,16 @@ struct CurvedStrikeLanes {
 /// Refines and strikes lanes 0 .. n-1 (n <= 16).
 void strikeCurvedLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes);
 
+/// A curved side: its quadric, which way its front faces, and both faces' optics (rho_s, rho_d).
+struct CurvedSide {
+  const AxialQuadric* side = nullptr;
+  double frontSign = 1.0;
+  double specularFront = 0.0, diffuseFront = 0.0, specularBack = 0.0, diffuseBack = 0.0;
+};
+
+/// strikeCurvedLanes for lanes 0 .. n-1 all on `side` along the set-up's direction: only their
+/// origins and Embree's t are read (QuadricHitLanes::setRay); the same bits as strikeCurvedLanes
+/// with the side, direction and optics set in every lane.
+void strikeCurvedSideLanes(const CurvedStrikeSetup& setup, const CurvedSide& side, int n, CurvedStrikeLanes& lanes);
+
 }  // namespace pixsrp::detail

@@ -132,55 +132,11 @@ class PathTracer {
     if (countIfAllMiss(rh, valid, sink)) return;
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
-    // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
-    const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
-    // The hits on curved shapes, in one pass over the lanes: a tally's on curved sides refined and
-    // struck together (sides, sideSlot[lane] a lane's slot there); its discs and rings counted as
-    // flat triangles are; the others refined together (refined). The rest as they are booked.
-    CurvedStrikeLanes sides;
-    std::array<std::int8_t, 16> sideSlot;
-    sideSlot.fill(-1);
-    int sideCount = 0;
-    Refined refined;
-    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, [&](int lane) {
-      if (!tally) return false;
-      if (const TalliedSide* s = tallySideOf(rh, lane)) {
-        sides.hits.set(sideCount, *s->side, s->frontSign, origin[lane], pa_.dir, static_cast<double>(rh.ray.tfar[lane]));
-        sides.setOptics(sideCount, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
-        sideSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(sideCount++);
-        return true;
-      }
-      return scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]);
-    });
-    if (sideCount > 0) strikeCurvedLanes({pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}, sideCount, sides);
     bool tallied = false;  // (the whole packet at once)
     if constexpr (std::is_same_v<Sink, Accumulator>)
-      tallied = tally && sideCount == 0 && refined.count == 0 && tallyWholePacket(*tally, rh, valid, origin, pu, pv, sink, packet, pending);
-    for (int lane = 0; lane < 16 && !tallied; ++lane) {
-      if (!valid[lane]) continue;
-      sink.ray(true);
-      if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-      if constexpr (std::is_same_v<Sink, Accumulator>)
-        if (tally) {
-          const EmbreeHit hit = hitOf(rh, lane);
-          if (sideSlot[lane] >= 0) {
-            tallySide(*tally, hit, sides, sideSlot[lane], sink, packet, lane, pending, origin);
-            continue;
-          }
-          if (!refined.has(lane) && tallyHit(*tally, hit, origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
-            continue;
-        }
-      Flight& f = packet.lanes[lane];
-      f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
-      f.powerIR_W = infraredPixelPower_W_;
-      if (scatters) {
-        const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
-        f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
-      }
-      const EmbreeHit hit = hitOf(rh, lane);
-      packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, laneDW(packet, lane));
-    }
+      if (tally) tallied = tallyWholePacket(*tally, rh, valid, origin, pu, pv, sink, packet, pending);
+    if (!tallied) traceLanes(pu, pv, rh, valid, origin, sink, packet, pending, tally);
     if (pending.count > 0) strikePending(*tally, pending, origin, packet);
     // Which lanes go on is read once all are set up (a tallied lane's reflection may be set up
     // after the loop, or by a full tally striking its pending lanes).
@@ -443,12 +399,8 @@ class PathTracer {
     std::array<std::size_t, 16> entry;
   };
 
-  /// A curved side the tally takes: its quadric, which way its front faces, both faces' optics.
-  struct TalliedSide {
-    const AxialQuadric* side = nullptr;  // null: a disc or ring
-    double frontSign = 1.0;
-    double specularFront = 0.0, diffuseFront = 0.0, specularBack = 0.0, diffuseBack = 0.0;
-  };
+  /// A curved side the tally takes (a null side: a disc or ring).
+  using TalliedSide = CurvedSide;
 
   /// The tallied side that lane `lane`'s hit (on a curved shape) is on, or null: a side of a
   /// curved shape fixed to the body, without a thermal model (sides_).
@@ -669,6 +621,62 @@ class PathTracer {
     }
   }
 
+  /// tracePacket's lane loop for a packet (pixels pu .., pv ..; its hits `rh`, lanes not `valid`
+  /// not cast, from `origin`) that tallyWholePacket did not take: each lane's hit tallied or
+  /// booked in lane order, its reflection or scattered rays set up in `packet`.
+  template <class Sink>
+  void traceLanes(int pu, int pv, const RTCRayHit16& rh, const int* valid, const Vec3* origin, Sink& sink, Packet& packet,
+                  SmoothPending& pending, FacetTally* tally) const {
+    // A pixel's own random stream seeds its diffuse and thermal rays: made only when there are any.
+    const bool scatters = settings_.diffuseRays > 0 || settings_.thermalRays > 0;
+    // The hits on curved shapes, in one pass over the lanes: a tally's on curved sides refined and
+    // struck together (sides, sideSlot[lane] a lane's slot there); its discs and rings counted as
+    // flat triangles are; the others refined together (refined). The rest as they are booked.
+    CurvedStrikeLanes sides;
+    std::array<std::int8_t, 16> sideSlot;
+    sideSlot.fill(-1);
+    int sideCount = 0;
+    Refined refined;
+    refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }, [&](int lane) {
+      if (!tally) return false;
+      if (const TalliedSide* s = tallySideOf(rh, lane)) {
+        sides.hits.set(sideCount, *s->side, s->frontSign, origin[lane], pa_.dir, static_cast<double>(rh.ray.tfar[lane]));
+        sides.setOptics(sideCount, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
+        sideSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(sideCount++);
+        return true;
+      }
+      return scene_.flatPart(rh.hit.geomID[lane], rh.hit.primID[lane]);
+    });
+    if (sideCount > 0) strikeCurvedLanes(curvedSetup(), sideCount, sides);
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      sink.ray(true);
+      if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      if constexpr (std::is_same_v<Sink, Accumulator>)
+        if (tally) {
+          const EmbreeHit hit = hitOf(rh, lane);
+          if (sideSlot[lane] >= 0) {
+            tallySide(*tally, hit, sides, sideSlot[lane], sink, packet, lane, pending, origin);
+            continue;
+          }
+          if (!refined.has(lane) && tallyHit(*tally, hit, origin, pu + lane % kPacketSide, pv + lane / kPacketSide, sink, packet, lane, pending))
+            continue;
+        }
+      Flight& f = packet.lanes[lane];
+      f = pixelFlight(origin[lane], pa_.dir, pixelPower_W_, 0);
+      f.powerIR_W = infraredPixelPower_W_;
+      if (scatters) {
+        const int u = pu + lane % kPacketSide, v = pv + lane / kPacketSide;
+        f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
+      }
+      const EmbreeHit hit = hitOf(rh, lane);
+      packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, laneDW(packet, lane));
+    }
+  }
+
+  /// What a primary packet's curved-side lanes share (strikeCurvedLanes).
+  CurvedStrikeSetup curvedSetup() const { return {pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}; }
+
   /// Counts the cast lanes of a primary packet (`rh`; lanes not `valid` were not cast) as rays of
   /// `sink` if none of them hit anything, which is all tracePacket would do with it (a primary ray
   /// that misses books no power): true. False, with nothing counted, if any lane hit.
@@ -745,10 +753,11 @@ class PathTracer {
   }
 
   /// tracePacket's lane loop for a packet whose hits (`rh`; lanes not `valid` were not cast) are
-  /// all on one triangle or flat part that the tally takes, the usual case (a 4 x 4-pixel packet
-  /// is much smaller than a facet of a CAD mesh): its entry found once, every cast lane counted,
-  /// every hit tallied in lane order as tallyHit would, so the sums are the same bits. False, with
-  /// nothing done, for any other packet (hits on two surfaces, none, or one not tallied).
+  /// all on one triangle, flat part or curved side that the tally takes, the usual case (a 4 x
+  /// 4-pixel packet is much smaller than a facet of a CAD mesh or a side of a curved shape): its
+  /// entry found once (a side's: tallyWholeSide), every cast lane counted, every hit tallied in
+  /// lane order as tallyHit would, so the sums are the same bits. False, with nothing done, for
+  /// any other packet (hits on two surfaces, none, or one not tallied).
   bool tallyWholePacket(FacetTally& tally, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int pu, int pv, Accumulator& acc,
                         Packet& packet, SmoothPending& pending) const {
     int first = -1, cast = 0;
@@ -765,6 +774,12 @@ class PathTracer {
       }
     }
     if (first < 0) return false;
+    if (curved(rh.hit.geomID[first]))
+      if (const TalliedSide* side = tallySideOf(rh, first)) {
+        tallyWholeSide(tally, *side, rh, valid, origins, first, acc, packet, pending);
+        acc.countPrimaryRays(static_cast<std::uint64_t>(cast));
+        return true;
+      }
     EmbreeHit hit = hitOf(rh, first);
     FacetTally::Entry* e = tallyEntry(tally, hit, origins[first], acc, packet, pending, origins);
     if (!e) return false;
@@ -804,22 +819,65 @@ class PathTracer {
     return true;
   }
 
+  /// tallyWholePacket for a packet whose hits, from lane `first` on, are all on curved side
+  /// `side`: refined and struck together as traceLanes does them (the side and direction set
+  /// once for every lane), then tallied lane by lane in lane order (tallySide).
+  void tallyWholeSide(FacetTally& tally, const TalliedSide& side, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int first,
+                      Accumulator& acc, Packet& packet, SmoothPending& pending) const {
+    CurvedStrikeLanes sides;
+    std::array<int, 16> members{};
+    int m = 0;
+    for (int lane = first; lane < 16; ++lane) {
+      if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      sides.hits.setRay(m, origins[lane], static_cast<double>(rh.ray.tfar[lane]));
+      members[static_cast<std::size_t>(m++)] = lane;
+    }
+    strikeCurvedSideLanes(curvedSetup(), side, m, sides);
+    EmbreeHit hit = hitOf(rh, first);
+    if (partials_) {  // (each lane's derivative terms booked in lane order)
+      for (int k = 0; k < m; ++k) {
+        const int lane = members[static_cast<std::size_t>(k)];
+        hit.t = rh.ray.tfar[lane];
+        tallySide(tally, hit, sides, k, acc, packet, lane, pending, origins);
+      }
+      return;
+    }
+    // What tallySide does lane by lane, with the entry of the face lit looked up again only where
+    // the next lane lights the other face: each entry's count, and its force and torque summed
+    // component by component in lane order (the additions e->force_N += ... makes).
+    FacetTally::Entry* e = nullptr;
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+    std::uint64_t count = 0;
+    const auto settle = [&] {
+      e->count += count;
+      e->force_N = Vec3(fx, fy, fz);
+      e->torque_Nm = Vec3(tx, ty, tz);
+    };
+    for (int k = 0; k < m; ++k) {
+      const int lane = members[static_cast<std::size_t>(k)];
+      if (!e || e->back != (sides.front[k] == 0.0)) {
+        if (e) settle();  // (before the entry of the other face is looked up, or added)
+        hit.t = rh.ray.tfar[lane];
+        e = &sideEntry(tally, hit, sides, k, acc, packet, lane, pending, origins);
+        fx = e->force_N.x(), fy = e->force_N.y(), fz = e->force_N.z();
+        tx = e->torque_Nm.x(), ty = e->torque_Nm.y(), tz = e->torque_Nm.z();
+        count = 0;
+      }
+      ++count;
+      fx += sides.forceX_N[k], fy += sides.forceY_N[k], fz += sides.forceZ_N[k];
+      tx += sides.torqueX_Nm[k], ty += sides.torqueY_Nm[k], tz += sides.torqueZ_Nm[k];
+      if (e->castsReflection) castReflection(*e, sides.point(k), sides.kernel(k), sides.reflected(k), sides.reflectedPower_W[k], packet, lane);
+    }
+    if (e) settle();
+  }
+
   /// Tallies the primary hit of lane `lane` on a curved side, refined and struck as slot k of
   /// `sides` (tracePacket): into the entry of the side and the face it lights, its force and
   /// torque summed there in lane order and its reflection set up (with partials on, its
   /// derivative terms booked at once).
   void tallySide(FacetTally& tally, const EmbreeHit& hit, const CurvedStrikeLanes& sides, int k, Accumulator& acc, Packet& packet, int lane,
                  SmoothPending& pending, const Vec3* origins) const {
-    const bool front = sides.front[k] != 0.0;
-    FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID, !front);
-    if (!e) {
-      if (tally.full()) {
-        strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
-        bookTally(tally, acc);
-      }
-      const Vec3 frontNormal_B = sides.hits.normal(k);
-      e = &tally.add(freshEntry(hit, origins[lane], false, &frontNormal_B));
-    }
+    FacetTally::Entry* e = &sideEntry(tally, hit, sides, k, acc, packet, lane, pending, origins);
     ++e->count;
     e->force_N += sides.force(k);
     e->torque_Nm += sides.torque(k);
@@ -830,6 +888,20 @@ class PathTracer {
       bookHitPartials(hp, *partials_, craft_.materials, acc);
     }
     if (e->castsReflection) castReflection(*e, sides.point(k), sides.kernel(k), sides.reflected(k), sides.reflectedPower_W[k], packet, lane);
+  }
+
+  /// The entry of the curved side of `hit` and of the face that slot k of `sides` (lane `lane`)
+  /// lights, added if it has none yet, booking the tally first when it is full (tallySide).
+  FacetTally::Entry& sideEntry(FacetTally& tally, const EmbreeHit& hit, const CurvedStrikeLanes& sides, int k, Accumulator& acc, Packet& packet,
+                               int lane, SmoothPending& pending, const Vec3* origins) const {
+    const bool front = sides.front[k] != 0.0;
+    if (FacetTally::Entry* e = tally.find(hit.instID, hit.geomID, hit.primID, !front)) return *e;
+    if (tally.full()) {
+      strikePending(tally, pending, origins, packet);  // (their entries are about to be booked)
+      bookTally(tally, acc);
+    }
+    const Vec3 frontNormal_B = sides.hits.normal(k);
+    return tally.add(freshEntry(hit, origins[lane], false, &frontNormal_B));
   }
 
   /// The tally's entry for the triangle or part of `hit`, first struck by the pixel at `origin`
@@ -947,8 +1019,8 @@ class PathTracer {
 
   /// Sets up lane `lane` of `packet` with the mirror reflection of a tallied pixel's hit at
   /// `point_B`, where the lit normal is `normalLit_B`.
-  void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& normalLit_B, const Vec3& dir_B, double power_W, Packet& packet,
-                      int lane) const {
+  [[gnu::always_inline]] void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& normalLit_B, const Vec3& dir_B,
+                                             double power_W, Packet& packet, int lane) const {
     Flight& f = packet.lanes[lane];
     f = pixelFlight(point_B + scene_.launchOffset_m() * normalLit_B, dir_B, power_W, 1);
     if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);

@@ -91,5 +91,54 @@ TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
   EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
 }
 
+// A packet whose hits are all on one side is struck with the side, direction and optics given
+// once (strikeCurvedSideLanes, the facet tally's whole packets): each lane the same bits as
+// strikeCurvedLanes with them set in every lane.
+TEST(CurvedStrikes, OneSideForEveryLaneIsEachLanesOwnBitForBit) {
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> x(-2.0, 2.0), unit(0.0, 1.0), noise(-1e-4, 1e-4);
+  int lanesChecked = 0, backLit = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Vec3 dir = randomUnit(rng);
+    const CurvedStrikeSetup setup{dir, 1361.0 * 4e-6 * (1.0 + unit(rng)), Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
+    const int n = 1 + trial % 16;
+    const AxialQuadric q = randomSide(rng, trial % 4);
+    Optics front, back;
+    front.reflectivity = unit(rng), front.specularity = trial % 5 == 0 ? 0.0 : unit(rng);
+    back.reflectivity = unit(rng), back.specularity = unit(rng);
+    const detail::CurvedSide side{&q, trial % 2 == 0 ? 1.0 : -1.0, front.specular(), front.diffuse(), back.specular(), back.diffuse()};
+    CurvedStrikeLanes each, one;
+    for (int k = 0; k < n; ++k) {
+      const Vec3 origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * dir;
+      const auto k2 = q.along(origin, dir);
+      const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
+      const double hint = roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+      each.hits.set(k, q, side.frontSign, origin, dir, hint);
+      each.setOptics(k, side.specularFront, side.diffuseFront, side.specularBack, side.diffuseBack);
+      one.hits.setRay(k, origin, hint);
+    }
+    detail::strikeCurvedLanes(setup, n, each);
+    detail::strikeCurvedSideLanes(setup, side, n, one);
+    for (int k = 0; k < n; ++k) {
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
+      EXPECT_EQ(one.hits.t[k], each.hits.t[k]);
+      EXPECT_EQ(one.hits.normal(k), each.hits.normal(k));
+      EXPECT_EQ(one.point(k), each.point(k));
+      EXPECT_EQ(one.front[k], each.front[k]);
+      EXPECT_EQ(one.kernel(k), each.kernel(k));
+      EXPECT_EQ(one.force(k), each.force(k));
+      EXPECT_EQ(one.torque(k), each.torque(k));
+      EXPECT_EQ(one.reflectedPower_W[k], each.reflectedPower_W[k]);
+      if (setup.reflects) {
+        EXPECT_EQ(one.reflected(k), each.reflected(k));
+      }
+      backLit += each.front[k] != 0.0 ? 0 : 1;
+      ++lanesChecked;
+    }
+  }
+  EXPECT_GT(lanesChecked, 3000);
+  EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
+}
+
 }  // namespace
 }  // namespace pixsrp::test

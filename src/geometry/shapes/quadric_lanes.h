@@ -29,12 +29,20 @@ struct QuadricHitLanes {
 
   /// Lane k's side and ray.
   void set(int k, const AxialQuadric& q, double sign, const Vec3& origin, const Vec3& dir, double hint) {
+    setSide(k, q, sign, dir);
+    setRay(k, origin, hint);
+  }
+  /// Lane k's side (front sign `sign`) and the ray's direction.
+  void setSide(int k, const AxialQuadric& q, double sign, const Vec3& dir) {
     baseX[k] = q.origin.x(), baseY[k] = q.origin.y(), baseZ[k] = q.origin.z();
     axisX[k] = q.axis.x(), axisY[k] = q.axis.y(), axisZ[k] = q.axis.z();
     c0[k] = q.c0, c1[k] = q.c1, c2[k] = q.c2;
     frontSign[k] = sign;
-    originX[k] = origin.x(), originY[k] = origin.y(), originZ[k] = origin.z();
     dirX[k] = dir.x(), dirY[k] = dir.y(), dirZ[k] = dir.z();
+  }
+  /// Lane k's ray origin and Embree's t.
+  void setRay(int k, const Vec3& origin, double hint) {
+    originX[k] = origin.x(), originY[k] = origin.y(), originZ[k] = origin.z();
     tHint[k] = hint;
   }
   Vec3 normal(int k) const { return {normalX[k], normalY[k], normalZ[k]}; }
@@ -63,13 +71,27 @@ PIXSRP_LANE_INLINE AlongLane alongLane(double rx, double ry, double rz, double d
 /// Refines lanes 0 .. n-1 (n <= 16).
 void refineQuadricLanes(int n, QuadricHitLanes& lanes);
 
-/// Refines lane k: what refineQuadricLanes does for each lane, for the lane functions that
-/// refine and go on at once (curved_strikes.h).
-PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k) {
-  const double ax = L.axisX[k], ay = L.axisY[k], az = L.axisZ[k];
-  const double dx = L.dirX[k], dy = L.dirY[k], dz = L.dirZ[k];
-  const double c0 = L.c0[k], c1 = L.c1[k], c2 = L.c2[k];
-  const double rx = L.originX[k] - L.baseX[k], ry = L.originY[k] - L.baseY[k], rz = L.originZ[k] - L.baseZ[k];
+/// A lane's side and ray direction as refineQuadricLane reads them (QuadricHitLanes::setSide).
+struct QuadricSideLane {
+  double baseX, baseY, baseZ, axisX, axisY, axisZ, c0, c1, c2, frontSign, dirX, dirY, dirZ;
+};
+PIXSRP_LANE_INLINE QuadricSideLane sideLane(const QuadricHitLanes& L, int k) {
+  return {L.baseX[k], L.baseY[k], L.baseZ[k], L.axisX[k], L.axisY[k], L.axisZ[k], L.c0[k], L.c1[k], L.c2[k],
+          L.frontSign[k], L.dirX[k], L.dirY[k], L.dirZ[k]};
+}
+/// The same for every lane: side q, front sign `sign`, direction `dir`.
+inline QuadricSideLane sideLane(const AxialQuadric& q, double sign, const Vec3& dir) {
+  return {q.origin.x(), q.origin.y(), q.origin.z(), q.axis.x(), q.axis.y(), q.axis.z(), q.c0, q.c1, q.c2, sign, dir.x(), dir.y(), dir.z()};
+}
+
+/// Refines lane k (its origin and t from L) on side S: what refineQuadricLanes does for each
+/// lane, for the lane functions that refine and go on at once (curved_strikes.h). S is lane k's
+/// own (sideLane(L, k)) or one side all lanes share.
+PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k, const QuadricSideLane& S) {
+  const double ax = S.axisX, ay = S.axisY, az = S.axisZ;
+  const double dx = S.dirX, dy = S.dirY, dz = S.dirZ;
+  const double c0 = S.c0, c1 = S.c1, c2 = S.c2;
+  const double rx = L.originX[k] - S.baseX, ry = L.originY[k] - S.baseY, rz = L.originZ[k] - S.baseZ;
   const auto [a, b, c, oa, da] = alongLane(rx, ry, rz, dx, dy, dz, ax, ay, az, c0, c1, c2);
   // nearestRoot: the discriminant clamped at zero (std::max keeps a NaN), every candidate
   // computed and taken only where nearestRoot would consider it (no branch: the lanes go together).
@@ -92,16 +114,18 @@ PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k) {
   L.t[k] = best;
   // outwardNormal at origin + t dir, signed to the front.
   const double px = L.originX[k] + best * dx, py = L.originY[k] + best * dy, pz = L.originZ[k] + best * dz;
-  const double sx = px - L.baseX[k], sy = py - L.baseY[k], sz = pz - L.baseZ[k];
+  const double sx = px - S.baseX, sy = py - S.baseY, sz = pz - S.baseZ;
   const double z = (sx * ax + sy * ay) + sz * az;
   const double slope = c1 + 2.0 * c2 * z;
   const double gx = 2.0 * (sx - z * ax) - slope * ax, gy = 2.0 * (sy - z * ay) - slope * ay, gz = 2.0 * (sz - z * az) - slope * az;
   const double len = std::sqrt((gx * gx + gy * gy) + gz * gz);
   const bool degenerate = !(len > 0.0);  // a cone's apex: the axis
-  const double sign = L.frontSign[k];
+  const double sign = S.frontSign;
   L.normalX[k] = sign * (degenerate ? ax : gx / len);
   L.normalY[k] = sign * (degenerate ? ay : gy / len);
   L.normalZ[k] = sign * (degenerate ? az : gz / len);
 }
+/// Refines lane k on its own side.
+PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k) { refineQuadricLane(L, k, sideLane(L, k)); }
 
 }  // namespace pixsrp::detail

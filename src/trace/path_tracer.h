@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <new>
 #include <type_traits>
@@ -760,12 +761,16 @@ class PathTracer {
   /// any other packet (hits on two surfaces, none, or one not tallied).
   bool tallyWholePacket(FacetTally& tally, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int pu, int pv, Accumulator& acc,
                         Packet& packet, SmoothPending& pending) const {
+    // The lanes cast, a mask of those that hit (bit k: lane k), and whether every hit is on the
+    // first hit's surface.
     int first = -1, cast = 0;
+    unsigned hitMask = 0;
     for (int lane = 0; lane < 16; ++lane) {
       if (!valid[lane]) continue;
       ++cast;
       const unsigned geomID = rh.hit.geomID[lane];
       if (geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      hitMask |= 1u << lane;
       if (first < 0) {
         first = lane;
       } else if (geomID != rh.hit.geomID[first] || rh.hit.primID[lane] != rh.hit.primID[first] ||
@@ -776,7 +781,7 @@ class PathTracer {
     if (first < 0) return false;
     if (curved(rh.hit.geomID[first]))
       if (const TalliedSide* side = tallySideOf(rh, first)) {
-        tallyWholeSide(tally, *side, rh, valid, origins, first, acc, packet, pending);
+        tallyWholeSide(tally, *side, rh, hitMask, origins, acc, packet, pending);
         acc.countPrimaryRays(static_cast<std::uint64_t>(cast));
         return true;
       }
@@ -789,8 +794,8 @@ class PathTracer {
       SmoothStrikeLanes lanes;
       std::array<int, 16> members{};
       int m = 0;
-      for (int lane = first; lane < 16; ++lane) {
-        if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+      for (unsigned rest = hitMask; rest != 0; rest &= rest - 1) {
+        const int lane = std::countr_zero(rest);
         const Vec3& o = origins[lane];
         lanes.originX_B[m] = o.x(), lanes.originY_B[m] = o.y(), lanes.originZ_B[m] = o.z();
         members[static_cast<std::size_t>(m++)] = lane;
@@ -800,40 +805,40 @@ class PathTracer {
       return true;
     }
     if (!e->smooth && !e->castsReflection) {
-      // Counted at once: the count and the pixel sums are integers, whatever their order.
-      std::int64_t m = 0, sumU = 0, sumV = 0;
-      for (int lane = first; lane < 16; ++lane) {
-        const std::int64_t hits = valid[lane] != 0 && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-        m += hits, sumU += hits * (pu + lane % kPacketSide), sumV += hits * (pv + lane / kPacketSide);
-      }
+      // Counted at once from the mask: the count and the pixel sums are integers, whatever their
+      // order. Lane k is pixel (pu + k % 4, pv + k / 4): the lanes of column c (row r) are the
+      // bits of 0x1111 << c (0x000F << 4 r).
+      static_assert(kPacketSide == 4);
+      const auto bits = [hitMask](unsigned lanes) { return static_cast<std::int64_t>(std::popcount(hitMask & lanes)); };
+      const std::int64_t m = bits(0xFFFF);
       e->count += static_cast<std::uint64_t>(m);
-      e->sumU += sumU;
-      e->sumV += sumV;
+      e->sumU += m * pu + bits(0x2222) + 2 * bits(0x4444) + 3 * bits(0x8888);
+      e->sumV += m * pv + bits(0x00F0) + 2 * bits(0x0F00) + 3 * bits(0xF000);
       return true;
     }
-    for (int lane = first; lane < 16; ++lane) {
-      if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+    for (unsigned rest = hitMask; rest != 0; rest &= rest - 1) {
+      const int lane = std::countr_zero(rest);
       hit.t = rh.ray.tfar[lane];
       tallyLane(tally, *e, hit, origins[lane], pu + lane % kPacketSide, pv + lane / kPacketSide, acc, packet, lane, pending);
     }
     return true;
   }
 
-  /// tallyWholePacket for a packet whose hits, from lane `first` on, are all on curved side
-  /// `side`: refined and struck together as traceLanes does them (the side and direction set
-  /// once for every lane), then tallied lane by lane in lane order (tallySide).
-  void tallyWholeSide(FacetTally& tally, const TalliedSide& side, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int first,
-                      Accumulator& acc, Packet& packet, SmoothPending& pending) const {
+  /// tallyWholePacket for a packet whose hits (the lanes of `hitMask`, bit k lane k) are all on
+  /// curved side `side`: refined and struck together as traceLanes does them (the side and
+  /// direction set once for every lane), then tallied lane by lane in lane order (tallySide).
+  void tallyWholeSide(FacetTally& tally, const TalliedSide& side, const RTCRayHit16& rh, unsigned hitMask, const Vec3* origins, Accumulator& acc,
+                      Packet& packet, SmoothPending& pending) const {
     CurvedStrikeLanes sides;
     std::array<int, 16> members{};
     int m = 0;
-    for (int lane = first; lane < 16; ++lane) {
-      if (!valid[lane] || rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
+    for (unsigned rest = hitMask; rest != 0; rest &= rest - 1) {
+      const int lane = std::countr_zero(rest);
       sides.hits.setRay(m, origins[lane], static_cast<double>(rh.ray.tfar[lane]));
       members[static_cast<std::size_t>(m++)] = lane;
     }
     strikeCurvedSideLanes(curvedSetup(), side, m, sides);
-    EmbreeHit hit = hitOf(rh, first);
+    EmbreeHit hit = hitOf(rh, members[0]);
     if (partials_) {  // (each lane's derivative terms booked in lane order)
       for (int k = 0; k < m; ++k) {
         const int lane = members[static_cast<std::size_t>(k)];

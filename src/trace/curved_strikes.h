@@ -5,8 +5,10 @@
 // pixel, to the bit: the root nearest Embree's t and the front normal there (refineQuadricLane,
 // quadric_lanes.h), the hit point, the face the light arrives on and that face's optics,
 // interact() and the torque arm (kernel_lanes.h). Each lane has its own side and both faces'
-// optics; what the packet shares (the direction, a pixel's power, the centre of mass) is in the
-// set-up. CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to the scalar path.
+// optics, or (strikeCurvedSideLanes) every lane the same ones; what the packet shares (the
+// direction, a pixel's power, the centre of mass) is in the set-up.
+// CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to the scalar path,
+// CurvedStrikes.OneSideForEveryLaneIsEachLanesOwnBitForBit the one-side form to it.
 #include "geometry/shapes/quadric_lanes.h"
 #include "pixsrp/vec.h"
 

@@ -14,7 +14,8 @@
 namespace pixsrp::detail {
 
 /// Up to 16 lanes, each its own side and ray (in the side's frame): in, the side, the ray and
-/// Embree's t; out, the refined t and the unit front normal at origin + t dir.
+/// Embree's t; out, the refined t and the unit front normal at origin + t dir. (Lanes refined on
+/// one side they share, refineQuadricLane's QuadricSideLane, need only their rays: setRay.)
 struct QuadricHitLanes {
   static constexpr int kLanes = 16;
   alignas(32) double baseX[kLanes], baseY[kLanes], baseZ[kLanes];  // AxialQuadric::origin

@@ -130,13 +130,17 @@ class PathTracer {
     alignas(64) RTCRayHit16 rh;
     Vec3 origin[16];
     fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
-    if (countIfAllMiss(rh, valid, sink)) return;
+    const PacketScan scan = scanPacket(rh, valid);
+    if (scan.hitMask == 0) {  // all missed: counted, and nothing else (a missed primary ray books no power)
+      for (int k = 0; k < scan.cast; ++k) sink.ray(true);
+      return;
+    }
     Packet packet;
     if (partials_) packet.dW.resize(16 * partialRoom_);
     SmoothPending pending;  // (tallied hits on smooth triangles, struck after the loop)
     bool tallied = false;  // (the whole packet at once)
     if constexpr (std::is_same_v<Sink, Accumulator>)
-      if (tally) tallied = tallyWholePacket(*tally, rh, valid, origin, pu, pv, sink, packet, pending);
+      if (tally && scan.oneSurface) tallied = tallyWholePacket(*tally, rh, scan, origin, pu, pv, sink, packet, pending);
     if (!tallied) traceLanes(pu, pv, rh, valid, origin, sink, packet, pending, tally);
     if (pending.count > 0) strikePending(*tally, pending, origin, packet);
     // Which lanes go on is read once all are set up (a tallied lane's reflection may be set up
@@ -678,19 +682,27 @@ class PathTracer {
   /// What a primary packet's curved-side lanes share (strikeCurvedLanes).
   CurvedStrikeSetup curvedSetup() const { return {pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}; }
 
-  /// Counts the cast lanes of a primary packet (`rh`; lanes not `valid` were not cast) as rays of
-  /// `sink` if none of them hit anything, which is all tracePacket would do with it (a primary ray
-  /// that misses books no power): true. False, with nothing counted, if any lane hit.
-  template <class Sink>
-  static bool countIfAllMiss(const RTCRayHit16& rh, const int* valid, Sink& sink) {
+  /// What a primary packet's lanes (`rh`; lanes not `valid` were not cast) hold: how many were
+  /// cast, a mask of those that hit (bit k: lane k), the first that hit (-1: none), and whether
+  /// every hit is on that lane's surface (the same instance, geometry and primitive).
+  struct PacketScan {
     int cast = 0;
-    for (int lane = 0; lane < 16; ++lane) {
-      if (!valid[lane]) continue;
-      if (rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) return false;
-      ++cast;
-    }
-    for (int k = 0; k < cast; ++k) sink.ray(true);
-    return true;
+    unsigned hitMask = 0;
+    int first = -1;
+    bool oneSurface = true;
+  };
+  static PacketScan scanPacket(const RTCRayHit16& rh, const int* valid) {
+    // Masks of the lanes compared all at once (lanesEqual), then read off.
+    const unsigned castMask = ~lanesEqual(reinterpret_cast<const unsigned*>(valid), 0u) & 0xFFFFu;
+    PacketScan scan;
+    scan.cast = popcount16(castMask);
+    scan.hitMask = castMask & ~lanesEqual(rh.hit.geomID, RTC_INVALID_GEOMETRY_ID);
+    if (scan.hitMask == 0) return scan;
+    scan.first = std::countr_zero(scan.hitMask);
+    const unsigned sameMask = lanesEqual(rh.hit.geomID, rh.hit.geomID[scan.first]) & lanesEqual(rh.hit.primID, rh.hit.primID[scan.first]) &
+                              lanesEqual(rh.hit.instID[0], rh.hit.instID[0][scan.first]);
+    scan.oneSurface = (scan.hitMask & ~sameMask) == 0;
+    return scan;
   }
 
   /// Counts a primary hit of lane `lane` (from origins[lane]) into `tally` if it is on a flat
@@ -753,32 +765,16 @@ class PathTracer {
     }
   }
 
-  /// tracePacket's lane loop for a packet whose hits (`rh`; lanes not `valid` were not cast) are
-  /// all on one triangle, flat part or curved side that the tally takes, the usual case (a 4 x
-  /// 4-pixel packet is much smaller than a facet of a CAD mesh or a side of a curved shape): its
-  /// entry found once (a side's: tallyWholeSide), every cast lane counted, every hit tallied in
-  /// lane order as tallyHit would, so the sums are the same bits. False, with nothing done, for
-  /// any other packet (hits on two surfaces, none, or one not tallied).
-  bool tallyWholePacket(FacetTally& tally, const RTCRayHit16& rh, const int* valid, const Vec3* origins, int pu, int pv, Accumulator& acc,
-                        Packet& packet, SmoothPending& pending) const {
-    // The lanes cast, a mask of those that hit (bit k: lane k), and whether every hit is on the
-    // first hit's surface.
-    int first = -1, cast = 0;
-    unsigned hitMask = 0;
-    for (int lane = 0; lane < 16; ++lane) {
-      if (!valid[lane]) continue;
-      ++cast;
-      const unsigned geomID = rh.hit.geomID[lane];
-      if (geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      hitMask |= 1u << lane;
-      if (first < 0) {
-        first = lane;
-      } else if (geomID != rh.hit.geomID[first] || rh.hit.primID[lane] != rh.hit.primID[first] ||
-                 rh.hit.instID[0][lane] != rh.hit.instID[0][first]) {
-        return false;
-      }
-    }
-    if (first < 0) return false;
+  /// tracePacket's lane loop for a packet whose hits (`rh`, found by `scan`: some, all on one
+  /// surface) are on one triangle, flat part or curved side that the tally takes, the usual case
+  /// (a 4 x 4-pixel packet is much smaller than a facet of a CAD mesh or a side of a curved
+  /// shape): its entry found once (a side's: tallyWholeSide), every cast lane counted, every hit
+  /// tallied in lane order as tallyHit would, so the sums are the same bits. False, with nothing
+  /// done, if that surface is not tallied.
+  bool tallyWholePacket(FacetTally& tally, const RTCRayHit16& rh, const PacketScan& scan, const Vec3* origins, int pu, int pv,
+                        Accumulator& acc, Packet& packet, SmoothPending& pending) const {
+    const int first = scan.first, cast = scan.cast;
+    const unsigned hitMask = scan.hitMask;
     if (curved(rh.hit.geomID[first]))
       if (const TalliedSide* side = tallySideOf(rh, first)) {
         tallyWholeSide(tally, *side, rh, hitMask, origins, acc, packet, pending);
@@ -809,7 +805,7 @@ class PathTracer {
       // order. Lane k is pixel (pu + k % 4, pv + k / 4): the lanes of column c (row r) are the
       // bits of 0x1111 << c (0x000F << 4 r).
       static_assert(kPacketSide == 4);
-      const auto bits = [hitMask](unsigned lanes) { return static_cast<std::int64_t>(std::popcount(hitMask & lanes)); };
+      const auto bits = [hitMask](unsigned lanes) { return static_cast<std::int64_t>(popcount16(hitMask & lanes)); };
       const std::int64_t m = bits(0xFFFF);
       e->count += static_cast<std::uint64_t>(m);
       e->sumU += m * pu + bits(0x2222) + 2 * bits(0x4444) + 3 * bits(0x8888);

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "pixsrp/trace/pixel_array.h"
 #include "support/lane_clones.h"
@@ -13,6 +16,39 @@
 namespace pixsrp::detail {
 
 inline constexpr int kPacketSide = 4;  // 4 x 4 pixels = one rtcIntersect16 packet
+
+/// The number of bits set in a mask of a packet's lanes (bits 0-15), in a few shifts and adds:
+/// std::popcount is a library call where the build targets processors without POPCNT.
+constexpr int popcount16(unsigned mask) {
+  unsigned x = mask & 0xFFFFu;
+  x = x - ((x >> 1) & 0x5555u);
+  x = (x & 0x3333u) + ((x >> 2) & 0x3333u);
+  x = (x + (x >> 4)) & 0x0F0Fu;
+  return static_cast<int>((x + (x >> 8)) & 0x1Fu);
+}
+static_assert(popcount16(0) == 0 && popcount16(0xFFFFu) == 16 && popcount16(0x8421u) == 4 && popcount16(0x7FFEu) == 14);
+
+/// A mask of the lanes (bit k: lane k) among the 16 values `lanes` (a packet's field: valid flags,
+/// geomID, primID) that equal `value`, compared one lane after the other.
+inline unsigned lanesEqualOneByOne(const unsigned* lanes, unsigned value) {
+  unsigned mask = 0;
+  for (int k = 0; k < 16; ++k) mask |= static_cast<unsigned>(lanes[k] == value) << k;
+  return mask;
+}
+
+/// lanesEqualOneByOne's mask, compared four lanes at a time where the processor has SSE2 (every
+/// x86-64): four comparisons, two packs and one movemask.
+inline unsigned lanesEqual(const unsigned* lanes, unsigned value) {
+#if defined(__SSE2__)
+  const __m128i v = _mm_set1_epi32(static_cast<int>(value));
+  const auto eq = [&](int k) { return _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(lanes + k)), v); };
+  // Each lane's all-ones or all-zeros survives the signed saturating packs as -1 or 0.
+  const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(eq(0), eq(4)), _mm_packs_epi32(eq(8), eq(12)));
+  return static_cast<unsigned>(_mm_movemask_epi8(bytes));
+#else
+  return lanesEqualOneByOne(lanes, value);
+#endif
+}
 
 /// The origin and direction of lane `lane` of `rh`, rounded to float.
 inline void setLaneRay(RTCRayHit16& rh, int lane, const Vec3& origin, const Vec3& dir) {

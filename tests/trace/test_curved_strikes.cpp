@@ -4,6 +4,7 @@
 // lanes to it), the hit point origin + t dir, PathTracer::strike's lit face and that face's
 // optics, the kernel (interact) and the torque about the centre of mass. Whichever build of the
 // lanes the processor runs (AVX2 or not), no product or sum may be fused or reordered.
+#include <cstdint>
 #include <random>
 
 #include "geometry/shapes/axial_quadric.h"
@@ -37,13 +38,33 @@ OnePixel strikeOne(const CurvedStrikeSetup& s, const AxialQuadric& q, double fro
   return {t, point, normalLit, out.force_N, (point - s.centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
 }
 
+/// The random draws of a trial: its set-up and each lane's float hint.
+struct Draws {
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> x{-2.0, 2.0}, unit{0.0, 1.0}, noise{-1e-4, 1e-4};
+  explicit Draws(std::uint64_t seed) : rng(seed) {}
+
+  /// A random direction, pixel power and centre of mass; reflections set up in two trials of three.
+  CurvedStrikeSetup setup(int trial) {
+    const Vec3 dir = randomUnit(rng);
+    return {dir, 1361.0 * 4e-6 * (1.0 + unit(rng)), Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
+  }
+  /// Embree's float t for lane k's ray from `origin` along `dir` to side q: a root in float,
+  /// nudged (or nowhere near one, a ray that missed by a hair).
+  double floatHint(const AxialQuadric& q, const Vec3& origin, const Vec3& dir, int k) {
+    const auto k2 = q.along(origin, dir);
+    const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
+    return roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+  }
+};
+
 TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
-  std::mt19937_64 rng(20261222);
-  std::uniform_real_distribution<double> x(-2.0, 2.0), unit(0.0, 1.0), noise(-1e-4, 1e-4);
+  Draws draws(20261222);
+  auto& [rng, x, unit, noise] = draws;
   int lanesChecked = 0, backLit = 0;
   for (int trial = 0; trial < 500; ++trial) {
-    const Vec3 dir = randomUnit(rng);
-    const CurvedStrikeSetup setup{dir, 1361.0 * 4e-6 * (1.0 + unit(rng)), Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
+    const CurvedStrikeSetup setup = draws.setup(trial);
+    const Vec3& dir = setup.dir_B;
     const int n = 1 + trial % 16;
     CurvedStrikeLanes lanes;
     struct Lane {
@@ -60,10 +81,7 @@ TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
       l.origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * dir;
       l.front.reflectivity = unit(rng), l.front.specularity = k % 5 == 0 ? 0.0 : unit(rng);
       l.back.reflectivity = unit(rng), l.back.specularity = unit(rng);
-      // Embree's float t: a root in float, nudged (or nowhere near one, a ray that missed by a hair).
-      const auto k2 = l.q.along(l.origin, dir);
-      const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
-      l.hint = roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+      l.hint = draws.floatHint(l.q, l.origin, dir, k);
       lanes.hits.set(k, l.q, l.sign, l.origin, dir, l.hint);
       lanes.setOptics(k, l.front.specular(), l.front.diffuse(), l.back.specular(), l.back.diffuse());
       in.push_back(l);
@@ -95,12 +113,12 @@ TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
 // once (strikeCurvedSideLanes, the facet tally's whole packets): each lane the same bits as
 // strikeCurvedLanes with them set in every lane.
 TEST(CurvedStrikes, OneSideForEveryLaneIsEachLanesOwnBitForBit) {
-  std::mt19937_64 rng(20261224);
-  std::uniform_real_distribution<double> x(-2.0, 2.0), unit(0.0, 1.0), noise(-1e-4, 1e-4);
+  Draws draws(20261224);
+  auto& [rng, x, unit, noise] = draws;
   int lanesChecked = 0, backLit = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const Vec3 dir = randomUnit(rng);
-    const CurvedStrikeSetup setup{dir, 1361.0 * 4e-6 * (1.0 + unit(rng)), Vec3(x(rng), x(rng), x(rng)), trial % 3 != 0};
+    const CurvedStrikeSetup setup = draws.setup(trial);
+    const Vec3& dir = setup.dir_B;
     const int n = 1 + trial % 16;
     const AxialQuadric q = randomSide(rng, trial % 4);
     Optics front, back;
@@ -110,9 +128,7 @@ TEST(CurvedStrikes, OneSideForEveryLaneIsEachLanesOwnBitForBit) {
     CurvedStrikeLanes each, one;
     for (int k = 0; k < n; ++k) {
       const Vec3 origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * dir;
-      const auto k2 = q.along(origin, dir);
-      const detail::Roots roots = detail::solveQuadratic(k2.a, k2.b, k2.c);
-      const double hint = roots.count > 0 ? static_cast<double>(static_cast<float>(roots.t[k % roots.count] * (1.0 + noise(rng)))) : 3.9;
+      const double hint = draws.floatHint(q, origin, dir, k);
       each.hits.set(k, q, side.frontSign, origin, dir, hint);
       each.setOptics(k, side.specularFront, side.diffuseFront, side.specularBack, side.diffuseBack);
       one.hits.setRay(k, origin, hint);

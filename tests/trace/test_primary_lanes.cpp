@@ -4,6 +4,7 @@
 // the processor runs (AVX2 or not): no product or sum fused or reordered. Where Embree has no
 // 16-wide traversal the tracer fills and casts a packet as its two 8-wide halves
 // (primary_cast.h): the same rays, and the same hits as the 16-wide cast.
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -153,6 +154,23 @@ TEST(PrimaryLanes, TheHalvesCastFindsTheHitsOfTheWholePacketsCast) {
   }
   EXPECT_GT(hits, 300000);
   EXPECT_GT(halvesSkipped, 100);  // a packet on the array's far edge with only its first half valid
+}
+
+// The tracer reads a primary packet's cast, hit and same-surface lanes off masks (PathTracer::
+// scanPacket): the lanes compared four at a time must give the mask of one comparison a lane, and
+// the masks' bit counts must be std::popcount's.
+TEST(PacketMasks, LanesEqualIsTheComparisonLaneByLane) {
+  std::mt19937_64 rng(41);
+  // Values a packet's fields hold (valid flags 0 and -1, the invalid ID, small IDs), and any
+  // others, some equal to the value looked for.
+  const unsigned special[] = {0u, 0xFFFFFFFFu, 1u, 2u, 0x7FFFFFFFu, 0x80000000u};
+  for (int trial = 0; trial < 20000; ++trial) {
+    alignas(16) unsigned lanes[16];
+    const unsigned value = trial % 2 ? special[rng() % 6] : static_cast<unsigned>(rng());
+    for (unsigned& l : lanes) l = rng() % 3 == 0 ? value : (rng() % 2 ? special[rng() % 6] : static_cast<unsigned>(rng()));
+    ASSERT_EQ(detail::lanesEqual(lanes, value), detail::lanesEqualOneByOne(lanes, value)) << "trial " << trial;
+  }
+  for (unsigned mask = 0; mask <= 0xFFFFu; ++mask) ASSERT_EQ(detail::popcount16(mask), std::popcount(mask)) << mask;
 }
 
 }  // namespace

@@ -337,6 +337,31 @@ void RayScene::refineAll(const HitQuery* hits, int n, SurfaceHit* out) const {
   }
 }
 
+RayScene::FlatRefinement RayScene::flatRefinement(unsigned instID, unsigned geomID, unsigned primID, const Vec3& dir_B) const {
+  FlatRefinement f;
+  if (instID != RTC_INVALID_GEOMETRY_ID) return f;  // (refine() takes the ray into the group's frame first)
+  const Shape& shape = craft_.components[geomID].shape;
+  if (std::holds_alternative<TriangleMesh>(shape)) {
+    if (outlines_) {
+      const OutlineMesh& o = (*outlines_)[geomID];
+      if (!o.smoothOf.empty() && o.smoothOf[primID] >= 0) return f;
+    }
+    const TrianglePlane& p = planes_[geomID][primID];
+    f.form = FlatRefinement::Form::Triangle;
+    f.normal = p.normal;
+    f.offset = p.offset;
+    f.denom = p.normal.dot(dir_B);
+    return f;
+  }
+  const auto* disc = std::get_if<Disc>(&parts_[geomID][primID].surface);
+  if (!disc) return f;
+  f.form = FlatRefinement::Form::Disc;  // (refineHit's arithmetic for a disc)
+  f.normal = disc->normal;
+  f.center_m = disc->center_m;
+  f.denom = disc->normal.dot(dir_B);
+  return f;
+}
+
 SmoothTriangle RayScene::smoothTriangle(unsigned geomID, unsigned primID) const {
   const OutlineMesh& o = (*outlines_)[geomID];
   const auto& corner = o.cornerNormalOf[primID];

@@ -162,6 +162,27 @@ class RayScene {
   /// sides of curved primitives fixed to the body refined together, lane against lane
   /// (quadric_lanes.h), the rest one by one.
   void refineAll(const HitQuery* hits, int n, SurfaceHit* out) const;
+  /// refine()'s point of hits on one flat surface, rays along one direction: the plane set up
+  /// once, then each hit in a dot product, a division and a multiply-add, the same arithmetic
+  /// as refine() (the same bits). For a flat triangle or a disc or ring of a component fixed to
+  /// the body; `form` None for anything else (refine() it).
+  struct FlatRefinement {
+    enum class Form : unsigned char { None, Triangle, Disc };
+    Form form = Form::None;
+    Vec3 normal = Vec3::Zero(), center_m = Vec3::Zero();  // (the disc's centre)
+    double offset = 0.0;  // the triangle's plane: normal . x = offset
+    double denom = 0.0;   // normal . dir_B
+    /// refine(..., tHint, origin_B, dir_B).point_B (form not None; dir_B the direction set up).
+    Vec3 point_B(const Vec3& origin_B, const Vec3& dir_B, double tHint) const {
+      const double t = form == Form::Triangle ? (offset - normal.dot(origin_B)) / denom
+                       : denom != 0.0         ? normal.dot(center_m - origin_B) / denom
+                                              : tHint;
+      return origin_B + t * dir_B;
+    }
+  };
+  /// The FlatRefinement of triangle or part primID of component geomID (hit through instance
+  /// instID) for rays along dir_B.
+  FlatRefinement flatRefinement(unsigned instID, unsigned geomID, unsigned primID, const Vec3& dir_B) const;
   /// Triangle `primID` of mesh component `geomID`, on a smooth surface (OutlineMesh::smoothOf;
   /// outlines given), for SmoothTriangle::strike in the component's frame: the body frame for a
   /// component fixed to the body (hitInstance invalid).

@@ -41,6 +41,7 @@ class FacetTally {
     std::uint64_t count = 0;
     std::int64_t sumU = 0, sumV = 0;  // pixel indices
     bool castsReflection = false;     // each pixel's reflection is followed as a ray
+    RayScene::FlatRefinement flat;    // a flat entry's refinement of its pixels' hits (castsReflection)
     Vec3 normalLit_B, reflectedDir_B;
     double reflectedPower_W = 0.0;    // of one pixel
     double specular = 0.0;            // rho_s of the lit side

@@ -574,6 +574,11 @@ class PathTracer {
   /// Casts the packet's live rays 16 at a time until every path has ended, filling lanes freed
   /// by ended paths with waiting diffuse rays. Each scattered ray owns a random stream seeded by
   /// its source, so results depend on neither the thread count nor the order lanes free up.
+  ///
+  /// The lanes are kept as masks (bit k: lane k). Those that miss are booked first, then those
+  /// that hit, each in lane order: a miss books only the power that escapes, which a hit here
+  /// never books (its path is past bounce 0, firstReflectionEscapes), so every sum receives its
+  /// additions in the order of a lane-by-lane loop.
   template <class SinkOf>
   void follow(Packet& packet, SinkOf&& sinkOf) const {
     RTCIntersectContext context;
@@ -581,49 +586,70 @@ class PathTracer {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
+    unsigned live = lanesSet(packet.live.data());
+    unsigned parked = 0;  // lanes whose ray in rh is already disableLane's
     for (;;) {
-      int liveCount = 0;
-      for (int lane = 0; lane < 16; ++lane) {
-        if (!packet.live[lane] && packet.nextSource < packet.sources.size()) {
-          ScatterSource& src = packet.sources[packet.nextSource];
-          PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
-          const double u1 = rng.uniform(), u2 = rng.uniform();
-          const Vec3 dir = src.beam ? src.normalLit_B : detail::cosineDirection(src.normalLit_B, u1, u2);
-          packet.lanes[lane] = {src.launch_B, dir, src.share_W, src.fromBounce + 1, true, src.infrared, src.emitter, src.sink, rng};
-          packet.live[lane] = true;
-          if (++src.issued == src.rays) ++packet.nextSource;
-        }
-        valid[lane] = packet.live[lane] ? -1 : 0;
-        if (!packet.live[lane]) {
-          setLaneRay(rh, lane, Vec3::Zero(), Vec3::UnitZ());  // (disableLane's ray)
-          continue;
-        }
-        ++liveCount;
+      if (packet.nextSource < packet.sources.size()) live |= issueScattered(packet, ~live & 0xFFFFu);
+      if (live == 0) break;
+      for (unsigned rest = live; rest != 0; rest &= rest - 1) {
+        const int lane = std::countr_zero(rest);
         setLaneRay(rh, lane, packet.lanes[lane].origin - scene_.sceneOrigin_B(), packet.lanes[lane].dir);
       }
+      for (unsigned rest = ~(live | parked) & 0xFFFFu; rest != 0; rest &= rest - 1)
+        setLaneRay(rh, std::countr_zero(rest), Vec3::Zero(), Vec3::UnitZ());  // (disableLane's ray)
+      parked = ~live & 0xFFFFu;
+      validFromMask(live, valid);
       finishLanes(valid, rh);  // (the lanes' other fields, by their valid flags)
-      if (liveCount == 0) return;
       if (SecondaryRayLog* log = secondaryRayLog.load(std::memory_order_relaxed))  // (the benches' yardstick only)
-        for (int lane = 0; lane < 16; ++lane)
-          if (packet.live[lane]) log->add(packet.lanes[lane].origin, packet.lanes[lane].dir);
+        for (unsigned rest = live; rest != 0; rest &= rest - 1)
+          log->add(packet.lanes[std::countr_zero(rest)].origin, packet.lanes[std::countr_zero(rest)].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
-      Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
-      refineCurved(rh, 16, refined, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); },
-                   [](int) { return false; });
-      for (int lane = 0; lane < 16; ++lane) {
-        if (!packet.live[lane]) continue;
-        Flight& f = packet.lanes[lane];
+      const unsigned missed = live & lanesEqual(rh.hit.geomID, RTC_INVALID_GEOMETRY_ID);
+      for (unsigned rest = missed; rest != 0; rest &= rest - 1) {
+        const Flight& f = packet.lanes[std::countr_zero(rest)];
         auto& sink = sinkOf(f.sink);
         if (f.power_W != 0.0 || f.powerIR_W != 0.0) sink.ray(false);  // a derivative-only ray is not counted
-        if (rh.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
-          sink.escaped(f.power_W);
-          packet.live[lane] = false;
-          continue;
+        sink.escaped(f.power_W);
+      }
+      const unsigned hits = live & ~missed;
+      live = 0;
+      if (hits == 0) continue;
+      Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
+      if (anyCurved_) {
+        for (unsigned rest = hits; rest != 0; rest &= rest - 1) {
+          const int lane = std::countr_zero(rest);
+          if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
         }
+        refined.refine(scene_);
+      }
+      for (unsigned rest = hits; rest != 0; rest &= rest - 1) {
+        const int lane = std::countr_zero(rest);
+        Flight& f = packet.lanes[lane];
+        auto& sink = sinkOf(f.sink);
+        if (f.power_W != 0.0 || f.powerIR_W != 0.0) sink.ray(false);
         const EmbreeHit hit = hitOf(rh, lane);
-        packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane));
+        if (arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane)))
+          live |= 1u << lane;
       }
     }
+    packet.live.fill(false);
+  }
+
+  /// Sets up the next waiting diffuse rays in the lanes of `free` (a mask), lane after lane while
+  /// rays wait; the mask of the lanes set up.
+  unsigned issueScattered(Packet& packet, unsigned free) const {
+    unsigned issued = 0;
+    for (; free != 0 && packet.nextSource < packet.sources.size(); free &= free - 1) {
+      const int lane = std::countr_zero(free);
+      ScatterSource& src = packet.sources[packet.nextSource];
+      PixelRng rng(src.seed, static_cast<std::uint64_t>(src.issued));
+      const double u1 = rng.uniform(), u2 = rng.uniform();
+      const Vec3 dir = src.beam ? src.normalLit_B : detail::cosineDirection(src.normalLit_B, u1, u2);
+      packet.lanes[lane] = {src.launch_B, dir, src.share_W, src.fromBounce + 1, true, src.infrared, src.emitter, src.sink, rng};
+      issued |= 1u << lane;
+      if (++src.issued == src.rays) ++packet.nextSource;
+    }
+    return issued;
   }
 
   /// tracePacket's lane loop for a packet (pixels pu .., pv ..; its hits `rh`, lanes not `valid`
@@ -760,8 +786,10 @@ class PathTracer {
     e.sumU += u;
     e.sumV += v;
     if (e.castsReflection) {
-      const SurfaceHit h = scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir);
-      castReflection(e, h.point_B, e.normalLit_B, e.reflectedDir_B, e.reflectedPower_W, packet, lane);
+      const Vec3 point_B = e.flat.form != RayScene::FlatRefinement::Form::None
+                               ? e.flat.point_B(origin, pa_.dir, hit.t)
+                               : scene_.refine(hit.instID, hit.geomID, hit.primID, hit.t, origin, pa_.dir).point_B;
+      castReflection(e, point_B, e.normalLit_B, e.reflectedDir_B, e.reflectedPower_W, packet, lane);
     }
   }
 
@@ -945,6 +973,7 @@ class PathTracer {
       goesOn = n > 0 && dW[0].dW != 0.0 && settings_.bounces > 0 && !derivativeReflectionEscapes(hit);
     }
     fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit);
+    if (fresh.castsReflection && !smooth && !sideFrontNormal_B) fresh.flat = scene_.flatRefinement(hit.instID, hit.geomID, hit.primID, pa_.dir);
     return fresh;
   }
 
@@ -1022,8 +1051,15 @@ class PathTracer {
   /// `point_B`, where the lit normal is `normalLit_B`.
   [[gnu::always_inline]] void castReflection(const FacetTally::Entry& e, const Vec3& point_B, const Vec3& normalLit_B, const Vec3& dir_B,
                                              double power_W, Packet& packet, int lane) const {
-    Flight& f = packet.lanes[lane];
-    f = pixelFlight(point_B + scene_.launchOffset_m() * normalLit_B, dir_B, power_W, 1);
+    Flight& f = packet.lanes[lane];  // (pixelFlight's fields, written in place)
+    f.origin = point_B + scene_.launchOffset_m() * normalLit_B;
+    f.dir = dir_B;
+    f.power_W = power_W;
+    f.bounce = 1;
+    f.scattered = f.infrared = f.emitter = false;
+    f.sink = 0;
+    f.partials = 0;
+    f.powerIR_W = 0.0;
     if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);
     packet.live[lane] = true;
   }

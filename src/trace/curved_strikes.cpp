@@ -28,15 +28,20 @@ struct OneSide {
   PIXSRP_LANE_INLINE double diffuseBack(int) const { return all.diffuseBack; }
 };
 
-template <bool kReflects, class Sides>
+/// kOwnRays: each lane's own direction (in its side's lane) and power (rayPower_W), else the
+/// set-up's for every lane.
+template <bool kReflects, bool kOwnRays, class Sides>
 PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, const Sides& sides, int n, CurvedStrikeLanes& lanes) {
-  const double dx = setup.dir_B.x(), dy = setup.dir_B.y(), dz = setup.dir_B.z();
-  const double momentum = setup.power_W / kSpeedOfLight_mps;  // [N]
+  const double sharedMomentum = setup.power_W / kSpeedOfLight_mps;  // [N]
   const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
   QuadricHitLanes& h = lanes.hits;
   for (int k = 0; k < n; ++k) {
     const QuadricSideLane side = sides.side(k);
     refineQuadricLane(h, k, side);
+    const double dx = kOwnRays ? side.dirX : setup.dir_B.x(), dy = kOwnRays ? side.dirY : setup.dir_B.y(),
+                 dz = kOwnRays ? side.dirZ : setup.dir_B.z();
+    const double power_W = kOwnRays ? lanes.rayPower_W[k] : setup.power_W;
+    const double momentum = kOwnRays ? power_W / kSpeedOfLight_mps : sharedMomentum;  // (interact()'s)
     // RayScene::refineAll's hit point, and PathTracer::strike's lit face (exact: a sign).
     const double t = h.t[k];
     const double px = h.originX[k] + t * side.dirX, py = h.originY[k] + t * side.dirY, pz = h.originZ[k] + t * side.dirZ;
@@ -46,7 +51,7 @@ PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, const Sides& side
     const double specular = front ? sides.specularFront(k) : sides.specularBack(k);
     const double diffuse = front ? sides.diffuseFront(k) : sides.diffuseBack(k);
     lanes.front[k] = front ? 1.0 : 0.0;
-    lanes.reflectedPower_W[k] = setup.power_W * specular;
+    lanes.reflectedPower_W[k] = power_W * specular;
     strikeLane<kReflects>(k, px, py, pz, sign * nx, sign * ny, sign * nz, dx, dy, dz, momentum, 1.0 - specular, 2.0 * specular,
                           (2.0 / 3.0) * diffuse, cx, cy, cz, lanes);
   }
@@ -58,18 +63,24 @@ PIXSRP_LANE_CLONES
 void strikeCurvedLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
   const EachLanesSide sides{lanes};
   if (setup.reflects)
-    strike<true>(setup, sides, n, lanes);
+    strike<true, false>(setup, sides, n, lanes);
   else
-    strike<false>(setup, sides, n, lanes);
+    strike<false, false>(setup, sides, n, lanes);
 }
 
 PIXSRP_LANE_CLONES
 void strikeCurvedSideLanes(const CurvedStrikeSetup& setup, const CurvedSide& side, int n, CurvedStrikeLanes& lanes) {
   const OneSide sides{sideLane(*side.side, side.frontSign, setup.dir_B), side};
   if (setup.reflects)
-    strike<true>(setup, sides, n, lanes);
+    strike<true, false>(setup, sides, n, lanes);
   else
-    strike<false>(setup, sides, n, lanes);
+    strike<false, false>(setup, sides, n, lanes);
+}
+
+PIXSRP_LANE_CLONES
+void strikeCurvedRayLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes) {
+  const EachLanesSide sides{lanes};
+  strike<true, true>(setup, sides, n, lanes);
 }
 
 }  // namespace pixsrp::detail

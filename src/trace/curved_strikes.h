@@ -6,9 +6,11 @@
 // quadric_lanes.h), the hit point, the face the light arrives on and that face's optics,
 // interact() and the torque arm (kernel_lanes.h). Each lane has its own side and both faces'
 // optics, or (strikeCurvedSideLanes) every lane the same ones; what the packet shares (the
-// direction, a pixel's power, the centre of mass) is in the set-up.
+// direction, a pixel's power, the centre of mass) is in the set-up; or (strikeCurvedRayLanes, the
+// secondary rays' hits) each lane has its own ray and power too.
 // CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to the scalar path,
-// CurvedStrikes.OneSideForEveryLaneIsEachLanesOwnBitForBit the one-side form to it.
+// CurvedStrikes.OneSideForEveryLaneIsEachLanesOwnBitForBit the one-side form to it,
+// CurvedStrikes.EachLanesOwnRayIsThatRaysStrikeBitForBit the secondary rays' form to the scalar path.
 #include "geometry/shapes/quadric_lanes.h"
 #include "pixsrp/vec.h"
 
@@ -35,6 +37,7 @@ struct CurvedStrikeLanes {
   alignas(32) double reflectedX_B[kLanes], reflectedY_B[kLanes], reflectedZ_B[kLanes];  // unit
   alignas(32) double kernelX_B[kLanes], kernelY_B[kLanes], kernelZ_B[kLanes];  // the lit face's normal: the kernel's
   alignas(32) double reflectedPower_W[kLanes];
+  alignas(32) double rayPower_W[kLanes];  // in, each lane's own power (strikeCurvedRayLanes)
 
   /// Lane k's optics: rho_s and rho_d of the front face and of the back.
   void setOptics(int k, double specularF, double diffuseF, double specularB, double diffuseB) {
@@ -61,5 +64,11 @@ struct CurvedSide {
 /// origins and Embree's t are read (QuadricHitLanes::setRay); the same bits as strikeCurvedLanes
 /// with the side, direction and optics set in every lane.
 void strikeCurvedSideLanes(const CurvedStrikeSetup& setup, const CurvedSide& side, int n, CurvedStrikeLanes& lanes);
+
+/// strikeCurvedLanes for lanes 0 .. n-1 each on its own ray, as a secondary ray of a pixel's path
+/// strikes a side (PathTracer::follow): the direction in its side's lane (hits.set) and its power
+/// in rayPower_W; the set-up's direction and power are not read, its reflections always set up.
+/// Each lane is what RayScene::refine and PathTracer::strike do for that ray, to the bit.
+void strikeCurvedRayLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes);
 
 }  // namespace pixsrp::detail

@@ -614,13 +614,34 @@ class PathTracer {
       const unsigned hits = live & ~missed;
       live = 0;
       if (hits == 0) continue;
-      Refined refined;  // (the hits on curved shapes together, the rest as they are booked)
+      // The hits on curved shapes: those strikeStruck takes refined and struck together (struck,
+      // struckSlot[lane] a lane's slot there), the others refined together (refined); the rest
+      // refined as they are booked.
+      using Sink = std::remove_reference_t<decltype(sinkOf(0))>;
+      constexpr bool kMayStrike = std::is_same_v<Sink, Accumulator>;
+      Refined refined;
+      CurvedStrikeLanes struck;
+      std::array<std::int8_t, 16> struckSlot;
+      int struckCount = 0;
       if (anyCurved_) {
+        struckSlot.fill(-1);
+        const bool mayStrike = kMayStrike && !partials_ && !recordHits_;
         for (unsigned rest = hits; rest != 0; rest &= rest - 1) {
           const int lane = std::countr_zero(rest);
-          if (curved(rh.hit.geomID[lane])) refined.add(lane, hitOf(rh, lane), packet.lanes[lane].origin, packet.lanes[lane].dir);
+          if (!curved(rh.hit.geomID[lane])) continue;
+          const Flight& f = packet.lanes[lane];
+          if (mayStrike && strikeStruck(f))
+            if (const TalliedSide* s = tallySideOf(rh, lane)) {
+              struck.hits.set(struckCount, *s->side, s->frontSign, f.origin, f.dir, static_cast<double>(rh.ray.tfar[lane]));
+              struck.setOptics(struckCount, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
+              struck.rayPower_W[struckCount] = f.power_W;
+              struckSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(struckCount++);
+              continue;
+            }
+          refined.add(lane, hitOf(rh, lane), f.origin, f.dir);
         }
         refined.refine(scene_);
+        if (struckCount > 0) strikeCurvedRayLanes(curvedSetup(), struckCount, struck);
       }
       for (unsigned rest = hits; rest != 0; rest &= rest - 1) {
         const int lane = std::countr_zero(rest);
@@ -628,11 +649,58 @@ class PathTracer {
         auto& sink = sinkOf(f.sink);
         if (f.power_W != 0.0 || f.powerIR_W != 0.0) sink.ray(false);
         const EmbreeHit hit = hitOf(rh, lane);
+        if constexpr (kMayStrike)
+          if (struckCount > 0 && struckSlot[static_cast<std::size_t>(lane)] >= 0) {
+            if (arriveStruck(f, hit, struck, struckSlot[static_cast<std::size_t>(lane)], sink, packet.sources)) live |= 1u << lane;
+            continue;
+          }
         if (arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane)))
           live |= 1u << lane;
       }
     }
     packet.live.fill(false);
+  }
+
+  /// Whether follow() strikes flight f's hit on a curved side fixed to the body without a thermal
+  /// model (tallySideOf) lane against lane (strikeCurvedRayLanes, arriveStruck): sunlight on a
+  /// pixel's own path past its primary hit, without an infrared response (and, the caller's
+  /// part, partials off and no hit cloud).
+  static bool strikeStruck(const Flight& f) { return !f.scattered && !f.infrared && f.powerIR_W == 0.0 && f.bounce > 0; }
+
+  /// arrive() for flight f (strikeStruck) on a curved side, its hit refined and struck as slot k
+  /// of `struck` (strikeCurvedRayLanes: the same bits as refine() and strike()): the same
+  /// bookings in the same order as strike() and arrive() make for it. The component keeps what it
+  /// absorbs (no thermal model), so nothing is re-emitted; past bounce 0 no reflection is sent
+  /// off as escaping before it is cast.
+  bool arriveStruck(Flight& f, const EmbreeHit& hit, const CurvedStrikeLanes& struck, int k, Accumulator& sink,
+                    std::vector<ScatterSource>& sources) const {
+    const bool front = struck.front[k] != 0.0;
+    const int material = craft_.components[hit.geomID].materialOf(hit.primID, front);
+    const Optics& optics = optics_[static_cast<std::size_t>(material)];
+    PathStep step{hit.instID, hit.geomID, hit.primID, hit.primID, front, true, f.bounce, struck.force(k), struck.torque(k), f.power_W,
+                  f.power_W * optics.absorbed()};
+    step.smoothMesh = false;
+    sink.hit(step);
+    const bool last = f.bounce >= settings_.bounces;
+    const Vec3 normalLit_B = struck.kernel(k);
+    const Vec3 launch_B = struck.point(k) + scene_.launchOffset_m() * normalLit_B;
+    const double diffuse_W = f.power_W * optics.diffuse();
+    if (diffuse_W > 0.0) {
+      if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
+      else sources.push_back({launch_B, normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(), settings_.diffuseRays,
+                              false});
+    }
+    f.power_W = struck.reflectedPower_W[k];
+    f.powerIR_W = 0.0;
+    if (f.power_W == 0.0) return false;
+    if (last) {
+      sink.untraced(f.power_W);  // its momentum is already counted as leaving
+      return false;
+    }
+    f.origin = launch_B;
+    f.dir = struck.reflected(k);
+    ++f.bounce;
+    return true;
   }
 
   /// Sets up the next waiting diffuse rays in the lanes of `free` (a mask), lane after lane while

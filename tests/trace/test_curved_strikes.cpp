@@ -3,7 +3,9 @@
 // RayScene::refine's root and front normal (axial_quadric.h's arithmetic: QuadricLanes.* hold the
 // lanes to it), the hit point origin + t dir, PathTracer::strike's lit face and that face's
 // optics, the kernel (interact) and the torque about the centre of mass. Whichever build of the
-// lanes the processor runs (AVX2 or not), no product or sum may be fused or reordered.
+// lanes the processor runs (AVX2 or not), no product or sum may be fused or reordered. The same
+// holds for a secondary ray's hit, struck with its own direction and power.
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -26,16 +28,23 @@ struct OnePixel {
   bool front;
 };
 
-/// One pixel refined as RayScene::refine refines a side and struck as PathTracer::strike strikes it.
+/// One ray (along dir_B with power_W) refined as RayScene::refine refines a side and struck as
+/// PathTracer::strike strikes it.
+OnePixel strikeOne(const Vec3& dir_B, double power_W, const Vec3& centerOfMass_m, const AxialQuadric& q, double frontSign, const Vec3& origin,
+                   double hint, const Optics& front, const Optics& back) {
+  const double t = detail::refineHit(q, origin, dir_B, hint);
+  const Vec3 point = origin + t * dir_B;
+  const Vec3 frontNormal = frontSign * detail::outwardNormal(q, point);
+  const bool lit = dir_B.dot(frontNormal) < 0.0;
+  const Vec3 normalLit = lit ? frontNormal : Vec3(-frontNormal);
+  const Interaction out = interact(lit ? front : back, normalLit, dir_B, power_W);
+  return {t, point, normalLit, out.force_N, (point - centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
+}
+
+/// One pixel: the set-up's direction and power.
 OnePixel strikeOne(const CurvedStrikeSetup& s, const AxialQuadric& q, double frontSign, const Vec3& origin, double hint, const Optics& front,
                    const Optics& back) {
-  const double t = detail::refineHit(q, origin, s.dir_B, hint);
-  const Vec3 point = origin + t * s.dir_B;
-  const Vec3 frontNormal = frontSign * detail::outwardNormal(q, point);
-  const bool lit = s.dir_B.dot(frontNormal) < 0.0;
-  const Vec3 normalLit = lit ? frontNormal : Vec3(-frontNormal);
-  const Interaction out = interact(lit ? front : back, normalLit, s.dir_B, s.power_W);
-  return {t, point, normalLit, out.force_N, (point - s.centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
+  return strikeOne(s.dir_B, s.power_W, s.centerOfMass_m, q, frontSign, origin, hint, front, back);
 }
 
 /// The random draws of a trial: its set-up and each lane's float hint.
@@ -153,6 +162,62 @@ TEST(CurvedStrikes, OneSideForEveryLaneIsEachLanesOwnBitForBit) {
     }
   }
   EXPECT_GT(lanesChecked, 3000);
+  EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
+}
+
+// The secondary rays' hits on curved sides are struck lane against lane too, each lane with its
+// own side, ray and power (strikeCurvedRayLanes, PathTracer::follow): each the same bits as that
+// ray refined and struck on its own, the reflection always set up.
+TEST(CurvedStrikes, EachLanesOwnRayIsThatRaysStrikeBitForBit) {
+  Draws draws(20261225);
+  auto& [rng, x, unit, noise] = draws;
+  int lanesChecked = 0, backLit = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    CurvedStrikeSetup setup = draws.setup(trial);  // (its direction and power not read)
+    setup.dir_B = Vec3(std::nan(""), 0.0, 0.0), setup.power_W = std::nan("");
+    const int n = 1 + trial % 16;
+    CurvedStrikeLanes lanes;
+    struct Lane {
+      AxialQuadric q;
+      double sign, hint, power_W;
+      Vec3 origin, dir;
+      Optics front, back;
+    };
+    std::vector<Lane> in;
+    for (int k = 0; k < n; ++k) {
+      Lane l;
+      l.q = randomSide(rng, (trial + k) % 4);
+      l.sign = k % 2 == 0 ? 1.0 : -1.0;
+      l.dir = randomUnit(rng);
+      // A reflected ray's power: a pixel's times one or two specular reflectances (0 never cast).
+      l.power_W = 1361.0 * 4e-6 * (0.01 + unit(rng)) * (k % 3 == 0 ? unit(rng) : 1.0);
+      l.origin = Vec3(x(rng), x(rng), x(rng)) - 4.0 * l.dir;
+      l.front.reflectivity = unit(rng), l.front.specularity = k % 5 == 0 ? 0.0 : unit(rng);
+      l.back.reflectivity = unit(rng), l.back.specularity = unit(rng);
+      l.hint = draws.floatHint(l.q, l.origin, l.dir, k);
+      lanes.hits.set(k, l.q, l.sign, l.origin, l.dir, l.hint);
+      lanes.setOptics(k, l.front.specular(), l.front.diffuse(), l.back.specular(), l.back.diffuse());
+      lanes.rayPower_W[k] = l.power_W;
+      in.push_back(l);
+    }
+    detail::strikeCurvedRayLanes(setup, n, lanes);
+    for (int k = 0; k < n; ++k) {
+      const Lane& l = in[static_cast<std::size_t>(k)];
+      const OnePixel one = strikeOne(l.dir, l.power_W, setup.centerOfMass_m, l.q, l.sign, l.origin, l.hint, l.front, l.back);
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
+      EXPECT_EQ(lanes.hits.t[k], one.t);
+      EXPECT_EQ(lanes.point(k), one.point_B);
+      EXPECT_EQ(lanes.front[k] != 0.0, one.front);
+      EXPECT_EQ(lanes.kernel(k), one.normalLit_B);
+      EXPECT_EQ(lanes.force(k), one.force_N);
+      EXPECT_EQ(lanes.torque(k), one.torque_Nm);
+      EXPECT_EQ(lanes.reflectedPower_W[k], l.power_W * (one.front ? l.front : l.back).specular());
+      EXPECT_EQ(lanes.reflected(k), one.reflected_B);
+      backLit += one.front ? 0 : 1;
+      ++lanesChecked;
+    }
+  }
+  EXPECT_GT(lanesChecked, 4000);
   EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
 }
 

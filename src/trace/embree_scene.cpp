@@ -339,7 +339,13 @@ void RayScene::refineAll(const HitQuery* hits, int n, SurfaceHit* out) const {
 
 RayScene::FlatRefinement RayScene::flatRefinement(unsigned instID, unsigned geomID, unsigned primID, const Vec3& dir_B) const {
   FlatRefinement f;
-  if (instID != RTC_INVALID_GEOMETRY_ID) return f;  // (refine() takes the ray into the group's frame first)
+  Vec3 dir = dir_B;  // (refine()'s, in the surface's frame)
+  if (instID != RTC_INVALID_GEOMETRY_ID) {
+    const std::size_t k = instID - craft_.components.size();
+    f.inGroup = true;
+    f.groupFromBody = groupFromBody_[k];
+    dir = bodyFromGroup_[k].linear().transpose() * dir_B;
+  }
   const Shape& shape = craft_.components[geomID].shape;
   if (std::holds_alternative<TriangleMesh>(shape)) {
     if (outlines_) {
@@ -350,7 +356,7 @@ RayScene::FlatRefinement RayScene::flatRefinement(unsigned instID, unsigned geom
     f.form = FlatRefinement::Form::Triangle;
     f.normal = p.normal;
     f.offset = p.offset;
-    f.denom = p.normal.dot(dir_B);
+    f.denom = p.normal.dot(dir);
     return f;
   }
   const auto* disc = std::get_if<Disc>(&parts_[geomID][primID].surface);
@@ -358,7 +364,7 @@ RayScene::FlatRefinement RayScene::flatRefinement(unsigned instID, unsigned geom
   f.form = FlatRefinement::Form::Disc;  // (refineHit's arithmetic for a disc)
   f.normal = disc->normal;
   f.center_m = disc->center_m;
-  f.denom = disc->normal.dot(dir_B);
+  f.denom = disc->normal.dot(dir);
   return f;
 }
 

@@ -162,20 +162,24 @@ class RayScene {
   /// sides of curved primitives fixed to the body refined together, lane against lane
   /// (quadric_lanes.h), the rest one by one.
   void refineAll(const HitQuery* hits, int n, SurfaceHit* out) const;
-  /// refine()'s point of hits on one flat surface, rays along one direction: the plane set up
-  /// once, then each hit in a dot product, a division and a multiply-add, the same arithmetic
-  /// as refine() (the same bits). For a flat triangle or a disc or ring of a component fixed to
-  /// the body; `form` None for anything else (refine() it).
+  /// refine()'s point of hits on one flat surface, rays along one direction: the plane and the
+  /// direction in its frame set up once, then each hit in a dot product, a division and a
+  /// multiply-add (after taking the ray's origin into the group's frame, for a component of an
+  /// articulation), the same arithmetic as refine() (the same bits). For a flat triangle or a
+  /// disc or ring; `form` None for anything else (refine() it).
   struct FlatRefinement {
     enum class Form : unsigned char { None, Triangle, Disc };
     Form form = Form::None;
-    Vec3 normal = Vec3::Zero(), center_m = Vec3::Zero();  // (the disc's centre)
+    bool inGroup = false;  // the surface is an articulation's, in its group's frame
+    Rigid3 groupFromBody = Rigid3::Identity();
+    Vec3 normal = Vec3::Zero(), center_m = Vec3::Zero();  // in the surface's frame (the disc's centre)
     double offset = 0.0;  // the triangle's plane: normal . x = offset
-    double denom = 0.0;   // normal . dir_B
+    double denom = 0.0;   // normal . the direction, in the surface's frame
     /// refine(..., tHint, origin_B, dir_B).point_B (form not None; dir_B the direction set up).
     Vec3 point_B(const Vec3& origin_B, const Vec3& dir_B, double tHint) const {
-      const double t = form == Form::Triangle ? (offset - normal.dot(origin_B)) / denom
-                       : denom != 0.0         ? normal.dot(center_m - origin_B) / denom
+      const Vec3 origin = inGroup ? Vec3(groupFromBody * origin_B) : origin_B;
+      const double t = form == Form::Triangle ? (offset - normal.dot(origin)) / denom
+                       : denom != 0.0         ? normal.dot(center_m - origin) / denom
                                               : tHint;
       return origin_B + t * dir_B;
     }

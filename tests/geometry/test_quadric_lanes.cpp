@@ -10,6 +10,7 @@
 
 #include "geometry/shapes/axial_quadric.h"
 #include "geometry/shapes/quadric_lanes.h"
+#include "pixsrp/geometry/articulation.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "lane_test_util.h"
 #include "test_util.h"
@@ -116,46 +117,59 @@ TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
 
 // A flat entry of the tally refines its pixels' hits with a FlatRefinement set up once for the
 // surface and the array's direction (PathTracer::tallyLane): every point must be refine()'s, bit
-// for bit, on the probe's discs (the caps of its bus) and on a triangle of a plate.
-TEST(QuadricLanes, FlatRefinementIsRefineOfEachHit) {
-  Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
-  craft.components.push_back(craft.components.front());
-  craft.components.back().name = "plate";
-  craft.components.back().kind = "polygon";
-  craft.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), Vec3(0.3, 1.0, -0.2).normalized(), 0.8);
-  const detail::RayScene scene(craft, 1);
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> x(-1.6, 1.6);
-  int discs = 0, triangles = 0;
+// for bit, on the probe's discs (the caps of its bus) and on a triangle of a plate fixed to the
+// body, and on the box-wing's sun-tracking arrays (an articulation: the ray taken into its
+// group's frame first).
+struct FlatCounts {
+  int discs = 0, triangles = 0, inGroup = 0;
+};
+FlatCounts checkFlatRefinement(const Spacecraft& craft, std::uint64_t seed, double reach_m) {
+  detail::RayScene scene(craft, 1);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(-reach_m, reach_m);
+  FlatCounts counts;
   for (int direction = 0; direction < 40; ++direction) {
     const Vec3 dir = randomUnit(rng);
+    scene.setPose(poseFor(craft, -dir));
     for (int ray = 0; ray < 400; ++ray) {
-      const Vec3 aim(x(rng), 1.5 * x(rng), x(rng)), origin = aim - 6.0 * dir;
+      const Vec3 aim(x(rng), x(rng), x(rng)), origin = aim - 3.0 * reach_m * dir;
       RTCRayHit rh{};
       const Vec3 o = origin - scene.sceneOrigin_B();
       rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
       rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y()), rh.ray.dir_z = static_cast<float>(dir.z());
       rh.ray.tnear = 0.0f, rh.ray.tfar = INFINITY, rh.ray.mask = ~0u;
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
       rtcIntersect1(scene.top(), &context, &rh);
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      const detail::RayScene::FlatRefinement flat = scene.flatRefinement(RTC_INVALID_GEOMETRY_ID, rh.hit.geomID, rh.hit.primID, dir);
+      const unsigned instID = scene.hitInstance(rh.hit.instID[0], rh.hit.geomID);
+      const detail::RayScene::FlatRefinement flat = scene.flatRefinement(instID, rh.hit.geomID, rh.hit.primID, dir);
       if (flat.form == detail::RayScene::FlatRefinement::Form::None) continue;  // a curved side
-      (flat.form == detail::RayScene::FlatRefinement::Form::Disc ? discs : triangles) += 1;
+      (flat.form == detail::RayScene::FlatRefinement::Form::Disc ? counts.discs : counts.triangles) += 1;
+      counts.inGroup += flat.inGroup ? 1 : 0;
       const double tHint = static_cast<double>(rh.ray.tfar);
-      const detail::SurfaceHit one = scene.refine(RTC_INVALID_GEOMETRY_ID, rh.hit.geomID, rh.hit.primID, tHint, origin, dir);
-      ASSERT_EQ(flat.point_B(origin, dir, tHint), one.point_B) << "direction " << direction << " ray " << ray;
-      ASSERT_EQ(flat.normal, one.frontNormal_B);
+      const detail::SurfaceHit one = scene.refine(instID, rh.hit.geomID, rh.hit.primID, tHint, origin, dir);
+      EXPECT_EQ(flat.point_B(origin, dir, tHint), one.point_B) << "direction " << direction << " ray " << ray;
     }
   }
-  EXPECT_GT(discs, 200);
-  EXPECT_GT(triangles, 200);
-  // Through an instance (an articulated group), refine() takes the ray into the group's frame:
-  // no FlatRefinement there.
-  EXPECT_EQ(scene.flatRefinement(static_cast<unsigned>(craft.components.size()), 0, 0, Vec3::UnitZ()).form,
-            detail::RayScene::FlatRefinement::Form::None);
+  return counts;
+}
+
+TEST(QuadricLanes, FlatRefinementIsRefineOfEachHit) {
+  Spacecraft probe = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
+  probe.components.push_back(probe.components.front());
+  probe.components.back().name = "plate";
+  probe.components.back().kind = "polygon";
+  probe.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), Vec3(0.3, 1.0, -0.2).normalized(), 0.8);
+  const FlatCounts onProbe = checkFlatRefinement(probe, 11, 1.6);
+  EXPECT_GT(onProbe.discs, 200);
+  EXPECT_GT(onProbe.triangles, 200);
+  const FlatCounts onBoxWing = checkFlatRefinement(loadSpacecraft(std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml"), 12, 4.0);
+  EXPECT_GT(onBoxWing.triangles, 1000);
+  EXPECT_GT(onBoxWing.inGroup, 500);  // the arrays'
+  EXPECT_LT(onBoxWing.inGroup, onBoxWing.triangles);  // and the bus's
 }
 
 TEST(LaneClones, TheEmulatedMachineHasNoAVX2) {

@@ -32,15 +32,15 @@ struct OneSide {
 /// set-up's for every lane.
 template <bool kReflects, bool kOwnRays, class Sides>
 PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, const Sides& sides, int n, CurvedStrikeLanes& lanes) {
-  const double sharedMomentum = setup.power_W / kSpeedOfLight_mps;  // [N]
+  const double sdx = setup.dir_B.x(), sdy = setup.dir_B.y(), sdz = setup.dir_B.z(), sharedPower_W = setup.power_W;
+  const double sharedMomentum = sharedPower_W / kSpeedOfLight_mps;  // [N]
   const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
   QuadricHitLanes& h = lanes.hits;
   for (int k = 0; k < n; ++k) {
     const QuadricSideLane side = sides.side(k);
     refineQuadricLane(h, k, side);
-    const double dx = kOwnRays ? side.dirX : setup.dir_B.x(), dy = kOwnRays ? side.dirY : setup.dir_B.y(),
-                 dz = kOwnRays ? side.dirZ : setup.dir_B.z();
-    const double power_W = kOwnRays ? lanes.rayPower_W[k] : setup.power_W;
+    const double dx = kOwnRays ? side.dirX : sdx, dy = kOwnRays ? side.dirY : sdy, dz = kOwnRays ? side.dirZ : sdz;
+    const double power_W = kOwnRays ? lanes.rayPower_W[k] : sharedPower_W;
     const double momentum = kOwnRays ? power_W / kSpeedOfLight_mps : sharedMomentum;  // (interact()'s)
     // RayScene::refineAll's hit point, and PathTracer::strike's lit face (exact: a sign).
     const double t = h.t[k];

@@ -171,17 +171,18 @@ class RayScene {
     enum class Form : unsigned char { None, Triangle, Disc };
     Form form = Form::None;
     bool inGroup = false;  // the surface is an articulation's, in its group's frame
-    Rigid3 groupFromBody = Rigid3::Identity();
+    Rigid3 groupFromBody;  // (read only inGroup)
     Vec3 normal = Vec3::Zero(), center_m = Vec3::Zero();  // in the surface's frame (the disc's centre)
     double offset = 0.0;  // the triangle's plane: normal . x = offset
     double denom = 0.0;   // normal . the direction, in the surface's frame
     /// refine(..., tHint, origin_B, dir_B).point_B (form not None; dir_B the direction set up).
     Vec3 point_B(const Vec3& origin_B, const Vec3& dir_B, double tHint) const {
-      const Vec3 origin = inGroup ? Vec3(groupFromBody * origin_B) : origin_B;
-      const double t = form == Form::Triangle ? (offset - normal.dot(origin)) / denom
-                       : denom != 0.0         ? normal.dot(center_m - origin) / denom
-                                              : tHint;
+      const double t = inGroup ? tFrom(groupFromBody * origin_B, tHint) : tFrom(origin_B, tHint);
       return origin_B + t * dir_B;
+    }
+    /// The ray parameter from `origin` in the surface's frame.
+    double tFrom(const Vec3& origin, double tHint) const {
+      return form == Form::Triangle ? (offset - normal.dot(origin)) / denom : denom != 0.0 ? normal.dot(center_m - origin) / denom : tHint;
     }
   };
   /// The FlatRefinement of triangle or part primID of component geomID (hit through instance

@@ -68,6 +68,21 @@ TEST(QuadricLanes, EveryLaneIsTheScalarRefinementBitForBit) {
   EXPECT_GT(apex, 10);
 }
 
+/// One ray from `origin` along `dir` (in B) cast into `scene` with rtcIntersect1.
+RTCRayHit castOne(const detail::RayScene& scene, const Vec3& origin, const Vec3& dir) {
+  RTCRayHit rh{};
+  const Vec3 o = origin - scene.sceneOrigin_B();
+  rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
+  rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y()), rh.ray.dir_z = static_cast<float>(dir.z());
+  rh.ray.tnear = 0.0f, rh.ray.tfar = INFINITY, rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(scene.top(), &context, &rh);
+  return rh;
+}
+
 TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
   // The probe's curved parts and a flat plate, hit by rays from every side; 16 hits at a time.
   Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
@@ -82,15 +97,7 @@ TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
   int curved = 0;
   for (int ray = 0; ray < 4000 && queries.size() < 16 * 40; ++ray) {
     const Vec3 dir = randomUnit(rng), aim(x(rng), 1.5 * x(rng), x(rng)), origin = aim - 6.0 * dir;
-    RTCRayHit rh{};
-    const Vec3 o = origin - scene.sceneOrigin_B();
-    rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
-    rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y()), rh.ray.dir_z = static_cast<float>(dir.z());
-    rh.ray.tnear = 0.0f, rh.ray.tfar = INFINITY, rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    rtcIntersect1(scene.top(), &context, &rh);
+    const RTCRayHit rh = castOne(scene, origin, dir);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
     queries.push_back({RTC_INVALID_GEOMETRY_ID, rh.hit.geomID, rh.hit.primID, static_cast<double>(rh.ray.tfar), origin, dir});
     curved += rh.hit.geomID + 1 < craft.components.size() ? 1 : 0;
@@ -133,16 +140,7 @@ FlatCounts checkFlatRefinement(const Spacecraft& craft, std::uint64_t seed, doub
     scene.setPose(poseFor(craft, -dir));
     for (int ray = 0; ray < 400; ++ray) {
       const Vec3 aim(x(rng), x(rng), x(rng)), origin = aim - 3.0 * reach_m * dir;
-      RTCRayHit rh{};
-      const Vec3 o = origin - scene.sceneOrigin_B();
-      rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
-      rh.ray.dir_x = static_cast<float>(dir.x()), rh.ray.dir_y = static_cast<float>(dir.y()), rh.ray.dir_z = static_cast<float>(dir.z());
-      rh.ray.tnear = 0.0f, rh.ray.tfar = INFINITY, rh.ray.mask = ~0u;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      rtcIntersect1(scene.top(), &context, &rh);
+      const RTCRayHit rh = castOne(scene, origin, dir);
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
       const unsigned instID = scene.hitInstance(rh.hit.instID[0], rh.hit.geomID);
       const detail::RayScene::FlatRefinement flat = scene.flatRefinement(instID, rh.hit.geomID, rh.hit.primID, dir);

@@ -47,6 +47,21 @@ OnePixel strikeOne(const CurvedStrikeSetup& s, const AxialQuadric& q, double fro
   return strikeOne(s.dir_B, s.power_W, s.centerOfMass_m, q, frontSign, origin, hint, front, back);
 }
 
+/// Lane k of `lanes` is `one` to the bit, its reflected power `reflectedPower_W` (and, when the
+/// reflections are set up, its reflected direction `one`'s).
+void expectLaneIs(const CurvedStrikeLanes& lanes, int k, const OnePixel& one, double reflectedPower_W, bool reflects) {
+  EXPECT_EQ(lanes.hits.t[k], one.t);
+  EXPECT_EQ(lanes.point(k), one.point_B);
+  EXPECT_EQ(lanes.front[k] != 0.0, one.front);
+  EXPECT_EQ(lanes.kernel(k), one.normalLit_B);
+  EXPECT_EQ(lanes.force(k), one.force_N);
+  EXPECT_EQ(lanes.torque(k), one.torque_Nm);
+  EXPECT_EQ(lanes.reflectedPower_W[k], reflectedPower_W);
+  if (reflects) {
+    EXPECT_EQ(lanes.reflected(k), one.reflected_B);
+  }
+}
+
 /// The random draws of a trial: its set-up and each lane's float hint.
 struct Draws {
   std::mt19937_64 rng;
@@ -100,16 +115,7 @@ TEST(CurvedStrikes, EveryLaneIsOnePixelsStrikeBitForBit) {
       const Lane& l = in[static_cast<std::size_t>(k)];
       const OnePixel one = strikeOne(setup, l.q, l.sign, l.origin, l.hint, l.front, l.back);
       SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
-      EXPECT_EQ(lanes.hits.t[k], one.t);
-      EXPECT_EQ(lanes.point(k), one.point_B);
-      EXPECT_EQ(lanes.front[k] != 0.0, one.front);
-      EXPECT_EQ(lanes.kernel(k), one.normalLit_B);
-      EXPECT_EQ(lanes.force(k), one.force_N);
-      EXPECT_EQ(lanes.torque(k), one.torque_Nm);
-      EXPECT_EQ(lanes.reflectedPower_W[k], setup.power_W * (one.front ? l.front : l.back).specular());
-      if (setup.reflects) {
-        EXPECT_EQ(lanes.reflected(k), one.reflected_B);
-      }
+      expectLaneIs(lanes, k, one, setup.power_W * (one.front ? l.front : l.back).specular(), setup.reflects);
       backLit += one.front ? 0 : 1;
       ++lanesChecked;
     }
@@ -205,14 +211,7 @@ TEST(CurvedStrikes, EachLanesOwnRayIsThatRaysStrikeBitForBit) {
       const Lane& l = in[static_cast<std::size_t>(k)];
       const OnePixel one = strikeOne(l.dir, l.power_W, setup.centerOfMass_m, l.q, l.sign, l.origin, l.hint, l.front, l.back);
       SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
-      EXPECT_EQ(lanes.hits.t[k], one.t);
-      EXPECT_EQ(lanes.point(k), one.point_B);
-      EXPECT_EQ(lanes.front[k] != 0.0, one.front);
-      EXPECT_EQ(lanes.kernel(k), one.normalLit_B);
-      EXPECT_EQ(lanes.force(k), one.force_N);
-      EXPECT_EQ(lanes.torque(k), one.torque_Nm);
-      EXPECT_EQ(lanes.reflectedPower_W[k], l.power_W * (one.front ? l.front : l.back).specular());
-      EXPECT_EQ(lanes.reflected(k), one.reflected_B);
+      expectLaneIs(lanes, k, one, l.power_W * (one.front ? l.front : l.back).specular(), true);
       backLit += one.front ? 0 : 1;
       ++lanesChecked;
     }

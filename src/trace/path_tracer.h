@@ -145,8 +145,7 @@ class PathTracer {
     if (pending.count > 0) strikePending(*tally, pending, origin, packet);
     // Which lanes go on is read once all are set up (a tallied lane's reflection may be set up
     // after the loop, or by a full tally striking its pending lanes).
-    const bool anyLive = std::find(packet.live.begin(), packet.live.end(), true) != packet.live.end();
-    if (anyLive || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
+    if (packet.live != 0 || !packet.sources.empty()) follow(packet, [&](int) -> Sink& { return sink; });
   }
 
   /// Books every triangle of `tally` as its pixels' hits: a flat one by arrive() once, at the mean
@@ -217,8 +216,8 @@ class PathTracer {
       f = {origin[lane], pa_.dir, pixelPower_W_, 0, false, false, false, static_cast<std::uint16_t>(lane), PixelRng(settings_.seed, 0)};
       f.powerIR_W = infraredPixelPower_W_;
       const EmbreeHit hit = hitOf(rh, lane);
-      packet.live[lane] =
-          arrive(f, hit, refined.of(lane, *this, hit, f), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane));
+      if (arrive(f, hit, refined.of(lane, *this, hit, f), recorders[static_cast<std::size_t>(lane)], packet.sources, laneDW(packet, lane)))
+        packet.live |= 1u << lane;
     }
     follow(packet, [&](int k) -> PathRecorder& { return recorders[static_cast<std::size_t>(k)]; });
     for (int lane = 0; lane < n; ++lane) {
@@ -390,7 +389,7 @@ class PathTracer {
   /// Sixteen lanes of paths in flight and the diffuse rays waiting for a free lane.
   struct Packet {
     std::array<Flight, 16> lanes;
-    std::array<bool, 16> live{};  // the lane's next ray is to be cast
+    unsigned live = 0;  // bit k: lane k's next ray is to be cast
     std::vector<ScatterSource> sources;
     std::size_t nextSource = 0;
     std::vector<PowerPartial> dW;  // partials on: each lane's power derivative, partialRoom_ entries a lane
@@ -535,12 +534,7 @@ class PathTracer {
       ++f.bounce;
       return true;
     }
-    const double diffuse_W = f.power_W * s.optics->diffuse();
-    if (diffuse_W > 0.0) {
-      if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
-      else sources.push_back({s.launch_B, s.normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(),
-                              settings_.diffuseRays, false});
-    }
+    bookDiffuse(f, f.power_W * s.optics->diffuse(), last, s.launch_B, s.normalLit_B, sink, sources);
     if (dW && !f.scattered) {
       f.partials = reflectPowerPartials(dW, f.partials, f.power_W, s.optics->specular(),
                                         static_cast<std::uint32_t>(partials_->specular[static_cast<std::size_t>(s.material)]));
@@ -571,6 +565,17 @@ class PathTracer {
     return true;
   }
 
+  /// The diffuse light `diffuse_W` of a pixel path's hit (flight f, the hit's launch point and
+  /// lit normal): left untraced at the bounce limit (`last`) or without diffuse rays, else a
+  /// source of diffuse rays drawing its seed from the path's stream (arrive, arriveStruck).
+  template <class Sink>
+  [[gnu::always_inline]] void bookDiffuse(Flight& f, double diffuse_W, bool last, const Vec3& launch_B, const Vec3& normalLit_B, Sink& sink,
+                   std::vector<ScatterSource>& sources) const {
+    if (!(diffuse_W > 0.0)) return;
+    if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
+    else sources.push_back({launch_B, normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(), settings_.diffuseRays, false});
+  }
+
   /// Casts the packet's live rays 16 at a time until every path has ended, filling lanes freed
   /// by ended paths with waiting diffuse rays. Each scattered ray owns a random stream seeded by
   /// its source, so results depend on neither the thread count nor the order lanes free up.
@@ -586,7 +591,7 @@ class PathTracer {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 rh;
-    unsigned live = lanesSet(packet.live.data());
+    unsigned live = packet.live;
     unsigned parked = 0;  // lanes whose ray in rh is already disableLane's
     for (;;) {
       if (packet.nextSource < packet.sources.size()) live |= issueScattered(packet, ~live & 0xFFFFu);
@@ -658,7 +663,7 @@ class PathTracer {
           live |= 1u << lane;
       }
     }
-    packet.live.fill(false);
+    packet.live = 0;
   }
 
   /// Whether follow() strikes flight f's hit on a curved side fixed to the body without a thermal
@@ -684,12 +689,7 @@ class PathTracer {
     const bool last = f.bounce >= settings_.bounces;
     const Vec3 normalLit_B = struck.kernel(k);
     const Vec3 launch_B = struck.point(k) + scene_.launchOffset_m() * normalLit_B;
-    const double diffuse_W = f.power_W * optics.diffuse();
-    if (diffuse_W > 0.0) {
-      if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
-      else sources.push_back({launch_B, normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(), settings_.diffuseRays,
-                              false});
-    }
+    bookDiffuse(f, f.power_W * optics.diffuse(), last, launch_B, normalLit_B, sink, sources);
     f.power_W = struck.reflectedPower_W[k];
     f.powerIR_W = 0.0;
     if (f.power_W == 0.0) return false;
@@ -769,7 +769,7 @@ class PathTracer {
         f.rng = PixelRng(settings_.seed, static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>(pa_.countU) + static_cast<std::uint64_t>(u));
       }
       const EmbreeHit hit = hitOf(rh, lane);
-      packet.live[lane] = arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, laneDW(packet, lane));
+      if (arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, laneDW(packet, lane))) packet.live |= 1u << lane;
     }
   }
 
@@ -1129,7 +1129,7 @@ class PathTracer {
     f.partials = 0;
     f.powerIR_W = 0.0;
     if (PowerPartial* dW = laneDW(packet, lane)) f.partials = reflectPowerPartials(dW, 0, pixelPower_W_, e.specular, e.specularParam);
-    packet.live[lane] = true;
+    packet.live |= 1u << lane;
   }
 
   /// Books a smooth triangle's or a curved side's tally entry: its pixels' summed force and

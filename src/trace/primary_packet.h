@@ -50,20 +50,6 @@ inline unsigned lanesEqual(const unsigned* lanes, unsigned value) {
 #endif
 }
 
-/// A mask of the lanes (bit k: lane k) whose flag among the 16 `flags` is set: one compare of
-/// the 16 bytes and a movemask where the processor has SSE2.
-inline unsigned lanesSet(const bool* flags) {
-#if defined(__SSE2__)
-  static_assert(sizeof(bool) == 1);
-  const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(flags));
-  return ~static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, _mm_setzero_si128()))) & 0xFFFFu;
-#else
-  unsigned mask = 0;
-  for (int k = 0; k < 16; ++k) mask |= static_cast<unsigned>(flags[k]) << k;
-  return mask;
-#endif
-}
-
 /// The valid flags of the 16 lanes (-1: cast, 0: not) from a mask of those cast (bit k: lane k):
 /// four lanes at a time where the processor has SSE2.
 inline void validFromMask(unsigned mask, int* valid) {

@@ -173,14 +173,11 @@ TEST(PacketMasks, LanesEqualIsTheComparisonLaneByLane) {
   for (unsigned mask = 0; mask <= 0xFFFFu; ++mask) ASSERT_EQ(detail::popcount16(mask), std::popcount(mask)) << mask;
 }
 
-// The secondary loop's masks (PathTracer::follow): the live flags read as a mask and the valid
-// flags written from one, for every mask of 16 lanes.
-TEST(PacketMasks, LiveFlagsAndValidFlagsAreTheMaskLaneByLane) {
+// The secondary loop's valid flags (PathTracer::follow), written from a mask of its lanes, for
+// every mask of 16 lanes.
+TEST(PacketMasks, ValidFlagsAreTheMaskLaneByLane) {
   for (unsigned mask = 0; mask <= 0xFFFFu; ++mask) {
-    alignas(16) bool flags[16];
     alignas(16) int valid[16];
-    for (int k = 0; k < 16; ++k) flags[k] = (mask >> k) & 1u;
-    ASSERT_EQ(detail::lanesSet(flags), mask);
     detail::validFromMask(mask, valid);
     for (int k = 0; k < 16; ++k) ASSERT_EQ(valid[k], (mask >> k) & 1u ? -1 : 0) << "mask " << mask << ", lane " << k;
   }

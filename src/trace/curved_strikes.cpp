@@ -83,4 +83,30 @@ void strikeCurvedRayLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLan
   strike<true, true>(setup, sides, n, lanes);
 }
 
+PIXSRP_LANE_CLONES
+void strikeDiscRayLanes(const CurvedStrikeSetup& setup, int n, const DiscRayLanes& d, CurvedStrikeLanes& lanes) {
+  const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
+  for (int k = 0; k < n; ++k) {
+    const double dx = d.dirX[k], dy = d.dirY[k], dz = d.dirZ[k];
+    const double nx = d.normalX[k], ny = d.normalY[k], nz = d.normalZ[k];
+    // refineHit(Disc): the plane's t, or Embree's where the ray runs in the plane; the hit point
+    // as RayScene::refine takes it. The same dot product gives PathTracer::strike's lit face.
+    const double denom = (nx * dx + ny * dy) + nz * dz;
+    const double t =
+        denom != 0.0 ? ((nx * (d.centerX[k] - d.originX[k]) + ny * (d.centerY[k] - d.originY[k])) + nz * (d.centerZ[k] - d.originZ[k])) / denom
+                     : d.tHint[k];
+    lanes.hits.t[k] = t;
+    const double px = d.originX[k] + t * dx, py = d.originY[k] + t * dy, pz = d.originZ[k] + t * dz;
+    const bool front = denom < 0.0;
+    const double sign = front ? 1.0 : -1.0;
+    const double specular = front ? lanes.specularFront[k] : lanes.specularBack[k];
+    const double diffuse = front ? lanes.diffuseFront[k] : lanes.diffuseBack[k];
+    const double power_W = lanes.rayPower_W[k];
+    lanes.front[k] = front ? 1.0 : 0.0;
+    lanes.reflectedPower_W[k] = power_W * specular;
+    strikeLane<true>(k, px, py, pz, sign * nx, sign * ny, sign * nz, dx, dy, dz, power_W / kSpeedOfLight_mps, 1.0 - specular, 2.0 * specular,
+                     (2.0 / 3.0) * diffuse, cx, cy, cz, lanes);
+  }
+}
+
 }  // namespace pixsrp::detail

@@ -7,11 +7,14 @@
 // interact() and the torque arm (kernel_lanes.h). Each lane has its own side and both faces'
 // optics, or (strikeCurvedSideLanes) every lane the same ones; what the packet shares (the
 // direction, a pixel's power, the centre of mass) is in the set-up; or (strikeCurvedRayLanes, the
-// secondary rays' hits) each lane has its own ray and power too.
+// secondary rays' hits) each lane has its own ray and power too; and (strikeDiscRayLanes) the
+// secondary rays' hits on a curved shape's discs and rings, each lane on its own plane.
 // CurvedStrikes.EveryLaneIsOnePixelsStrikeBitForBit holds it to the scalar path,
 // CurvedStrikes.OneSideForEveryLaneIsEachLanesOwnBitForBit the one-side form to it,
-// CurvedStrikes.EachLanesOwnRayIsThatRaysStrikeBitForBit the secondary rays' form to the scalar path.
+// CurvedStrikes.EachLanesOwnRayIsThatRaysStrikeBitForBit the secondary rays' form to the scalar path,
+// CurvedStrikes.EachDiscLaneIsThatRaysStrikeBitForBit the discs' form to it.
 #include "geometry/shapes/quadric_lanes.h"
+#include "pixsrp/geometry/shapes/disc.h"
 #include "pixsrp/vec.h"
 
 namespace pixsrp::detail {
@@ -70,5 +73,30 @@ void strikeCurvedSideLanes(const CurvedStrikeSetup& setup, const CurvedSide& sid
 /// in rayPower_W; the set-up's direction and power are not read, its reflections always set up.
 /// Each lane is what RayScene::refine and PathTracer::strike do for that ray, to the bit.
 void strikeCurvedRayLanes(const CurvedStrikeSetup& setup, int n, CurvedStrikeLanes& lanes);
+
+/// Up to 16 secondary rays' hits on discs and rings of curved shapes (PathTracer::follow): each
+/// lane's disc (its centre and unit front normal), ray and Embree's t.
+struct DiscRayLanes {
+  static constexpr int kLanes = 16;
+  alignas(32) double centerX[kLanes], centerY[kLanes], centerZ[kLanes];
+  alignas(32) double normalX[kLanes], normalY[kLanes], normalZ[kLanes];
+  alignas(32) double originX[kLanes], originY[kLanes], originZ[kLanes];
+  alignas(32) double dirX[kLanes], dirY[kLanes], dirZ[kLanes];
+  alignas(32) double tHint[kLanes];
+
+  void set(int k, const Disc& disc, const Vec3& origin, const Vec3& dir, double hint) {
+    centerX[k] = disc.center_m.x(), centerY[k] = disc.center_m.y(), centerZ[k] = disc.center_m.z();
+    normalX[k] = disc.normal.x(), normalY[k] = disc.normal.y(), normalZ[k] = disc.normal.z();
+    originX[k] = origin.x(), originY[k] = origin.y(), originZ[k] = origin.z();
+    dirX[k] = dir.x(), dirY[k] = dir.y(), dirZ[k] = dir.z();
+    tHint[k] = hint;
+  }
+};
+
+/// strikeCurvedRayLanes for lanes 0 .. n-1 of `discs`, each on its disc: its t as refineHit(Disc)
+/// finds it (into lanes.hits.t), the hit point, lit face, kernel, torque and reflection into
+/// `lanes`, whose optics and rayPower_W are read. Each lane is what RayScene::refine and
+/// PathTracer::strike do for that ray, to the bit.
+void strikeDiscRayLanes(const CurvedStrikeSetup& setup, int n, const DiscRayLanes& discs, CurvedStrikeLanes& lanes);
 
 }  // namespace pixsrp::detail

@@ -61,20 +61,21 @@ class PathTracer {
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
     // The curved sides the tally takes (tallySideOf): those of components fixed to the body
     // without a thermal model.
+    // Their discs and rings likewise, for the secondary rays (tallyDiscOf).
     sides_.resize(outlines.size());
+    discs_.resize(outlines.size());
     for (std::size_t c = 0; c < outlines.size(); ++c) {
       const Component& component = craft_.components[c];
       if (!curvedOf_[c] || component.thermal.on() || component.articulation >= 0) continue;
       const auto& parts = scene_.parts(static_cast<unsigned>(c));
       for (std::size_t k = 0; k < parts.size(); ++k) {
-        const auto* side = std::get_if<AxialQuadric>(&parts[k].surface);
-        if (!side) {
-          sides_[c].push_back({});
-          continue;
-        }
         const Optics& front = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), true))];
         const Optics& back = optics_[static_cast<std::size_t>(component.materialOf(static_cast<unsigned>(k), false))];
-        sides_[c].push_back({side, parts[k].frontSign, front.specular(), front.diffuse(), back.specular(), back.diffuse()});
+        const auto* side = std::get_if<AxialQuadric>(&parts[k].surface);
+        sides_[c].push_back(side ? TalliedSide{side, parts[k].frontSign, front.specular(), front.diffuse(), back.specular(), back.diffuse()}
+                                 : TalliedSide{});
+        const auto* disc = std::get_if<Disc>(&parts[k].surface);
+        discs_[c].push_back(disc ? TalliedDisc{disc, front.specular(), front.diffuse(), back.specular(), back.diffuse()} : TalliedDisc{});
       }
     }
   }
@@ -415,6 +416,21 @@ class PathTracer {
     return s.side ? &s : nullptr;
   }
 
+  /// A disc or ring of a curved shape fixed to the body, without a thermal model, and both its
+  /// faces' optics (rho_s, rho_d): struck lane against lane by the secondary rays that hit it.
+  struct TalliedDisc {
+    const Disc* disc = nullptr;
+    double specularFront = 0.0, diffuseFront = 0.0, specularBack = 0.0, diffuseBack = 0.0;
+  };
+
+  /// The tallied disc that lane `lane`'s hit (on a curved shape) is on, or null (discs_).
+  const TalliedDisc* tallyDiscOf(const RTCRayHit16& rh, int lane) const {
+    const std::vector<TalliedDisc>& parts = discs_[rh.hit.geomID[lane]];
+    if (parts.empty()) return nullptr;
+    const TalliedDisc& d = parts[rh.hit.primID[lane]];
+    return d.disc ? &d : nullptr;
+  }
+
   /// Hits of a packet's lanes refined together before they are booked (RayScene::refineAll): those
   /// on curved shapes, whose refinement goes lane against lane. Nothing in it is set up until a
   /// lane is added (a packet on meshes alone adds none).
@@ -619,15 +635,18 @@ class PathTracer {
       const unsigned hits = live & ~missed;
       live = 0;
       if (hits == 0) continue;
-      // The hits on curved shapes: those strikeStruck takes refined and struck together (struck,
-      // struckSlot[lane] a lane's slot there), the others refined together (refined); the rest
-      // refined as they are booked.
+      // The hits on curved shapes: those strikeStruck takes refined and struck together, on
+      // sides (struck) and on discs and rings (onDiscs; discIn their planes), a lane's slot in
+      // them struckSlot[lane] (discs from kDiscSlot on); the others refined together (refined);
+      // the rest refined as they are booked.
       using Sink = std::remove_reference_t<decltype(sinkOf(0))>;
       constexpr bool kMayStrike = std::is_same_v<Sink, Accumulator>;
+      constexpr int kDiscSlot = 16;
       Refined refined;
-      CurvedStrikeLanes struck;
+      CurvedStrikeLanes struck, onDiscs;
+      DiscRayLanes discIn;
       std::array<std::int8_t, 16> struckSlot;
-      int struckCount = 0;
+      int struckCount = 0, discCount = 0;
       if (anyCurved_) {
         struckSlot.fill(-1);
         const bool mayStrike = kMayStrike && !partials_ && !recordHits_;
@@ -635,7 +654,7 @@ class PathTracer {
           const int lane = std::countr_zero(rest);
           if (!curved(rh.hit.geomID[lane])) continue;
           const Flight& f = packet.lanes[lane];
-          if (mayStrike && strikeStruck(f))
+          if (mayStrike && strikeStruck(f)) {
             if (const TalliedSide* s = tallySideOf(rh, lane)) {
               struck.hits.set(struckCount, *s->side, s->frontSign, f.origin, f.dir, static_cast<double>(rh.ray.tfar[lane]));
               struck.setOptics(struckCount, s->specularFront, s->diffuseFront, s->specularBack, s->diffuseBack);
@@ -643,10 +662,19 @@ class PathTracer {
               struckSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(struckCount++);
               continue;
             }
+            if (const TalliedDisc* d = tallyDiscOf(rh, lane)) {
+              discIn.set(discCount, *d->disc, f.origin, f.dir, static_cast<double>(rh.ray.tfar[lane]));
+              onDiscs.setOptics(discCount, d->specularFront, d->diffuseFront, d->specularBack, d->diffuseBack);
+              onDiscs.rayPower_W[discCount] = f.power_W;
+              struckSlot[static_cast<std::size_t>(lane)] = static_cast<std::int8_t>(kDiscSlot + discCount++);
+              continue;
+            }
+          }
           refined.add(lane, hitOf(rh, lane), f.origin, f.dir);
         }
         refined.refine(scene_);
         if (struckCount > 0) strikeCurvedRayLanes(curvedSetup(), struckCount, struck);
+        if (discCount > 0) strikeDiscRayLanes(curvedSetup(), discCount, discIn, onDiscs);
       }
       for (unsigned rest = hits; rest != 0; rest &= rest - 1) {
         const int lane = std::countr_zero(rest);
@@ -655,8 +683,11 @@ class PathTracer {
         if (f.power_W != 0.0 || f.powerIR_W != 0.0) sink.ray(false);
         const EmbreeHit hit = hitOf(rh, lane);
         if constexpr (kMayStrike)
-          if (struckCount > 0 && struckSlot[static_cast<std::size_t>(lane)] >= 0) {
-            if (arriveStruck(f, hit, struck, struckSlot[static_cast<std::size_t>(lane)], sink, packet.sources)) live |= 1u << lane;
+          if (struckCount + discCount > 0 && struckSlot[static_cast<std::size_t>(lane)] >= 0) {
+            const int slot = struckSlot[static_cast<std::size_t>(lane)];
+            if (slot < kDiscSlot ? arriveStruck(f, hit, struck, slot, sink, packet.sources)
+                                 : arriveStruck(f, hit, onDiscs, slot - kDiscSlot, sink, packet.sources))
+              live |= 1u << lane;
             continue;
           }
         if (arrive(f, hit, refined.of(lane, *this, hit, f), sink, packet.sources, f.scattered ? nullptr : laneDW(packet, lane)))
@@ -666,14 +697,15 @@ class PathTracer {
     packet.live = 0;
   }
 
-  /// Whether follow() strikes flight f's hit on a curved side fixed to the body without a thermal
-  /// model (tallySideOf) lane against lane (strikeCurvedRayLanes, arriveStruck): sunlight on a
-  /// pixel's own path past its primary hit, without an infrared response (and, the caller's
-  /// part, partials off and no hit cloud).
+  /// Whether follow() strikes flight f's hit on a curved side, disc or ring fixed to the body
+  /// without a thermal model (tallySideOf, tallyDiscOf) lane against lane (strikeCurvedRayLanes,
+  /// strikeDiscRayLanes, arriveStruck): sunlight on a pixel's own path past its primary hit,
+  /// without an infrared response (and, the caller's part, partials off and no hit cloud).
   static bool strikeStruck(const Flight& f) { return !f.scattered && !f.infrared && f.powerIR_W == 0.0 && f.bounce > 0; }
 
-  /// arrive() for flight f (strikeStruck) on a curved side, its hit refined and struck as slot k
-  /// of `struck` (strikeCurvedRayLanes: the same bits as refine() and strike()): the same
+  /// arrive() for flight f (strikeStruck) on a curved side, disc or ring, its hit refined and
+  /// struck as slot k of `struck` (strikeCurvedRayLanes, strikeDiscRayLanes: the same bits as
+  /// refine() and strike()): the same
   /// bookings in the same order as strike() and arrive() make for it. The component keeps what it
   /// absorbs (no thermal model), so nothing is re-emitted; past bounce 0 no reflection is sent
   /// off as escaping before it is cast.
@@ -1187,6 +1219,7 @@ class PathTracer {
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)
   std::vector<std::vector<TalliedSide>> sides_;  // per component, per part: the sides the tally takes (tallySideOf)
+  std::vector<std::vector<TalliedDisc>> discs_;  // the same, the discs and rings follow() strikes lane-wise (tallyDiscOf)
 };
 
 }  // namespace pixsrp::detail

@@ -4,7 +4,8 @@
 // lanes to it), the hit point origin + t dir, PathTracer::strike's lit face and that face's
 // optics, the kernel (interact) and the torque about the centre of mass. Whichever build of the
 // lanes the processor runs (AVX2 or not), no product or sum may be fused or reordered. The same
-// holds for a secondary ray's hit, struck with its own direction and power.
+// holds for a secondary ray's hit, struck with its own direction and power, on a side or on a
+// disc or ring.
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -218,6 +219,69 @@ TEST(CurvedStrikes, EachLanesOwnRayIsThatRaysStrikeBitForBit) {
   }
   EXPECT_GT(lanesChecked, 4000);
   EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
+}
+
+// The secondary rays' hits on a curved shape's discs and rings (strikeDiscRayLanes,
+// PathTracer::follow): each lane the same bits as that ray refined on its disc's plane
+// (refineHit, Embree's t where the ray runs in the plane) and struck on its own.
+TEST(CurvedStrikes, EachDiscLaneIsThatRaysStrikeBitForBit) {
+  Draws draws(20261224);
+  auto& [rng, x, unit, noise] = draws;
+  int lanesChecked = 0, backLit = 0, inPlane = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    CurvedStrikeSetup setup = draws.setup(trial);  // (its direction and power not read)
+    setup.dir_B = Vec3(std::nan(""), 0.0, 0.0), setup.power_W = std::nan("");
+    const int n = 1 + trial % 16;
+    CurvedStrikeLanes lanes;
+    detail::DiscRayLanes discs;
+    struct Lane {
+      Disc disc;
+      double hint, power_W;
+      Vec3 origin, dir;
+      Optics front, back;
+    };
+    std::vector<Lane> in;
+    for (int k = 0; k < n; ++k) {
+      Lane l;
+      l.disc.center_m = Vec3(x(rng), x(rng), x(rng));
+      l.disc.radius_m = 0.5 + unit(rng);
+      l.disc.innerRadius_m = k % 4 == 0 ? 0.2 : 0.0;
+      // One lane in nine along the disc's own plane (no plane crossing: Embree's t is kept).
+      l.disc.normal = k % 9 == 8 ? Vec3::UnitZ() : randomUnit(rng);
+      l.dir = k % 9 == 8 ? Vec3(0.6, -0.8, 0.0) : randomUnit(rng);
+      l.power_W = 1361.0 * 4e-6 * (0.01 + unit(rng)) * (k % 3 == 0 ? unit(rng) : 1.0);
+      l.origin = l.disc.center_m + 0.3 * Vec3(x(rng), x(rng), x(rng)) - 4.0 * l.dir;
+      l.front.reflectivity = unit(rng), l.front.specularity = k % 5 == 0 ? 0.0 : unit(rng);
+      l.back.reflectivity = unit(rng), l.back.specularity = unit(rng);
+      const double t = l.disc.normal.dot(l.disc.center_m - l.origin) / l.disc.normal.dot(l.dir);
+      l.hint = std::isfinite(t) ? static_cast<double>(static_cast<float>(t * (1.0 + noise(rng)))) : 3.9;
+      discs.set(k, l.disc, l.origin, l.dir, l.hint);
+      lanes.setOptics(k, l.front.specular(), l.front.diffuse(), l.back.specular(), l.back.diffuse());
+      lanes.rayPower_W[k] = l.power_W;
+      in.push_back(l);
+    }
+    detail::strikeDiscRayLanes(setup, n, discs, lanes);
+    for (int k = 0; k < n; ++k) {
+      const Lane& l = in[static_cast<std::size_t>(k)];
+      OnePixel one;
+      one.t = pixsrp::refineHit(l.disc, 0, l.origin, l.dir, l.hint);
+      one.point_B = l.origin + one.t * l.dir;
+      one.front = l.dir.dot(l.disc.normal) < 0.0;
+      one.normalLit_B = one.front ? l.disc.normal : Vec3(-l.disc.normal);
+      const Interaction out = interact(one.front ? l.front : l.back, one.normalLit_B, l.dir, l.power_W);
+      one.force_N = out.force_N;
+      one.torque_Nm = (one.point_B - setup.centerOfMass_m).cross(out.force_N);
+      one.reflected_B = out.reflectedDir.normalized();
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
+      expectLaneIs(lanes, k, one, l.power_W * (one.front ? l.front : l.back).specular(), true);
+      backLit += one.front ? 0 : 1;
+      inPlane += l.dir.dot(l.disc.normal) == 0.0 ? 1 : 0;
+      ++lanesChecked;
+    }
+  }
+  EXPECT_GT(lanesChecked, 4000);
+  EXPECT_GT(backLit, lanesChecked / 4);  // both faces were lit
+  EXPECT_GT(inPlane, 100);               // and the rays along a plane kept Embree's t
 }
 
 }  // namespace

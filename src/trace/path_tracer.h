@@ -60,8 +60,7 @@ class PathTracer {
     for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
     // The curved sides the tally takes (tallySideOf): those of components fixed to the body
-    // without a thermal model.
-    // Their discs and rings likewise, for the secondary rays (tallyDiscOf).
+    // without a thermal model; and their discs and rings, for the secondary rays (tallyDiscOf).
     sides_.resize(outlines.size());
     discs_.resize(outlines.size());
     for (std::size_t c = 0; c < outlines.size(); ++c) {
@@ -585,8 +584,8 @@ class PathTracer {
   /// lit normal): left untraced at the bounce limit (`last`) or without diffuse rays, else a
   /// source of diffuse rays drawing its seed from the path's stream (arrive, arriveStruck).
   template <class Sink>
-  [[gnu::always_inline]] void bookDiffuse(Flight& f, double diffuse_W, bool last, const Vec3& launch_B, const Vec3& normalLit_B, Sink& sink,
-                   std::vector<ScatterSource>& sources) const {
+  [[gnu::always_inline]] void bookDiffuse(Flight& f, double diffuse_W, bool last, const Vec3& launch_B, const Vec3& normalLit_B,
+                                          Sink& sink, std::vector<ScatterSource>& sources) const {
     if (!(diffuse_W > 0.0)) return;
     if (last || settings_.diffuseRays == 0) sink.untraced(diffuse_W);
     else sources.push_back({launch_B, normalLit_B, diffuse_W / settings_.diffuseRays, f.bounce, f.sink, f.rng.next(), settings_.diffuseRays, false});
@@ -705,10 +704,9 @@ class PathTracer {
 
   /// arrive() for flight f (strikeStruck) on a curved side, disc or ring, its hit refined and
   /// struck as slot k of `struck` (strikeCurvedRayLanes, strikeDiscRayLanes: the same bits as
-  /// refine() and strike()): the same
-  /// bookings in the same order as strike() and arrive() make for it. The component keeps what it
-  /// absorbs (no thermal model), so nothing is re-emitted; past bounce 0 no reflection is sent
-  /// off as escaping before it is cast.
+  /// refine() and strike()): the same bookings in the same order as strike() and arrive() make
+  /// for it. The component keeps what it absorbs (no thermal model), so nothing is re-emitted;
+  /// past bounce 0 no reflection is sent off as escaping before it is cast.
   bool arriveStruck(Flight& f, const EmbreeHit& hit, const CurvedStrikeLanes& struck, int k, Accumulator& sink,
                     std::vector<ScatterSource>& sources) const {
     const bool front = struck.front[k] != 0.0;
@@ -1219,7 +1217,7 @@ class PathTracer {
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)
   std::vector<std::vector<TalliedSide>> sides_;  // per component, per part: the sides the tally takes (tallySideOf)
-  std::vector<std::vector<TalliedDisc>> discs_;  // the same, the discs and rings follow() strikes lane-wise (tallyDiscOf)
+  std::vector<std::vector<TalliedDisc>> discs_;  // per component, per part: the discs and rings follow() strikes (tallyDiscOf)
 };
 
 }  // namespace pixsrp::detail

@@ -83,13 +83,20 @@ RTCRayHit castOne(const detail::RayScene& scene, const Vec3& origin, const Vec3&
   return rh;
 }
 
-TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
-  // The probe's curved parts and a flat plate, hit by rays from every side; 16 hits at a time.
+/// The bundled curved probe with a flat plate added as its last component (a square of 0.8 m
+/// centred at (0, -2, 0) facing `normal`, the bus's materials).
+Spacecraft probeWithPlate(const Vec3& normal) {
   Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
   craft.components.push_back(craft.components.front());
   craft.components.back().name = "plate";
   craft.components.back().kind = "polygon";
-  craft.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), Vec3::UnitY(), 0.8);
+  craft.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), normal, 0.8);
+  return craft;
+}
+
+TEST(QuadricLanes, RefineAllIsRefineOfEachHit) {
+  // The probe's curved parts and a flat plate, hit by rays from every side; 16 hits at a time.
+  const Spacecraft craft = probeWithPlate(Vec3::UnitY());
   const detail::RayScene scene(craft, 1);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> x(-1.6, 1.6);
@@ -156,12 +163,7 @@ FlatCounts checkFlatRefinement(const Spacecraft& craft, std::uint64_t seed, doub
 }
 
 TEST(QuadricLanes, FlatRefinementIsRefineOfEachHit) {
-  Spacecraft probe = loadSpacecraft(std::string(PIXSRP_MODELS) + "/probe_curved.yaml");
-  probe.components.push_back(probe.components.front());
-  probe.components.back().name = "plate";
-  probe.components.back().kind = "polygon";
-  probe.components.back().shape = squarePlate(Vec3(0.0, -2.0, 0.0), Vec3(0.3, 1.0, -0.2).normalized(), 0.8);
-  const FlatCounts onProbe = checkFlatRefinement(probe, 11, 1.6);
+  const FlatCounts onProbe = checkFlatRefinement(probeWithPlate(Vec3(0.3, 1.0, -0.2).normalized()), 11, 1.6);
   EXPECT_GT(onProbe.discs, 200);
   EXPECT_GT(onProbe.triangles, 200);
   const FlatCounts onBoxWing = checkFlatRefinement(loadSpacecraft(std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml"), 12, 4.0);

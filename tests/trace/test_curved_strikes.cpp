@@ -29,17 +29,23 @@ struct OnePixel {
   bool front;
 };
 
+/// One ray (along dir_B with power_W) that RayScene::refine placed at `point` (t along it), where the
+/// surface's front normal is frontNormal_B, struck as PathTracer::strike strikes it.
+OnePixel strikeRefined(const Vec3& dir_B, double power_W, const Vec3& centerOfMass_m, double t, const Vec3& point, const Vec3& frontNormal,
+                       const Optics& front, const Optics& back) {
+  const bool lit = dir_B.dot(frontNormal) < 0.0;
+  const Vec3 normalLit = lit ? frontNormal : Vec3(-frontNormal);
+  const Interaction out = interact(lit ? front : back, normalLit, dir_B, power_W);
+  return {t, point, normalLit, out.force_N, (point - centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
+}
+
 /// One ray (along dir_B with power_W) refined as RayScene::refine refines a side and struck as
 /// PathTracer::strike strikes it.
 OnePixel strikeOne(const Vec3& dir_B, double power_W, const Vec3& centerOfMass_m, const AxialQuadric& q, double frontSign, const Vec3& origin,
                    double hint, const Optics& front, const Optics& back) {
   const double t = detail::refineHit(q, origin, dir_B, hint);
   const Vec3 point = origin + t * dir_B;
-  const Vec3 frontNormal = frontSign * detail::outwardNormal(q, point);
-  const bool lit = dir_B.dot(frontNormal) < 0.0;
-  const Vec3 normalLit = lit ? frontNormal : Vec3(-frontNormal);
-  const Interaction out = interact(lit ? front : back, normalLit, dir_B, power_W);
-  return {t, point, normalLit, out.force_N, (point - centerOfMass_m).cross(out.force_N), out.reflectedDir.normalized(), lit};
+  return strikeRefined(dir_B, power_W, centerOfMass_m, t, point, frontSign * detail::outwardNormal(q, point), front, back);
 }
 
 /// One pixel: the set-up's direction and power.
@@ -263,15 +269,8 @@ TEST(CurvedStrikes, EachDiscLaneIsThatRaysStrikeBitForBit) {
     detail::strikeDiscRayLanes(setup, n, discs, lanes);
     for (int k = 0; k < n; ++k) {
       const Lane& l = in[static_cast<std::size_t>(k)];
-      OnePixel one;
-      one.t = pixsrp::refineHit(l.disc, 0, l.origin, l.dir, l.hint);
-      one.point_B = l.origin + one.t * l.dir;
-      one.front = l.dir.dot(l.disc.normal) < 0.0;
-      one.normalLit_B = one.front ? l.disc.normal : Vec3(-l.disc.normal);
-      const Interaction out = interact(one.front ? l.front : l.back, one.normalLit_B, l.dir, l.power_W);
-      one.force_N = out.force_N;
-      one.torque_Nm = (one.point_B - setup.centerOfMass_m).cross(out.force_N);
-      one.reflected_B = out.reflectedDir.normalized();
+      const double t = pixsrp::refineHit(l.disc, 0, l.origin, l.dir, l.hint);
+      const OnePixel one = strikeRefined(l.dir, l.power_W, setup.centerOfMass_m, t, l.origin + t * l.dir, l.disc.normal, l.front, l.back);
       SCOPED_TRACE(testing::Message() << "trial " << trial << " lane " << k);
       expectLaneIs(lanes, k, one, l.power_W * (one.front ? l.front : l.back).specular(), true);
       backLit += one.front ? 0 : 1;

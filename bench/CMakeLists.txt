@@ -32,3 +32,9 @@ target_compile_definitions(pixsrp_bench_partials PRIVATE PIXSRP_MODELS="${PROJEC
 add_executable(pixsrp_bench_erp erp_cost.cpp)
 target_link_libraries(pixsrp_bench_erp PRIVATE pixsrp::pixsrp fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings)
 target_compile_definitions(pixsrp_bench_erp PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")
+
+# A non-robust scene of grown triangles for the secondary rays, measured on the tracer's own
+# secondary rays against the plain loop and the robust scene (docs/speed.md).
+add_executable(pixsrp_bench_secondary_scene secondary_scene.cpp)
+target_link_libraries(pixsrp_bench_secondary_scene PRIVATE pixsrp::pixsrp embree fmt::fmt OpenMP::OpenMP_CXX pixsrp_warnings pixsrp_internal)
+target_compile_definitions(pixsrp_bench_secondary_scene PRIVATE PIXSRP_MODELS="${PROJECT_SOURCE_DIR}/models")

@@ -1,0 +1,268 @@
+// pixsrp secondary-scene bench: what a watertight secondary pass without Embree's robust mode
+// would cost, measured on the tracer's own secondary rays (trace/ray_log.h) before any of it is
+// built into the tracer (docs/speed.md, "a non-robust scene for the secondary rays").
+//
+// The design measured: a second scene, flat and without robust mode (Embree's fast intersector
+// and its spatial-split builder, as the plain loop's), whose triangles are each grown by a margin
+// delta about their incentre, so that every edge moves out by delta in the triangle's plane. A
+// ray that truly crosses a triangle then crosses its grown copy by at least delta, far more than
+// the float test's error (a few ulps of the model's size), so the grown scene misses nothing the
+// robust one hits. Its hit on a triangle is kept when, in double precision, the ray crosses the
+// original triangle at least delta inside every edge (there the robust scene hits that triangle
+// too); any other hit on a triangle is cast again in the robust scene. Rays near edges, where
+// watertightness matters, therefore keep the robust answer.
+//
+// For each direction it casts the rays in the plain scene, in the tracer's robust scene and in the
+// grown scene (the fastest of --rounds rounds each), then tells the grown scene's answers ray by
+// ray against the robust scene's: kept and the same triangle (or part), kept but different (the
+// design's flaw if any), cast again, and missed where the robust scene hits (a leak). Prints
+// figures; asserts nothing.
+//   pixsrp_bench_secondary_scene [MODEL.yaml ...] [PITCH] [--rounds N] [--margin K]
+// K: delta in launch offsets (RayScene::launchOffset_m, eight float ulps of twice the model's
+// diagonal); 0.5 unless given.
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "plain_loop.h"
+#include "trace/embree_scene.h"
+#include "trace/ray_log.h"
+#include "pixsrp/geometry/articulation.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
+#include "pixsrp/sun.h"
+#include "pixsrp/trace/srp_model.h"
+#include "pixsrp/units.h"
+
+namespace {
+
+using namespace pixsrp;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread), in B.
+std::vector<double> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m) {
+  detail::SecondaryRayLog log;
+  log.perThread.resize(1);
+  TraceSettings s;
+  s.pitch_m = pitch_m;
+  s.bounces = 3;
+  s.adaptive = false;
+  TraceExecution one;
+  one.threads = 1;
+  detail::secondaryRayLog.store(&log);
+  (void)model.compute(sun, s, one);
+  detail::secondaryRayLog.store(nullptr);
+  return std::move(log.perThread[0]);
+}
+
+std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin_B) {
+  std::vector<float> rays;
+  rays.reserve(r.size());
+  for (std::size_t i = 0; i < r.size(); i += 6)
+    rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
+                             static_cast<float>(r[i + 2] - sceneOrigin_B.z()), static_cast<float>(r[i + 3]), static_cast<float>(r[i + 4]),
+                             static_cast<float>(r[i + 5])});
+  return rays;
+}
+
+/// `flat` with each triangle of each mesh given corners of its own, moved out from its incentre
+/// so that each edge lies `delta_m` further out in the triangle's plane (a degenerate triangle is
+/// kept as it is). Triangle order, and so primIDs, unchanged.
+Spacecraft grown(const Spacecraft& flat, double delta_m) {
+  Spacecraft out = flat;
+  for (Component& c : out.components) {
+    auto* mesh = std::get_if<TriangleMesh>(&c.shape);
+    if (!mesh) continue;
+    TriangleMesh g = *mesh;
+    g.vertices_m.clear();
+    for (std::size_t t = 0; t < mesh->size(); ++t) {
+      const Vec3 a = mesh->vertex(t, 0), b = mesh->vertex(t, 1), d = mesh->vertex(t, 2);
+      const double la = (b - d).norm(), lb = (d - a).norm(), ld = (a - b).norm(), perimeter = la + lb + ld;
+      const double area = 0.5 * (b - a).cross(d - a).norm();
+      double grow = 1.0;
+      Vec3 incentre = a;
+      if (area > 0.0 && perimeter > 0.0) {
+        incentre = (la * a + lb * b + ld * d) / perimeter;
+        grow = 1.0 + delta_m / (2.0 * area / perimeter);  // inradius = 2 area / perimeter
+      }
+      for (const Vec3* v : {&a, &b, &d}) g.vertices_m.push_back(incentre + grow * (*v - incentre));
+      g.triangles[t] = {static_cast<std::uint32_t>(3 * t), static_cast<std::uint32_t>(3 * t + 1), static_cast<std::uint32_t>(3 * t + 2)};
+    }
+    *mesh = std::move(g);
+  }
+  return out;
+}
+
+struct Answer {
+  unsigned geomID, primID;
+  float t;
+};
+
+/// Casts `rays` (recentred floats) in `scene` as incoherent packets of 16; each ray's answer.
+std::vector<Answer> answers(const detail::RayScene& scene, const std::vector<float>& rays) {
+  const std::size_t n = rays.size() / 6;
+  std::vector<Answer> out(n);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t first = 0; first < n; first += 16) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 rh;
+    for (int lane = 0; lane < 16; ++lane) {
+      const std::size_t k = first + static_cast<std::size_t>(lane);
+      if (k >= n) {
+        detail::disableLane(rh, lane);
+        valid[lane] = 0;
+        continue;
+      }
+      const float* r = &rays[6 * k];
+      detail::setLane(rh, lane, Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]));
+      valid[lane] = -1;
+    }
+    rtcIntersect16(valid, scene.top(), &context, &rh);
+    for (int lane = 0; lane < 16; ++lane)
+      if (valid[lane]) out[first + static_cast<std::size_t>(lane)] = {rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
+  }
+  return out;
+}
+
+/// Whether the ray (B, double) crosses triangle t of `mesh` at least `delta_m` inside every edge.
+bool clearlyInside(const TriangleMesh& mesh, std::size_t t, const Vec3& origin, const Vec3& dir, double delta_m) {
+  const Vec3 a = mesh.vertex(t, 0), b = mesh.vertex(t, 1), c = mesh.vertex(t, 2);
+  const Vec3 n = (b - a).cross(c - a);
+  const double nn = n.norm(), denom = n.dot(dir);
+  if (nn == 0.0 || denom == 0.0) return false;
+  const Vec3 p = origin + (n.dot(a - origin) / denom) * dir;
+  const Vec3* v[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 e = *v[(i + 1) % 3] - *v[i];
+    // (e x (p - v_i)) . n / (|e| |n|): the signed distance of p inside edge i, in the plane.
+    if (e.cross(p - *v[i]).dot(n) < delta_m * e.norm() * nn) return false;
+  }
+  return true;
+}
+
+void benchModel(const std::string& path, double pitch_m, int rounds, double margin) {
+  const Spacecraft craft = loadSpacecraft(path);
+  const SrpModel model{Spacecraft(craft)};
+  detail::RayScene robust(craft, 0);
+  std::vector<Vec3> suns;
+  for (double eps = 0.0; eps <= 180.0; eps += 30.0) suns.push_back(sunFromEps(eps));
+  suns.push_back(sunFromLatLon(35.0, 60.0));
+  // Two of the 10 deg grid's, where pixel rows meet the CAD model's panel edges.
+  suns.push_back(sunFromLatLon(10.0, -180.0));
+  suns.push_back(sunFromLatLon(40.0, -180.0));
+  const int threads = omp_get_max_threads();
+  // The margin, in launch offsets (a launch offset is eight float ulps of twice the model's
+  // diagonal).
+  const double delta_m = margin * robust.launchOffset_m();
+  fmt::print("\nmodel: {}  pitch: {} m  directions: {}  threads: {}  margin delta: {:.3g} m\n", path, pitch_m, suns.size(), threads, delta_m);
+  double tPlain = 0.0, tRobust = 0.0, tGrown = 0.0, tCheck = 0.0;
+  std::uint64_t rays = 0, kept = 0, keptSame = 0, keptOther = 0, keptOtherAtZero = 0, recast = 0, leaks = 0, curved = 0, misses = 0;
+  for (const Vec3& sun : suns) {
+    const std::vector<double> r_B = recordSecondaries(model, sun, pitch_m);
+    const std::size_t n = r_B.size() / 6;
+    if (n == 0) continue;
+    const Spacecraft flat = bench::posedFlat(craft, sun);
+    const detail::RayScene plain(flat, 0, nullptr, false);
+    const Spacecraft flatGrown = grown(flat, delta_m);
+    const detail::RayScene fast(flatGrown, 0, nullptr, false);
+    robust.setPose(poseFor(craft, sun));
+    const std::vector<float> inPlain = inFrame(r_B, plain.sceneOrigin_B()), inRobust = inFrame(r_B, robust.sceneOrigin_B()),
+                             inFast = inFrame(r_B, fast.sceneOrigin_B());
+    double best[3] = {1e30, 1e30, 1e30};
+    for (int round = 0; round < rounds; ++round) {
+      auto t0 = Clock::now();
+      (void)bench::castIncoherent(plain, inPlain, threads);
+      best[0] = std::min(best[0], seconds(t0));
+      t0 = Clock::now();
+      (void)bench::castIncoherent(robust, inRobust, threads);
+      best[1] = std::min(best[1], seconds(t0));
+      t0 = Clock::now();
+      (void)bench::castIncoherent(fast, inFast, threads);
+      best[2] = std::min(best[2], seconds(t0));
+    }
+    tPlain += best[0], tRobust += best[1], tGrown += best[2];
+    const std::vector<Answer> truth = answers(robust, inRobust), grownAnswer = answers(fast, inFast);
+    const auto t0 = Clock::now();
+    std::uint64_t toRecast = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Answer& g = grownAnswer[i];
+      if (g.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      const auto* mesh = std::get_if<TriangleMesh>(&flat.components[g.geomID].shape);
+      if (!mesh) continue;
+      const Vec3 o(r_B[6 * i], r_B[6 * i + 1], r_B[6 * i + 2]), d(r_B[6 * i + 3], r_B[6 * i + 4], r_B[6 * i + 5]);
+      toRecast += !clearlyInside(*mesh, g.primID, o, d, delta_m);
+    }
+    tCheck += seconds(t0);
+    (void)toRecast;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Answer &g = grownAnswer[i], &t = truth[i];
+      ++rays;
+      if (g.geomID == RTC_INVALID_GEOMETRY_ID) {
+        ++misses;
+        leaks += t.geomID != RTC_INVALID_GEOMETRY_ID;
+        continue;
+      }
+      const auto* mesh = std::get_if<TriangleMesh>(&flat.components[g.geomID].shape);
+      bool keep = true;
+      if (mesh) {
+        const Vec3 o(r_B[6 * i], r_B[6 * i + 1], r_B[6 * i + 2]), d(r_B[6 * i + 3], r_B[6 * i + 4], r_B[6 * i + 5]);
+        keep = clearlyInside(*mesh, g.primID, o, d, delta_m);
+      } else {
+        ++curved;
+      }
+      if (!keep) {
+        ++recast;
+        continue;
+      }
+      ++kept;
+      if (g.geomID == t.geomID && g.primID == t.primID) {
+        ++keptSame;
+      } else {
+        ++keptOther;
+        keptOtherAtZero += t.geomID != RTC_INVALID_GEOMETRY_ID && t.t == 0.0f;
+      }
+    }
+  }
+  const double perRay = tRobust / static_cast<double>(rays);  // a cast again costs about a robust ray
+  const double fastTotal = tGrown + tCheck / threads + static_cast<double>(recast) * perRay;
+  fmt::print("  secondary rays: {} ({} missed in the grown scene; {} hit curved parts, kept as they are)\n", rays, misses, curved);
+  fmt::print("  rays/s against the plain loop's: robust scene {:.2f}x, grown scene {:.2f}x\n", tPlain / tRobust, tPlain / tGrown);
+  fmt::print("  hits on triangles cast again (within delta of an edge, or outside): {} = {:.3f} % of the rays\n", recast,
+             100.0 * static_cast<double>(recast) / static_cast<double>(rays));
+  fmt::print("  kept: {}, the same triangle or part as the robust scene's: {}, another: {} (of them, the robust scene's hit at t = 0: {}); "
+             "missed where the robust scene hits: {}\n",
+             kept, keptSame, keptOther, keptOtherAtZero, leaks);
+  fmt::print("  the edge test: {:.1f} ns a ray (one thread)\n", 1e9 * tCheck / static_cast<double>(rays));
+  fmt::print("  grown scene + edge test + casts again in the robust scene: {:.2f}x the plain loop's rays/s (robust scene alone {:.2f}x)\n",
+             tPlain / fastTotal, tPlain / tRobust);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> models;
+  double pitch_m = 0.002;
+  int rounds = 3;
+  double margin = 0.5;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rounds" && i + 1 < argc) rounds = std::max(1, std::stoi(argv[++i]));
+    else if (a == "--margin" && i + 1 < argc) margin = std::stod(argv[++i]);
+    else if (a.size() > 5 && a.substr(a.size() - 5) == ".yaml") models.push_back(a);
+    else pitch_m = parseLength_m(a);
+  }
+  if (models.empty())
+    models = {std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml", std::string(PIXSRP_MODELS) + "/probe_curved.yaml",
+              std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml"};
+  for (const std::string& m : models) benchModel(m, pitch_m, rounds, margin);
+}

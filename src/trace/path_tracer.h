@@ -536,18 +536,11 @@ class PathTracer {
     if (f.scattered) {
       f.power_W *= s.optics->reflectivity;
       if (f.power_W <= 0.0) return false;
-      if (last) {
-        sink.untraced(f.power_W);
-        return false;
-      }
-      f.origin = s.launch_B;
-      if (f.rng.uniform() < s.optics->specularity) f.dir = s.out.reflectedDir.normalized();
-      else {
+      return sendOn(f, last, s.launch_B, [&]() -> Vec3 {
+        if (f.rng.uniform() < s.optics->specularity) return s.out.reflectedDir.normalized();
         const double v1 = f.rng.uniform(), v2 = f.rng.uniform();
-        f.dir = detail::cosineDirection(s.normalLit_B, v1, v2);
-      }
-      ++f.bounce;
-      return true;
+        return detail::cosineDirection(s.normalLit_B, v1, v2);
+      }, sink);
     }
     bookDiffuse(f, f.power_W * s.optics->diffuse(), last, s.launch_B, s.normalLit_B, sink, sources);
     if (dW && !f.scattered) {
@@ -566,16 +559,25 @@ class PathTracer {
       // (negative only below specular 0: a finite difference's)
       if (f.power_W == 0.0 && f.powerIR_W == 0.0) return false;
     }
-    if (last) {
-      sink.untraced(f.power_W);  // its momentum is already counted as leaving
-      return false;
-    }
-    if (f.bounce == 0 && firstReflectionEscapes(hit)) {
+    if (!last && f.bounce == 0 && firstReflectionEscapes(hit)) {
       sink.escaped(f.power_W);
       return false;
     }
-    f.origin = s.launch_B;
-    f.dir = s.out.reflectedDir.normalized();
+    return sendOn(f, last, s.launch_B, [&] { return s.out.reflectedDir.normalized(); }, sink);
+  }
+
+  /// The end of a path's hit (arrive, arriveStruck): at the bounce limit (`last`) its
+  /// reflected power is left untraced, its momentum already counted as leaving, and the path ends
+  /// (false); else the path goes on from `launch_B` along `dir()` (asked for only then) as its
+  /// next bounce.
+  template <class Sink, class Dir>
+  static bool sendOn(Flight& f, bool last, const Vec3& launch_B, Dir&& dir, Sink& sink) {
+    if (last) {
+      sink.untraced(f.power_W);
+      return false;
+    }
+    f.origin = launch_B;
+    f.dir = dir();
     ++f.bounce;
     return true;
   }
@@ -723,14 +725,7 @@ class PathTracer {
     f.power_W = struck.reflectedPower_W[k];
     f.powerIR_W = 0.0;
     if (f.power_W == 0.0) return false;
-    if (last) {
-      sink.untraced(f.power_W);  // its momentum is already counted as leaving
-      return false;
-    }
-    f.origin = launch_B;
-    f.dir = struck.reflected(k);
-    ++f.bounce;
-    return true;
+    return sendOn(f, last, launch_B, [&] { return struck.reflected(k); }, sink);
   }
 
   /// Sets up the next waiting diffuse rays in the lanes of `free` (a mask), lane after lane while

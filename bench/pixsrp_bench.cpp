@@ -58,41 +58,11 @@ void print(const char* what, const Figures& f, const Figures& one, double direct
 
 void benchThermal(const Spacecraft& craft, const std::vector<Vec3>& suns, double pitch_m);
 
-/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread): origin and
-/// direction in B, 6 numbers a ray.
-std::vector<double> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m) {
-  detail::SecondaryRayLog log;
-  log.perThread.resize(1);
-  TraceSettings s;
-  s.pitch_m = pitch_m;
-  s.bounces = 3;
-  s.adaptive = false;
-  TraceExecution one;
-  one.threads = 1;
-  detail::secondaryRayLog.store(&log);
-  (void)model.compute(sun, s, one);
-  detail::secondaryRayLog.store(nullptr);
-  return std::move(log.perThread[0]);
-}
-
-/// Rays in B (6 numbers a ray) in the frame a scene centred on `sceneOrigin_B` traverses, as floats.
-std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin_B) {
-  std::vector<float> rays;
-  rays.reserve(r.size());
-  for (std::size_t i = 0; i < r.size(); i += 6)
-    rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
-                             static_cast<float>(r[i + 2] - sceneOrigin_B.z()), static_cast<float>(r[i + 3]), static_cast<float>(r[i + 4]),
-                             static_cast<float>(r[i + 5])});
-  return rays;
-}
-
 int benchModel(const std::string& path, double pitch_m, int rounds) {
   const Spacecraft craft = loadSpacecraft(path);
   const SrpModel model{Spacecraft(craft)};
   detail::RayScene bare(craft, 0);
-  std::vector<Vec3> suns;
-  for (double eps = 0.0; eps <= 180.0; eps += 30.0) suns.push_back(sunFromEps(eps));
-  suns.push_back(sunFromLatLon(35.0, 60.0));
+  const std::vector<Vec3> suns = bench::benchDirections();
   const double n = static_cast<double>(suns.size());
   std::vector<std::unique_ptr<bench::PlainScene>> plain;
   for (const Vec3& sun : suns) plain.push_back(std::make_unique<bench::PlainScene>(craft, sun, pitch_m));
@@ -139,10 +109,10 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
   // tracer has them: "bare Embree"), which tells Embree's part of their cost from the tracer's.
   std::vector<std::vector<float>> tracerSecondaries(suns.size()), tracerSecondariesBare(suns.size());
   for (std::size_t d = 0; d < suns.size(); ++d) {
-    const std::vector<double> rays_B = recordSecondaries(model, suns[d], pitch_m);
-    tracerSecondaries[d] = inFrame(rays_B, plain[d]->scene().sceneOrigin_B());
+    const std::vector<double> rays_B = bench::recordSecondaries(model, suns[d], pitch_m);
+    tracerSecondaries[d] = bench::inFrame(rays_B, plain[d]->scene().sceneOrigin_B());
     bare.setPose(poseFor(craft, suns[d]));
-    tracerSecondariesBare[d] = inFrame(rays_B, bare.sceneOrigin_B());
+    tracerSecondariesBare[d] = bench::inFrame(rays_B, bare.sceneOrigin_B());
   }
   // Every line once a round, rounds one after the other, and each line's fastest round kept: this
   // machine's speed drifts by 2-3x, and the fastest round is the one least disturbed.

@@ -2,7 +2,8 @@
 // The plain-Embree yardstick of the benches (as ../shared/tools/embree-probe): the model's own
 // geometry posed for one Sun direction in one flat scene (articulated meshes baked where they
 // stand, no instance level), without Embree's robust mode, cast in coherent rtcIntersect16
-// packets of 4 x 4 pixels with no force kernel; and incoherent packets of mirror reflections.
+// packets of 4 x 4 pixels with no force kernel; and incoherent packets of mirror reflections or
+// of the tracer's own secondary rays (recordSecondaries).
 #include <embree3/rtcore.h>
 #include <omp.h>
 
@@ -17,10 +18,22 @@
 #include "trace/outline.h"
 #include "trace/primary_cast.h"
 #include "trace/primary_packet.h"
+#include "trace/ray_log.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
+#include "pixsrp/trace/srp_model.h"
+#include "pixsrp/sun.h"
 
 namespace pixsrp::bench {
+
+/// The benches' Sun directions: EPS 0 to 180 deg every 30 deg, and lat 35, lon 60 deg (where the
+/// box-wing's arrays reflect onto its bus).
+inline std::vector<Vec3> benchDirections() {
+  std::vector<Vec3> suns;
+  for (double eps = 0.0; eps <= 180.0; eps += 30.0) suns.push_back(sunFromEps(eps));
+  suns.push_back(sunFromLatLon(35.0, 60.0));
+  return suns;
+}
 
 /// `craft` with every articulated group turned to its pose for `sun_B` and fixed to the body.
 inline Spacecraft posedFlat(const Spacecraft& craft, const Vec3& sun_B) {
@@ -94,8 +107,10 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
 }
 
 /// Casts `rays` (origin and direction in the frame `scene` traverses, 6 floats a ray) as
-/// incoherent rtcIntersect16 packets of 16 over the threads; hits.
-inline std::uint64_t castIncoherent(const detail::RayScene& scene, const std::vector<float>& rays, int threads) {
+/// incoherent rtcIntersect16 packets of 16 over the threads; hits. `onRay(k, rh, lane)` sees ray
+/// k's answer, in lane `lane` of `rh`.
+template <class OnRay>
+std::uint64_t castIncoherent(const detail::RayScene& scene, const std::vector<float>& rays, int threads, OnRay&& onRay) {
   const std::size_t n = rays.size() / 6;
   std::uint64_t hits = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : hits) num_threads(threads)
@@ -117,9 +132,45 @@ inline std::uint64_t castIncoherent(const detail::RayScene& scene, const std::ve
       valid[lane] = -1;
     }
     rtcIntersect16(valid, scene.top(), &context, &rh);
-    for (int lane = 0; lane < 16; ++lane) hits += valid[lane] && rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+    for (int lane = 0; lane < 16; ++lane) {
+      if (!valid[lane]) continue;
+      hits += rh.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+      onRay(first + static_cast<std::size_t>(lane), rh, lane);
+    }
   }
   return hits;
+}
+
+inline std::uint64_t castIncoherent(const detail::RayScene& scene, const std::vector<float>& rays, int threads) {
+  return castIncoherent(scene, rays, threads, [](std::size_t, const RTCRayHit16&, int) {});
+}
+
+/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread), recorded
+/// as the tracer casts them (trace/ray_log.h): origin and direction in B, 6 numbers a ray.
+inline std::vector<double> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m) {
+  detail::SecondaryRayLog log;
+  log.perThread.resize(1);
+  TraceSettings s;
+  s.pitch_m = pitch_m;
+  s.bounces = 3;
+  s.adaptive = false;
+  TraceExecution one;
+  one.threads = 1;
+  detail::secondaryRayLog.store(&log);
+  (void)model.compute(sun, s, one);
+  detail::secondaryRayLog.store(nullptr);
+  return std::move(log.perThread[0]);
+}
+
+/// Rays in B (6 numbers a ray) in the frame a scene centred on `sceneOrigin_B` traverses, as floats.
+inline std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin_B) {
+  std::vector<float> rays;
+  rays.reserve(r.size());
+  for (std::size_t i = 0; i < r.size(); i += 6)
+    rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
+                             static_cast<float>(r[i + 2] - sceneOrigin_B.z()), static_cast<float>(r[i + 3]), static_cast<float>(r[i + 4]),
+                             static_cast<float>(r[i + 5])});
+  return rays;
 }
 
 /// A plain scene of the model for one Sun direction, and what the tracer's uniform array casts.

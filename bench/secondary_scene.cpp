@@ -46,32 +46,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
-/// The secondary rays `model` casts for `sun` (uniform array, 3 bounces, one thread), in B.
-std::vector<double> recordSecondaries(const SrpModel& model, const Vec3& sun, double pitch_m) {
-  detail::SecondaryRayLog log;
-  log.perThread.resize(1);
-  TraceSettings s;
-  s.pitch_m = pitch_m;
-  s.bounces = 3;
-  s.adaptive = false;
-  TraceExecution one;
-  one.threads = 1;
-  detail::secondaryRayLog.store(&log);
-  (void)model.compute(sun, s, one);
-  detail::secondaryRayLog.store(nullptr);
-  return std::move(log.perThread[0]);
-}
-
-std::vector<float> inFrame(const std::vector<double>& r, const Vec3& sceneOrigin_B) {
-  std::vector<float> rays;
-  rays.reserve(r.size());
-  for (std::size_t i = 0; i < r.size(); i += 6)
-    rays.insert(rays.end(), {static_cast<float>(r[i] - sceneOrigin_B.x()), static_cast<float>(r[i + 1] - sceneOrigin_B.y()),
-                             static_cast<float>(r[i + 2] - sceneOrigin_B.z()), static_cast<float>(r[i + 3]), static_cast<float>(r[i + 4]),
-                             static_cast<float>(r[i + 5])});
-  return rays;
-}
-
 /// `flat` with each triangle of each mesh given corners of its own, moved out from its incentre
 /// so that each edge lies `delta_m` further out in the triangle's plane (a degenerate triangle is
 /// kept as it is). Triangle order, and so primIDs, unchanged.
@@ -106,31 +80,11 @@ struct Answer {
 };
 
 /// Casts `rays` (recentred floats) in `scene` as incoherent packets of 16; each ray's answer.
-std::vector<Answer> answers(const detail::RayScene& scene, const std::vector<float>& rays) {
-  const std::size_t n = rays.size() / 6;
-  std::vector<Answer> out(n);
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::size_t first = 0; first < n; first += 16) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    alignas(64) int valid[16];
-    alignas(64) RTCRayHit16 rh;
-    for (int lane = 0; lane < 16; ++lane) {
-      const std::size_t k = first + static_cast<std::size_t>(lane);
-      if (k >= n) {
-        detail::disableLane(rh, lane);
-        valid[lane] = 0;
-        continue;
-      }
-      const float* r = &rays[6 * k];
-      detail::setLane(rh, lane, Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]));
-      valid[lane] = -1;
-    }
-    rtcIntersect16(valid, scene.top(), &context, &rh);
-    for (int lane = 0; lane < 16; ++lane)
-      if (valid[lane]) out[first + static_cast<std::size_t>(lane)] = {rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
-  }
+std::vector<Answer> answers(const detail::RayScene& scene, const std::vector<float>& rays, int threads) {
+  std::vector<Answer> out(rays.size() / 6);
+  (void)bench::castIncoherent(scene, rays, threads, [&](std::size_t k, const RTCRayHit16& rh, int lane) {
+    out[k] = {rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]};
+  });
   return out;
 }
 
@@ -154,9 +108,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   const Spacecraft craft = loadSpacecraft(path);
   const SrpModel model{Spacecraft(craft)};
   detail::RayScene robust(craft, 0);
-  std::vector<Vec3> suns;
-  for (double eps = 0.0; eps <= 180.0; eps += 30.0) suns.push_back(sunFromEps(eps));
-  suns.push_back(sunFromLatLon(35.0, 60.0));
+  std::vector<Vec3> suns = bench::benchDirections();
   // Two of the 10 deg grid's, where pixel rows meet the CAD model's panel edges.
   suns.push_back(sunFromLatLon(10.0, -180.0));
   suns.push_back(sunFromLatLon(40.0, -180.0));
@@ -168,7 +120,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   double tPlain = 0.0, tRobust = 0.0, tGrown = 0.0, tCheck = 0.0;
   std::uint64_t rays = 0, kept = 0, keptSame = 0, keptOther = 0, keptOtherAtZero = 0, recast = 0, leaks = 0, curved = 0, misses = 0;
   for (const Vec3& sun : suns) {
-    const std::vector<double> r_B = recordSecondaries(model, sun, pitch_m);
+    const std::vector<double> r_B = bench::recordSecondaries(model, sun, pitch_m);
     const std::size_t n = r_B.size() / 6;
     if (n == 0) continue;
     const Spacecraft flat = bench::posedFlat(craft, sun);
@@ -176,8 +128,8 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
     const Spacecraft flatGrown = grown(flat, delta_m);
     const detail::RayScene fast(flatGrown, 0, nullptr, false);
     robust.setPose(poseFor(craft, sun));
-    const std::vector<float> inPlain = inFrame(r_B, plain.sceneOrigin_B()), inRobust = inFrame(r_B, robust.sceneOrigin_B()),
-                             inFast = inFrame(r_B, fast.sceneOrigin_B());
+    const std::vector<float> inPlain = bench::inFrame(r_B, plain.sceneOrigin_B()), inRobust = bench::inFrame(r_B, robust.sceneOrigin_B()),
+                             inFast = bench::inFrame(r_B, fast.sceneOrigin_B());
     double best[3] = {1e30, 1e30, 1e30};
     for (int round = 0; round < rounds; ++round) {
       auto t0 = Clock::now();
@@ -191,7 +143,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
       best[2] = std::min(best[2], seconds(t0));
     }
     tPlain += best[0], tRobust += best[1], tGrown += best[2];
-    const std::vector<Answer> truth = answers(robust, inRobust), grownAnswer = answers(fast, inFast);
+    const std::vector<Answer> truth = answers(robust, inRobust, threads), grownAnswer = answers(fast, inFast, threads);
     const auto t0 = Clock::now();
     std::uint64_t toRecast = 0;
     for (std::size_t i = 0; i < n; ++i) {

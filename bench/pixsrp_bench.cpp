@@ -6,7 +6,9 @@
 // (the tracer's own robust scene) over the uniform array's rays and the tracer's secondary rays,
 // the floor under the tracer's ratios: rays cast, primary rays/s, all rays/s with 3 bounces,
 // seconds per direction, fill ratio (primary hits / primary rays cast), with 1 and 2 threads; the
-// uniform array and the adaptive one; then the ratios of docs/speed.md on 1 thread and on 2.
+// uniform array and the adaptive one; then the ratios of docs/speed.md on 1 thread and on 2 (the
+// secondary rays' from the difference of the 3-bounce and 0-bounce runs, with the share of the
+// run that difference is).
 // Prints figures; asserts nothing but that the tracer on 1 and 2 threads sees the same primary
 // hits (the plain loop, without robust mode, may not).
 //   pixsrp_bench [MODEL.yaml ...] [PITCH] [--rounds N]
@@ -217,6 +219,13 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
                "at {:.2f}x that\n",
                on, bareSame.rays ? rate(bareSame, false) / rate(plainSame, false) : 0.0,
                bareSame.rays ? secondaryRate / rate(bareSame, false) : 0.0);
+    // The secondary rate is the difference of two runs' times: where the secondary part is a
+    // small share of the 3-bounce run, this machine's swings swamp it (the box-wing's, ~1 %).
+    const double share = uni3.seconds > 0.0 ? secondarySeconds / uni3.seconds : 0.0;
+    fmt::print("  {}the secondary part is {:.1f} % of the uniform 3-bounce run's time{}\n", on, 100.0 * share,
+               share < 0.05 ? ": too small a share to time by difference, the two secondary figures above are noise "
+                              "(pixsrp_bench_secondary_scene times Embree's part alone)"
+                            : "");
     fmt::print("  {}adaptive 3 bounces takes {:.3f}x the time of bare primary rays over the bounding box (target < 0.25)\n", on,
                ada3.seconds / bareRect.seconds);
   }

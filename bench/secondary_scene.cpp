@@ -5,12 +5,13 @@
 // The design measured: a second scene, flat and without robust mode (Embree's fast intersector
 // and its spatial-split builder, as the plain loop's), whose triangles are each grown by a margin
 // delta about their incentre, so that every edge moves out by delta in the triangle's plane. A
-// ray that truly crosses a triangle then crosses its grown copy by at least delta, far more than
-// the float test's error (a few ulps of the model's size), so the grown scene misses nothing the
-// robust one hits. Its hit on a triangle is kept when, in double precision, the ray crosses the
-// original triangle at least delta inside every edge (there the robust scene hits that triangle
-// too); any other hit on a triangle is cast again in the robust scene. Rays near edges, where
-// watertightness matters, therefore keep the robust answer.
+// ray that truly crosses a triangle then crosses its grown copy at least delta inside, more than
+// the float test's error (a few ulps of the model's size over the cosine of incidence) unless it
+// grazes the triangle. Its hit on a triangle is kept when, in double precision, the ray crosses
+// the original triangle at least delta / |cos| inside every edge (there the robust scene hits
+// that triangle too); any other hit on a triangle is cast again in the robust scene. Rays near
+// edges, where watertightness matters, therefore keep the robust answer; whether any ray the
+// robust scene hits slips through the grown one is counted (a leak).
 //
 // For each direction it casts the rays in the plain scene, in the tracer's robust scene and in the
 // grown scene (the fastest of --rounds rounds each), then tells the grown scene's answers ray by
@@ -88,7 +89,8 @@ std::vector<Answer> answers(const detail::RayScene& scene, const std::vector<flo
   return out;
 }
 
-/// Whether the ray (B, double) crosses triangle t of `mesh` at least `delta_m` inside every edge.
+/// Whether the ray (B, double, a unit direction) crosses triangle t of `mesh` at least
+/// `delta_m` / |cos| inside every edge (cos: of the ray against the triangle's normal).
 bool clearlyInside(const TriangleMesh& mesh, std::size_t t, const Vec3& origin, const Vec3& dir, double delta_m) {
   const Vec3 a = mesh.vertex(t, 0), b = mesh.vertex(t, 1), c = mesh.vertex(t, 2);
   const Vec3 n = (b - a).cross(c - a);
@@ -98,8 +100,9 @@ bool clearlyInside(const TriangleMesh& mesh, std::size_t t, const Vec3& origin, 
   const Vec3* v[3] = {&a, &b, &c};
   for (int i = 0; i < 3; ++i) {
     const Vec3 e = *v[(i + 1) % 3] - *v[i];
-    // (e x (p - v_i)) . n / (|e| |n|): the signed distance of p inside edge i, in the plane.
-    if (e.cross(p - *v[i]).dot(n) < delta_m * e.norm() * nn) return false;
+    // (e x (p - v_i)) . n / (|e| |n|): the signed distance of p inside edge i, in the plane,
+    // against delta / |cos| = delta |n| / |n . dir|.
+    if (e.cross(p - *v[i]).dot(n) * std::abs(denom) < delta_m * e.norm() * nn * nn) return false;
   }
   return true;
 }
@@ -144,6 +147,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
     }
     tPlain += best[0], tRobust += best[1], tGrown += best[2];
     const std::vector<Answer> truth = answers(robust, inRobust, threads), grownAnswer = answers(fast, inFast, threads);
+    // The edge test alone, timed (its answers are counted below).
     const auto t0 = Clock::now();
     std::uint64_t toRecast = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -189,7 +193,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   const double fastTotal = tGrown + tCheck / threads + static_cast<double>(recast) * perRay;
   fmt::print("  secondary rays: {} ({} missed in the grown scene; {} hit curved parts, kept as they are)\n", rays, misses, curved);
   fmt::print("  rays/s against the plain loop's: robust scene {:.2f}x, grown scene {:.2f}x\n", tPlain / tRobust, tPlain / tGrown);
-  fmt::print("  hits on triangles cast again (within delta of an edge, or outside): {} = {:.3f} % of the rays\n", recast,
+  fmt::print("  hits on triangles cast again (within delta / |cos| of an edge, or outside): {} = {:.3f} % of the rays\n", recast,
              100.0 * static_cast<double>(recast) / static_cast<double>(rays));
   fmt::print("  kept: {}, the same triangle or part as the robust scene's: {}, another: {} (of them, the robust scene's hit at t = 0: {}); "
              "missed where the robust scene hits: {}\n",

@@ -31,7 +31,6 @@
 
 #include "plain_loop.h"
 #include "trace/embree_scene.h"
-#include "trace/ray_log.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/trace/pixel_array.h"
 #include "pixsrp/geometry/spacecraft_loader.h"

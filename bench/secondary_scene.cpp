@@ -33,7 +33,6 @@
 
 #include "plain_loop.h"
 #include "trace/embree_scene.h"
-#include "trace/ray_log.h"
 #include "pixsrp/geometry/articulation.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sun.h"
@@ -121,7 +120,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   const double delta_m = margin * robust.launchOffset_m();
   fmt::print("\nmodel: {}  pitch: {} m  directions: {}  threads: {}  margin delta: {:.3g} m\n", path, pitch_m, suns.size(), threads, delta_m);
   double tPlain = 0.0, tRobust = 0.0, tGrown = 0.0, tCheck = 0.0;
-  std::uint64_t rays = 0, kept = 0, keptSame = 0, keptOther = 0, keptOtherAtZero = 0, recast = 0, leaks = 0, curved = 0, misses = 0;
+  std::uint64_t rays = 0, kept = 0, keptSame = 0, keptOther = 0, keptOtherAtZero = 0, tested = 0, recast = 0, leaks = 0, curved = 0, misses = 0;
   for (const Vec3& sun : suns) {
     const std::vector<double> r_B = bench::recordSecondaries(model, sun, pitch_m);
     const std::size_t n = r_B.size() / 6;
@@ -147,19 +146,19 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
     }
     tPlain += best[0], tRobust += best[1], tGrown += best[2];
     const std::vector<Answer> truth = answers(robust, inRobust, threads), grownAnswer = answers(fast, inFast, threads);
-    // The edge test alone, timed (its answers are counted below).
+    // The edge test of every hit on a triangle, timed alone; its answers are counted below.
+    std::vector<char> stands(n, 1);
     const auto t0 = Clock::now();
-    std::uint64_t toRecast = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Answer& g = grownAnswer[i];
       if (g.geomID == RTC_INVALID_GEOMETRY_ID) continue;
       const auto* mesh = std::get_if<TriangleMesh>(&flat.components[g.geomID].shape);
       if (!mesh) continue;
       const Vec3 o(r_B[6 * i], r_B[6 * i + 1], r_B[6 * i + 2]), d(r_B[6 * i + 3], r_B[6 * i + 4], r_B[6 * i + 5]);
-      toRecast += !clearlyInside(*mesh, g.primID, o, d, delta_m);
+      stands[i] = clearlyInside(*mesh, g.primID, o, d, delta_m);
+      ++tested;
     }
     tCheck += seconds(t0);
-    (void)toRecast;
     for (std::size_t i = 0; i < n; ++i) {
       const Answer &g = grownAnswer[i], &t = truth[i];
       ++rays;
@@ -168,14 +167,8 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
         leaks += t.geomID != RTC_INVALID_GEOMETRY_ID;
         continue;
       }
-      const auto* mesh = std::get_if<TriangleMesh>(&flat.components[g.geomID].shape);
-      bool keep = true;
-      if (mesh) {
-        const Vec3 o(r_B[6 * i], r_B[6 * i + 1], r_B[6 * i + 2]), d(r_B[6 * i + 3], r_B[6 * i + 4], r_B[6 * i + 5]);
-        keep = clearlyInside(*mesh, g.primID, o, d, delta_m);
-      } else {
-        ++curved;
-      }
+      curved += !std::holds_alternative<TriangleMesh>(flat.components[g.geomID].shape);
+      const bool keep = stands[i] != 0;
       if (!keep) {
         ++recast;
         continue;
@@ -198,7 +191,8 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   fmt::print("  kept: {}, the same triangle or part as the robust scene's: {}, another: {} (of them, the robust scene's hit at t = 0: {}); "
              "missed where the robust scene hits: {}\n",
              kept, keptSame, keptOther, keptOtherAtZero, leaks);
-  fmt::print("  the edge test: {:.1f} ns a ray (one thread)\n", 1e9 * tCheck / static_cast<double>(rays));
+  fmt::print("  the edge test, over every ray for {} hits on triangles: {:.1f} ns a ray, {:.0f} ns a hit tested (one thread)\n", tested,
+             1e9 * tCheck / static_cast<double>(rays), tested ? 1e9 * tCheck / static_cast<double>(tested) : 0.0);
   fmt::print("  grown scene + edge test + casts again in the robust scene: {:.2f}x the plain loop's rays/s (robust scene alone {:.2f}x)\n",
              tPlain / fastTotal, tPlain / tRobust);
 }

@@ -35,6 +35,11 @@ class AngleBelow {
     return angle(x_, y) + spread_ < limit_;
   }
 
+  /// Whether every unit y within `reach` of the unit vector `mean` (|y - mean| <= reach) surely
+  /// gets no: x . y <= x . mean + reach (Cauchy-Schwarz) lies below cos(limit - spread) by more
+  /// than the margin, where operator() answers no from the cosine alone.
+  bool noneWithin(const Vec3& mean, double reach) const { return fast_ && x_.dot(mean) + reach + 1e-14 < cosBound_ - kMargin; }
+
  private:
   static constexpr double kMargin = 1e-9;
   static constexpr double kPi = std::numbers::pi;

@@ -78,11 +78,16 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   for (std::size_t c = 0; c < outlines.size(); ++c) {
     const OutlineMesh& o = outlines[c];
     const Eigen::Matrix3d R = bodyFromComponent[c].linear();
-    if (o.convex)
+    if (o.convex) {
+      std::vector<ConvexFaces::Plane> planes;
+      std::vector<Vec3> pointOn;
       for (std::size_t f = 0; f < o.triangles.size(); ++f) {
         const Vec3 n = R * (o.outwardSign * o.normals[f]);
-        faces_[c].push_back({n, n.dot(posed[c][o.triangles[f][0]]) + o.margin_m + slack_m_});
+        planes.push_back({n, n.dot(posed[c][o.triangles[f][0]]) + o.margin_m + slack_m_});
+        pointOn.push_back(posed[c][o.triangles[f][0]]);
       }
+      faces_[c] = ConvexFaces(std::move(planes), pointOn, size_m);
+    }
     const auto& field = o.heightField;
     if (field.valid && field.bowl != 0 && !field.rim.empty()) {
       Bowl& bowl = bowls_[c];
@@ -243,14 +248,8 @@ bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflectio
 bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
   // A closed convex component lies wholly behind each of its own faces' planes: one that has the
   // patch ahead, and that every reflected direction points away from, separates them.
-  const AngleBelow awayFrom(r.axis, r.cone, kRight - kGraze);
-  for (const Plane& f : faces_[c2]) {
-    if (!awayFrom(f.normal)) continue;
-    bool ahead = true;
-    for (std::size_t i = 0; i < r.count && ahead; ++i) ahead = f.normal.dot(r.points[i]) > f.offset_m;
-    if (ahead) return true;
-  }
-  return false;
+  if (faces_[c2].empty()) return false;
+  return faces_[c2].anyAhead(AngleBelow(r.axis, r.cone, kRight - kGraze), r.points.data(), r.count);
 }
 
 bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "trace/convex_faces.h"
 #include "trace/mirror_escape.h"
 #include "trace/outline.h"
 
@@ -42,10 +43,6 @@ class SmoothLeaveProof {
     Vec3 centre_B;
     double radius_m;
     std::vector<std::uint32_t> vertices;  // of a chunk
-  };
-  struct Plane {
-    Vec3 normal;
-    double offset_m;
   };
   /// A bowl's rim edge in B: outward normal, offset (normal . x on it), its ends' greatest height
   /// along the bowl's up, and its triangle's steepest rise as an angle (atan of its slope).
@@ -85,7 +82,7 @@ class SmoothLeaveProof {
   double slack_m_ = 0.0;
   std::vector<Ball> balls_;
   std::vector<std::vector<Ball>> chunks_, groups_;
-  std::vector<std::vector<Plane>> faces_;
+  std::vector<ConvexFaces> faces_;
   std::vector<Bowl> bowls_;
   std::vector<std::vector<char>> leave_;
 };

@@ -25,7 +25,7 @@ constexpr double kGraze = 1e-3;
 }  // namespace
 
 SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed)
+                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed, bool shortcut)
     : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
   leave_.resize(outlines.size());
   std::size_t smooth = 0;
@@ -99,18 +99,39 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
       }
     }
   }
+  // Where the work limit cannot be reached by every smooth triangle's every group of chunks, a
+  // triangle's verdict is the plain AND over the other components, whatever the order it is
+  // found in: the chunk that stopped the triangle before (neighbours tend to be stopped by the
+  // same one) is then tried first, and where it stops this one too the verdict is no.
+  std::size_t groupsAll = 0;
+  for (const auto& g : groups_) groupsAll += g.size();
+  double workMost = 0.0;  // (each smooth triangle looking at every other component's every group)
+  for (std::size_t c = 0; c < outlines.size(); ++c)
+    workMost += static_cast<double>(std::count_if(outlines[c].smoothOf.begin(), outlines[c].smoothOf.end(), [](auto s) { return s >= 0; })) *
+                static_cast<double>(groupsAll - groups_[c].size());
+  const bool limitOut = shortcut && workMost <= static_cast<double>(kChunkWork);
   std::size_t work = 0;
   const std::array<std::array<double, 3>, 3> corners{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
   for (std::size_t c = 0; c < outlines.size(); ++c) {
     const OutlineMesh& o = outlines[c];
     if (o.smoothOf.empty()) continue;
     leave_[c].assign(o.triangles.size(), 0);
+    Blocker last;
     for (std::size_t t = 0; t < o.triangles.size(); ++t) {
       Reflections r;
       if (o.smoothOf[t] < 0 || !reflectionsOf(c, t, corners.data(), corners.size(), r)) continue;
-      leave_[c][t] = ownAside(c, t, r) && othersClear(c, r, work, kChunkWork) ? 1 : 0;
+      if (!ownAside(c, t, r) || (limitOut && last.c2 != kNone && blocks(last, r))) continue;  // (no)
+      leave_[c][t] = othersClear(c, r, work, kChunkWork, limitOut ? &last : nullptr) ? 1 : 0;
     }
   }
+}
+
+bool SmoothLeaveProof::blocks(const Blocker& b, const Reflections& r) const {
+  // k stops the reflections, and othersClear reaches k (unless something stops it before): neither
+  // the ball of k's group nor c2's ball nor its faces clear them. (The cheapest tests first.)
+  const Ball& chunk = chunks_[b.c2][b.chunk];
+  return !ballClear(chunk, r) && !planeClear(b.c2, chunk, r) && !ballClear(groups_[b.c2][b.chunk / kChunk], r) && !ballClear(balls_[b.c2], r) &&
+         !faceClear(b.c2, r);
 }
 
 bool SmoothLeaveProof::patchLeaves(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count) const {
@@ -252,7 +273,7 @@ bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
   return faces_[c2].anyAhead(AngleBelow(r.axis, r.cone, kRight - kGraze), r.points.data(), r.count);
 }
 
-bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {
+bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit, Blocker* stoppedBy) const {
   for (std::size_t c2 = 0; c2 < outlines_.size(); ++c2) {
     if (c2 == c || ballClear(balls_[c2], r) || faceClear(c2, r)) continue;
     work += groups_[c2].size();
@@ -260,7 +281,10 @@ bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::siz
     for (std::size_t g = 0; g < groups_[c2].size(); ++g) {
       if (ballClear(groups_[c2][g], r)) continue;
       for (std::size_t k = g * kChunk; k < std::min(chunks_[c2].size(), (g + 1) * kChunk); ++k)
-        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) return false;
+        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) {
+          if (stoppedBy) *stoppedBy = {c2, k};
+          return false;
+        }
     }
   }
   return true;

@@ -26,8 +26,11 @@ class SmoothLeaveProof {
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
   /// every smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
   /// or no reflection is followed (`reflectionsFollowed` false: no bounce), when nothing is proven.
+  /// `shortcut` (for its test): where the work limit cannot be reached, a triangle is first tried
+  /// against the chunk that stopped the one before; off, each is proven from scratch, with the
+  /// same verdicts.
   SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true);
+                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true, bool shortcut = true);
 
   /// [component][triangle]: the first reflections off that smooth triangle all leave. Empty for a
   /// component without smooth surfaces, and for all when the work limit was passed.
@@ -68,9 +71,16 @@ class SmoothLeaveProof {
   bool reflectionsOf(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count, Reflections& r) const;
   bool ownAside(std::size_t c, std::size_t t, const Reflections& r) const;
   bool bowlAside(std::size_t c, const Reflections& r) const;
+  /// A chunk that stopped a proof: chunk `chunk` of component c2 (kNone: none yet).
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  struct Blocker {
+    std::size_t c2 = kNone, chunk = 0;
+  };
   /// Every other component clear of the cone; `work` counts the groups of chunks looked at and
-  /// fails the proof beyond `workLimit`.
-  bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const;
+  /// fails the proof beyond `workLimit`; a chunk that stops it is left in `stoppedBy` (if given).
+  bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit, Blocker* stoppedBy = nullptr) const;
+  /// Whether othersClear would be stopped by chunk b (if by nothing before it).
+  bool blocks(const Blocker& b, const Reflections& r) const;
   bool ballClear(const Ball& b, const Reflections& r) const;
   bool planeClear(std::size_t c2, const Ball& b, const Reflections& r) const;
   bool faceClear(std::size_t c2, const Reflections& r) const;

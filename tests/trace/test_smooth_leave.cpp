@@ -8,11 +8,14 @@
 // spacecraft, and none may be struck.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include "pixsrp/geometry/shape.h"
+#include "pixsrp/geometry/spacecraft_loader.h"
 #include "lane_test_util.h"
 #include "test_util.h"
 #include "trace/angle_below.h"
@@ -148,6 +151,30 @@ TEST(SmoothReflections, ALoneConvexSphereReflectsEverythingAway) {
   std::size_t smooth = 0;
   EXPECT_EQ(provenAndChecked(outlines, Vec3(0.3, -0.2, 0.9).normalized(), &smooth), smooth);
   EXPECT_GT(smooth, 0u);
+}
+
+TEST(SmoothReflections, TheStoppingChunkTriedFirstChangesNoVerdict) {
+  // The proof tries each triangle first against the chunk that stopped the one before it; the
+  // verdicts must be those of every triangle proven from scratch. The CAD model at rest (B = each
+  // component's frame: its meshes hold no articulation), from 60 directions over the sphere.
+  const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml");
+  std::vector<Optics> optics;
+  for (const auto& m : craft.materials) optics.push_back(m.optics);
+  std::vector<detail::OutlineMesh> outlines;
+  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+  const auto posed = detail::posedVertices(outlines, pose);
+  std::mt19937_64 rng(7);
+  std::size_t proven = 0, smooth = 0;
+  for (int k = 0; k < 60; ++k) {
+    const Vec3 sun = randomUnit(rng);
+    const detail::SmoothLeaveProof fast(outlines, pose, posed, sun), plain(outlines, pose, posed, sun, true, false);
+    ASSERT_EQ(fast.triangles(), plain.triangles()) << "direction " << k;
+    for (const auto& c : plain.triangles()) smooth += c.size(), proven += static_cast<std::size_t>(std::count(c.begin(), c.end(), 1));
+  }
+  // Both verdicts were given often.
+  EXPECT_GT(proven, smooth / 10);
+  EXPECT_LT(proven, smooth - smooth / 10);
 }
 
 TEST(SmoothReflections, NothingIsProvenWhenNoReflectionIsFollowed) {

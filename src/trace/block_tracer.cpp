@@ -214,8 +214,7 @@ bool BlockTracer::reflectionsMayHide(const Square& q, const std::array<const Sam
       // A last step whose path left nothing to escape had no reflection followed.
       if (k + 1 == p->count && !(p->escaped_W > 0.0)) continue;
       if (k > 0 || !smooth_) return true;
-      const auto& leave = smooth_->leave.triangles()[step.geomID];
-      if (leave.empty() || !leave[step.primID]) unproven = true;
+      if (!smooth_->leave.leaves(step.geomID, step.primID)) unproven = true;
     }
   return unproven && !squareReflectionsLeave(q, paths);
 }

@@ -25,6 +25,7 @@
 #include "trace/reemission.h"
 #include "trace/sample_path.h"
 #include "trace/curved_strikes.h"
+#include "trace/smooth_leave.h"
 #include "trace/smooth_strikes.h"
 #include "pixsrp/trace/optics.h"
 #include "pixsrp/trace/pixel_array.h"
@@ -44,12 +45,12 @@ class PathTracer {
  public:
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
-  /// (mirror_escape.h); `smoothEscapes[c][t]`: the same for triangle t of a smooth surface
-  /// (SmoothLeaveProof::triangles: one entry a component, empty where none is proven); `partials`: the model's parameters when their partials are carried
+  /// (mirror_escape.h); `smoothEscapes.leaves(c, t)`: the same for triangle t of a smooth surface
+  /// (SmoothLeaveProof); `partials`: the model's parameters when their partials are carried
   /// (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes,
-             const std::vector<std::vector<char>>& smoothEscapes, const PixelArray& pa,
+             const SmoothLeaveProof& smoothEscapes, const PixelArray& pa,
              const TraceSettings& settings, bool recordHits, bool tallyFacets, const ParameterIndex* partials = nullptr,
              const DerivativeEscapes* derivativeEscapes = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), smoothEscapes_(smoothEscapes), pa_(pa),
@@ -1185,8 +1186,7 @@ class PathTracer {
   }
 
   bool firstReflectionEscapes(const EmbreeHit& hit) const {
-    const auto& smooth = smoothEscapes_[hit.geomID];  // (one entry a component, empty where none is proven)
-    if (!smooth.empty() && smooth[hit.primID]) return true;
+    if (smoothEscapes_.leaves(hit.geomID, hit.primID)) return true;
     const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
     const std::int32_t m = mirrors[hit.primID];
@@ -1199,7 +1199,7 @@ class PathTracer {
   const InfraredTables& infrared_;
   const std::vector<OutlineMesh>& outlines_;
   const std::vector<std::vector<char>>& escapes_;
-  const std::vector<std::vector<char>>& smoothEscapes_;
+  const SmoothLeaveProof& smoothEscapes_;
   const PixelArray& pa_;
   const TraceSettings& settings_;
   bool recordHits_;

@@ -21,11 +21,13 @@ constexpr double kRight = 0.5 * 3.14159265358979323846;
 /// ray then clears the float mesh Embree traces (1e-7 of the model's size off the double one)
 /// within 1e-4 of the model's size, and the launch offset covers the start.
 constexpr double kGraze = 1e-3;
+/// A whole triangle's barycentric weights: its corners.
+constexpr std::array<std::array<double, 3>, 3> kCorners{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
 
 }  // namespace
 
 SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed, bool shortcut)
+                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed, bool onDemand)
     : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
   leave_.resize(outlines.size());
   std::size_t smooth = 0;
@@ -100,43 +102,54 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
     }
   }
   // Where the work limit cannot be reached by every smooth triangle's every group of chunks, a
-  // triangle's verdict is the plain AND over the other components, whatever the order it is
-  // found in: the chunk that stopped the triangle before (neighbours tend to be stopped by the
-  // same one) is then tried first, and where it stops this one too the verdict is no.
+  // triangle's verdict is the plain AND over the other components, whatever was proven before it:
+  // each is then proven when first asked for (leaves), and many never are (the far side of a
+  // closed mesh, what lies in shadow). Otherwise every triangle is proven now, in order, the work
+  // counted over them all.
   std::size_t groupsAll = 0;
   for (const auto& g : groups_) groupsAll += g.size();
   double workMost = 0.0;  // (each smooth triangle looking at every other component's every group)
   for (std::size_t c = 0; c < outlines.size(); ++c)
     workMost += static_cast<double>(std::count_if(outlines[c].smoothOf.begin(), outlines[c].smoothOf.end(), [](auto s) { return s >= 0; })) *
                 static_cast<double>(groupsAll - groups_[c].size());
-  const bool limitOut = shortcut && workMost <= static_cast<double>(kChunkWork);
+  const bool limitOut = workMost <= static_cast<double>(kChunkWork);
+  for (std::size_t c = 0; c < outlines.size(); ++c)
+    if (!outlines[c].smoothOf.empty()) leave_[c] = std::vector<std::atomic<std::uint8_t>>(outlines[c].triangles.size());
+  if (limitOut && onDemand) return;  // (proven when asked for)
   std::size_t work = 0;
-  const std::array<std::array<double, 3>, 3> corners{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
   for (std::size_t c = 0; c < outlines.size(); ++c) {
     const OutlineMesh& o = outlines[c];
     if (o.smoothOf.empty()) continue;
-    leave_[c].assign(o.triangles.size(), 0);
-    Blocker last;
     for (std::size_t t = 0; t < o.triangles.size(); ++t) {
       Reflections r;
-      if (o.smoothOf[t] < 0 || !reflectionsOf(c, t, corners.data(), corners.size(), r)) continue;
-      if (!ownAside(c, t, r) || (limitOut && last.c2 != kNone && blocks(last, r))) continue;  // (no)
-      leave_[c][t] = othersClear(c, r, work, kChunkWork, limitOut ? &last : nullptr) ? 1 : 0;
+      const bool yes = o.smoothOf[t] >= 0 && reflectionsOf(c, t, kCorners.data(), kCorners.size(), r) && ownAside(c, t, r) &&
+                       othersClear(c, r, work, kChunkWork);
+      leave_[c][t].store(yes ? kYes : kNo, std::memory_order_relaxed);
     }
   }
 }
 
-bool SmoothLeaveProof::blocks(const Blocker& b, const Reflections& r) const {
-  // k stops the reflections, and othersClear reaches k (unless something stops it before): neither
-  // the ball of k's group nor c2's ball nor its faces clear them. (The cheapest tests first.)
-  const Ball& chunk = chunks_[b.c2][b.chunk];
-  return !ballClear(chunk, r) && !planeClear(b.c2, chunk, r) && !ballClear(groups_[b.c2][b.chunk / kChunk], r) && !ballClear(balls_[b.c2], r) &&
-         !faceClear(b.c2, r);
+bool SmoothLeaveProof::prove(std::size_t c, std::size_t t) const {
+  // (Asked for: the verdict does not depend on what was proven before; threads that prove the same
+  // triangle at once store the same verdict.)
+  Reflections r;
+  std::size_t work = 0;
+  const bool yes = outlines_[c].smoothOf[t] >= 0 && reflectionsOf(c, t, kCorners.data(), kCorners.size(), r) && ownAside(c, t, r) &&
+                   othersClear(c, r, work, kChunkWork);
+  leave_[c][t].store(yes ? kYes : kNo, std::memory_order_relaxed);
+  return yes;
+}
+
+std::vector<std::vector<char>> SmoothLeaveProof::triangles() const {
+  std::vector<std::vector<char>> all(leave_.size());
+  for (std::size_t c = 0; c < leave_.size(); ++c)
+    for (std::size_t t = 0; t < leave_[c].size(); ++t) all[c].push_back(leaves(c, t) ? 1 : 0);
+  return all;
 }
 
 bool SmoothLeaveProof::patchLeaves(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count) const {
   if (leave_[c].empty() || outlines_[c].smoothOf[t] < 0) return false;
-  if (leave_[c][t]) return true;
+  if (leaves(c, t)) return true;
   Reflections r;
   if (count == 0 || count > r.points.size() || !reflectionsOf(c, t, weights, count, r)) return false;
   std::size_t work = 0;
@@ -273,7 +286,7 @@ bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
   return faces_[c2].anyAhead(AngleBelow(r.axis, r.cone, kRight - kGraze), r.points.data(), r.count);
 }
 
-bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit, Blocker* stoppedBy) const {
+bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {
   for (std::size_t c2 = 0; c2 < outlines_.size(); ++c2) {
     if (c2 == c || ballClear(balls_[c2], r) || faceClear(c2, r)) continue;
     work += groups_[c2].size();
@@ -281,10 +294,7 @@ bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::siz
     for (std::size_t g = 0; g < groups_[c2].size(); ++g) {
       if (ballClear(groups_[c2][g], r)) continue;
       for (std::size_t k = g * kChunk; k < std::min(chunks_[c2].size(), (g + 1) * kChunk); ++k)
-        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) {
-          if (stoppedBy) *stoppedBy = {c2, k};
-          return false;
-        }
+        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) return false;
     }
   }
   return true;

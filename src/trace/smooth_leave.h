@@ -9,9 +9,12 @@
 // and convex, lies behind the lit side's plane (OutlineMesh::supports), is a height field the
 // reflections climb away from faster than it rises, or is a bowl whose rim they pass above
 // (OutlineMesh::HeightField). Proven per triangle once a direction, for the tracer (such
-// reflections are booked as escaped without being cast); and on demand for the part of a triangle
-// under one adaptive square, whose narrower cone and nearer start prove more.
+// reflections are booked as escaped without being cast), when the triangle is first asked about;
+// and on demand for the part of a triangle under one adaptive square, whose narrower cone and
+// nearer start prove more.
 #include <array>
+#include <atomic>
+#include <cstdint>
 #include <cstddef>
 #include <vector>
 
@@ -24,17 +27,26 @@ namespace pixsrp::detail {
 class SmoothLeaveProof {
  public:
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
-  /// every smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
-  /// or no reflection is followed (`reflectionsFollowed` false: no bounce), when nothing is proven.
-  /// `shortcut` (for its test): where the work limit cannot be reached, a triangle is first tried
-  /// against the chunk that stopped the one before; off, each is proven from scratch, with the
-  /// same verdicts.
+  /// each smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
+  /// or no reflection is followed (`reflectionsFollowed` false: no bounce), when nothing is proven:
+  /// where the work limit cannot be reached, each when first asked for (leaves); else all now, in
+  /// order. `onDemand` off (for its test): all now, in order, whatever the limit, with the same
+  /// verdicts.
   SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true, bool shortcut = true);
+                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true, bool onDemand = true);
 
-  /// [component][triangle]: the first reflections off that smooth triangle all leave. Empty for a
-  /// component without smooth surfaces, and for all when the work limit was passed.
-  const std::vector<std::vector<char>>& triangles() const { return leave_; }
+  /// Whether the first reflections off smooth triangle t of component c all leave (false for a
+  /// component without smooth surfaces, a triangle not on one, and all when nothing is proven).
+  /// The tracer's threads call it at once.
+  bool leaves(std::size_t c, std::size_t t) const {
+    if (leave_[c].empty()) return false;
+    const std::uint8_t v = leave_[c][t].load(std::memory_order_relaxed);
+    return v == kUnknown ? prove(c, t) : v == kYes;
+  }
+
+  /// [component][triangle]: leaves(c, t) for every triangle (empty for a component without smooth
+  /// surfaces, and for all when nothing is proven).
+  std::vector<std::vector<char>> triangles() const;
 
   /// Whether the first reflections off the part of smooth triangle t of component c spanned by
   /// `count` (at most 8) barycentric weights of its corners 0, 1, 2 (the part's corners, a convex
@@ -71,16 +83,11 @@ class SmoothLeaveProof {
   bool reflectionsOf(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count, Reflections& r) const;
   bool ownAside(std::size_t c, std::size_t t, const Reflections& r) const;
   bool bowlAside(std::size_t c, const Reflections& r) const;
-  /// A chunk that stopped a proof: chunk `chunk` of component c2 (kNone: none yet).
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  struct Blocker {
-    std::size_t c2 = kNone, chunk = 0;
-  };
+  /// Proves smooth triangle t of component c (of a proof made when asked for) and keeps the verdict.
+  bool prove(std::size_t c, std::size_t t) const;
   /// Every other component clear of the cone; `work` counts the groups of chunks looked at and
-  /// fails the proof beyond `workLimit`; a chunk that stops it is left in `stoppedBy` (if given).
-  bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit, Blocker* stoppedBy = nullptr) const;
-  /// Whether othersClear would be stopped by chunk b (if by nothing before it).
-  bool blocks(const Blocker& b, const Reflections& r) const;
+  /// fails the proof beyond `workLimit`.
+  bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const;
   bool ballClear(const Ball& b, const Reflections& r) const;
   bool planeClear(std::size_t c2, const Ball& b, const Reflections& r) const;
   bool faceClear(std::size_t c2, const Reflections& r) const;
@@ -94,7 +101,10 @@ class SmoothLeaveProof {
   std::vector<std::vector<Ball>> chunks_, groups_;
   std::vector<ConvexFaces> faces_;
   std::vector<Bowl> bowls_;
-  std::vector<std::vector<char>> leave_;
+  static constexpr std::uint8_t kUnknown = 0, kNo = 1, kYes = 2;
+  /// [component][triangle]: its verdict, kUnknown until proven (when asked for); empty for a
+  /// component without smooth surfaces, and for all when nothing is proven.
+  mutable std::vector<std::vector<std::atomic<std::uint8_t>>> leave_;
 };
 
 /// SmoothLeaveProof(...).triangles().

@@ -211,7 +211,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
     derivativeEscapes = detail::DerivativeEscapes{
         &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B)};
   }
-  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave.triangles(), pa, settings, execution.recordHits, execution.tallyFacets,
+  const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave, pa, settings, execution.recordHits, execution.tallyFacets,
                           settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);
   const std::size_t nParameters = settings.partials ? impl_->parameters.size() : 0;
   const double torqueScale_m = scene.posedBounds().diagonal().norm();

@@ -153,10 +153,11 @@ TEST(SmoothReflections, ALoneConvexSphereReflectsEverythingAway) {
   EXPECT_GT(smooth, 0u);
 }
 
-TEST(SmoothReflections, TheStoppingChunkTriedFirstChangesNoVerdict) {
-  // The proof tries each triangle first against the chunk that stopped the one before it; the
-  // verdicts must be those of every triangle proven from scratch. The CAD model at rest (B = each
-  // component's frame: its meshes hold no articulation), from 60 directions over the sphere.
+TEST(SmoothReflections, ProvenWhenAskedIsProvenUpFront) {
+  // Where the work limit cannot be reached, each triangle is proven when first asked for; the
+  // verdicts must be those of every triangle proven up front, in order, and asking in another
+  // order must not change them. The CAD model at rest (B = each component's frame: its meshes hold
+  // no articulation), from 60 directions over the sphere.
   const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml");
   std::vector<Optics> optics;
   for (const auto& m : craft.materials) optics.push_back(m.optics);
@@ -168,9 +169,15 @@ TEST(SmoothReflections, TheStoppingChunkTriedFirstChangesNoVerdict) {
   std::size_t proven = 0, smooth = 0;
   for (int k = 0; k < 60; ++k) {
     const Vec3 sun = randomUnit(rng);
-    const detail::SmoothLeaveProof fast(outlines, pose, posed, sun), plain(outlines, pose, posed, sun, true, false);
-    ASSERT_EQ(fast.triangles(), plain.triangles()) << "direction " << k;
-    for (const auto& c : plain.triangles()) smooth += c.size(), proven += static_cast<std::size_t>(std::count(c.begin(), c.end(), 1));
+    const detail::SmoothLeaveProof asked(outlines, pose, posed, sun), upFront(outlines, pose, posed, sun, true, false);
+    // Asked for from the last component's last triangle back, every other one first.
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t c = outlines.size(); c-- > 0;)
+        for (std::size_t t = outlines[c].triangles.size(); t-- > 0;)
+          if (t % 2 == static_cast<std::size_t>(pass)) asked.leaves(c, t);
+    ASSERT_EQ(asked.triangles(), upFront.triangles()) << "direction " << k;
+    const auto plain = upFront.triangles();
+    for (const auto& c : plain) smooth += c.size(), proven += static_cast<std::size_t>(std::count(c.begin(), c.end(), 1));
   }
   // Both verdicts were given often.
   EXPECT_GT(proven, smooth / 10);

@@ -16,7 +16,9 @@
 // (A second level, blocks of 64 faces, was tried on the CAD model's bus: its bounds were too
 // loose to pass over much, and faceClear cost more.)
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "pixsrp/vec.h"

@@ -85,8 +85,9 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
       std::vector<Vec3> pointOn;
       for (std::size_t f = 0; f < o.triangles.size(); ++f) {
         const Vec3 n = R * (o.outwardSign * o.normals[f]);
-        planes.push_back({n, n.dot(posed[c][o.triangles[f][0]]) + o.margin_m + slack_m_});
-        pointOn.push_back(posed[c][o.triangles[f][0]]);
+        const Vec3& corner = posed[c][o.triangles[f][0]];
+        planes.push_back({n, n.dot(corner) + o.margin_m + slack_m_});
+        pointOn.push_back(corner);
       }
       faces_[c] = ConvexFaces(std::move(planes), pointOn, size_m);
     }
@@ -120,22 +121,21 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   for (std::size_t c = 0; c < outlines.size(); ++c) {
     const OutlineMesh& o = outlines[c];
     if (o.smoothOf.empty()) continue;
-    for (std::size_t t = 0; t < o.triangles.size(); ++t) {
-      Reflections r;
-      const bool yes = o.smoothOf[t] >= 0 && reflectionsOf(c, t, kCorners.data(), kCorners.size(), r) && ownAside(c, t, r) &&
-                       othersClear(c, r, work, kChunkWork);
-      leave_[c][t].store(yes ? kYes : kNo, std::memory_order_relaxed);
-    }
+    for (std::size_t t = 0; t < o.triangles.size(); ++t) leave_[c][t].store(verdict(c, t, work) ? kYes : kNo, std::memory_order_relaxed);
   }
+}
+
+bool SmoothLeaveProof::verdict(std::size_t c, std::size_t t, std::size_t& work) const {
+  Reflections r;
+  return outlines_[c].smoothOf[t] >= 0 && reflectionsOf(c, t, kCorners.data(), kCorners.size(), r) && ownAside(c, t, r) &&
+         othersClear(c, r, work, kChunkWork);
 }
 
 bool SmoothLeaveProof::prove(std::size_t c, std::size_t t) const {
   // (Asked for: the verdict does not depend on what was proven before; threads that prove the same
   // triangle at once store the same verdict.)
-  Reflections r;
   std::size_t work = 0;
-  const bool yes = outlines_[c].smoothOf[t] >= 0 && reflectionsOf(c, t, kCorners.data(), kCorners.size(), r) && ownAside(c, t, r) &&
-                   othersClear(c, r, work, kChunkWork);
+  const bool yes = verdict(c, t, work);
   leave_[c][t].store(yes ? kYes : kNo, std::memory_order_relaxed);
   return yes;
 }

@@ -83,7 +83,10 @@ class SmoothLeaveProof {
   bool reflectionsOf(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count, Reflections& r) const;
   bool ownAside(std::size_t c, std::size_t t, const Reflections& r) const;
   bool bowlAside(std::size_t c, const Reflections& r) const;
-  /// Proves smooth triangle t of component c (of a proof made when asked for) and keeps the verdict.
+  /// Whether smooth triangle t of component c is proven (ownAside and othersClear of its whole
+  /// cone; `work` as othersClear's, against kChunkWork).
+  bool verdict(std::size_t c, std::size_t t, std::size_t& work) const;
+  /// verdict(c, t) of a proof made when asked for, kept.
   bool prove(std::size_t c, std::size_t t) const;
   /// Every other component clear of the cone; `work` counts the groups of chunks looked at and
   /// fails the proof beyond `workLimit`.

@@ -75,7 +75,8 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[16];
-    alignas(64) RTCRayHit16 rh;
+    detail::PrimaryHits hits;  // (rh: the packet's hits either way)
+    RTCRayHit16& rh = hits.rh;
 #pragma omp for schedule(dynamic, 1)
     for (int b = 0; b < blocksU * blocksV; ++b) {
       const int bu = b % blocksU, bv = b / blocksU;
@@ -86,7 +87,7 @@ PrimaryCast castPrimary(const detail::RayScene& scene, const PixelArray& pa, con
         for (int pu = u0; pu < u1; pu += 4) {
           if (asTracer) {
             Vec3 origin[16];
-            detail::fillAndCastPrimary(scene.castsHalves(), scene.top(), &context, pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh, origin);
+            detail::fillAndCastPrimary(scene.castsHalves(), scene.top(), &context, pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, hits, origin);
           } else {
             detail::fillPrimaryPacketLaneByLane(pa, pu, pv, u1, v1, scene.sceneOrigin_B(), valid, rh);
             rtcIntersect16(valid, scene.top(), &context, &rh);

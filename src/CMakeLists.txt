@@ -12,6 +12,7 @@ set(PIXSRP_SHAPE_SOURCES
 )
 set(PIXSRP_TRACE_SOURCES
   trace/block_tracer.cpp
+  trace/edge_ties.cpp
   trace/embree_scene.cpp
   trace/footprint.cpp
   trace/kink_rule.cpp

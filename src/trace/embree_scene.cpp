@@ -228,6 +228,7 @@ RayScene::RayScene(const Spacecraft& craft, int threads, const std::vector<Outli
   // shifts by ~1e-6 x size. Articulated groups may swing out to twice the model's extent.
   const double scale = 2.0 * all.diagonal().norm();
   launchOffset_m_ = 8.0 * FLT_EPSILON * scale;
+  if (outlines) ties_ = EdgeTies(*outlines);
   setPose(std::vector<Rigid3>(craft.articulations.size(), Rigid3::Identity()));
 }
 
@@ -390,6 +391,12 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, d
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
   h.shadingNormal_B = xf.linear() * h.shadingNormal_B;
   return h;
+}
+
+unsigned RayScene::settleTie(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const {
+  if (instID == RTC_INVALID_GEOMETRY_ID) return ties_.settle(geomID, primID, origin_B, dir_B, launchOffset_m_);
+  const std::size_t k = instID - craft_.components.size();
+  return ties_.settle(geomID, primID, groupFromBody_[k] * origin_B, bodyFromGroup_[k].linear().transpose() * dir_B, launchOffset_m_);
 }
 
 }  // namespace pixsrp::detail

@@ -10,6 +10,7 @@
 
 #include "pixsrp/geometry/spacecraft.h"
 #include "geometry/shapes/surface_part.h"
+#include "trace/edge_ties.h"
 #include "trace/outline.h"
 
 namespace pixsrp::detail {
@@ -152,6 +153,18 @@ class RayScene {
   /// double ray.
   SurfaceHit refine(unsigned instID, unsigned geomID, unsigned primID, double tHint, const Vec3& origin_B,
                     const Vec3& dir_B) const;
+  /// Whether some component is a closed mesh whose edge ties settleTie() settles (outlines given).
+  bool settlesTies() const { return ties_.any(); }
+  /// Whether component geomID is one.
+  bool settlesTiesOf(unsigned geomID) const { return ties_.closed(geomID); }
+  /// Whether some articulation stays an instance (hits through it report Ng in its frame).
+  bool instances() const {
+    return std::any_of(instances_.begin(), instances_.end(), [](RTCGeometry g) { return g != nullptr; });
+  }
+  /// The triangle of component geomID (a closed mesh; hit through instance instID, hitInstance)
+  /// that the ray (origin_B, unit dir_B) enters by where Embree reported triangle primID
+  /// (EdgeTies::settle, up to a launch offset of float error).
+  unsigned settleTie(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const;
   /// One hit for refineAll: refine()'s arguments.
   struct HitQuery {
     unsigned instID, geomID, primID;
@@ -226,6 +239,7 @@ class RayScene {
   std::vector<std::vector<TrianglePlane>> planes_;  // per component, per triangle
   std::vector<std::vector<SurfacePart>> parts_;    // per component, per part of an analytic shape
   std::vector<UserGeometry> userGeometry_;          // per component, handed to Embree
+  EdgeTies ties_;                                   // (outlines given)
   bool robust_ = true;
   bool castsHalves_ = false;
   Vec3 sceneOrigin_B_ = Vec3::Zero();

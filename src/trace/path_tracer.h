@@ -60,6 +60,9 @@ class PathTracer {
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {
     for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
+    instanced_ = scene_.instances();
+    settlesTies_ = scene_.settlesTies();
+    for (int i = 0; i < 3; ++i) dirF_[i] = static_cast<float>(pa_.dir[i]);
     // The curved sides the tally takes (tallySideOf): those of components fixed to the body
     // without a thermal model; and their discs and rings, for the secondary rays (tallyDiscOf).
     sides_.resize(outlines.size());
@@ -128,10 +131,16 @@ class PathTracer {
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[16];
-    alignas(64) RTCRayHit16 rh;
+    PrimaryHits hits;
+    RTCRayHit16& rh = hits.rh;
     Vec3 origin[16];
-    fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, rh, origin);
-    const PacketScan scan = scanPacket(rh, valid);
+    fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, hits, origin);
+    PacketScan scan = scanPacket(rh, valid);
+    // (lanes on one triangle share its Ng: one lane tells)
+    if (scan.hitMask != 0 && settlesTies_) {
+      const unsigned along = scan.oneSurface ? (facesAlong(hits, scan.first, dirF_) ? scan.hitMask : 0u) : lanesFacingAlong(hits, dirF_) & scan.hitMask;
+      if (along != 0) settlePrimaryTies(hits, valid, origin, along, scan);
+    }
     if (scan.hitMask == 0) {  // all missed: counted, and nothing else (a missed primary ray books no power)
       for (int k = 0; k < scan.cast; ++k) sink.ray(true);
       return;
@@ -195,6 +204,7 @@ class PathTracer {
     fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
     for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
+    if (settlesTies_) settleTies(rh, (1u << n) - 1u, lanesFacingAlong<16>(rh.hit, dirF_), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
     // Lane k records into its own run of bounces + 1 slots (a sample path has no more steps),
     // and the steps it took are appended to the pool in lane order afterwards. (The slots are
     // scratch: setting aside and zeroing runs of the pool itself was half of this function's time.)
@@ -628,6 +638,7 @@ class PathTracer {
           log->add(packet.lanes[std::countr_zero(rest)].origin, packet.lanes[std::countr_zero(rest)].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
       const unsigned missed = live & lanesEqual(rh.hit.geomID, RTC_INVALID_GEOMETRY_ID);
+      if (settlesTies_) settleTies(rh, live & ~missed, lanesFacingAlong<16>(rh.hit, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); });
       for (unsigned rest = missed; rest != 0; rest &= rest - 1) {
         const Flight& f = packet.lanes[std::countr_zero(rest)];
         auto& sink = sinkOf(f.sink);
@@ -799,6 +810,26 @@ class PathTracer {
     }
   }
 
+  /// Settles the edge ties of a cast packet (edge_ties.h): each lane of `lanes` whose hit Embree
+  /// reports on the back of a closed mesh's triangle (`facingAlong`, lanesFacingAlong; or any hit
+  /// through an instance, whose Ng is in the instance's frame) takes the triangle its ray
+  /// (rayOf(lane): origin and unit direction in B) enters by. True when one moved.
+  template <class RayOf>
+  bool settleTies(RTCRayHit16& rh, unsigned lanes, unsigned facingAlong, RayOf&& rayOf) const {
+    bool moved = false;
+    if (instanced_) facingAlong |= ~lanesEqual(rh.hit.instID[0], RTC_INVALID_GEOMETRY_ID);
+    for (unsigned rest = lanes & facingAlong; rest != 0; rest &= rest - 1) {
+      const int lane = std::countr_zero(rest);
+      const unsigned geomID = rh.hit.geomID[lane];
+      if (geomID == RTC_INVALID_GEOMETRY_ID || !scene_.settlesTiesOf(geomID)) continue;
+      const auto [origin_B, dir_B] = rayOf(lane);
+      const unsigned prim = scene_.settleTie(scene_.hitInstance(rh.hit.instID[0][lane], geomID), geomID, rh.hit.primID[lane], origin_B, dir_B);
+      moved = moved || prim != rh.hit.primID[lane];
+      rh.hit.primID[lane] = prim;
+    }
+    return moved;
+  }
+
   /// What a primary packet's curved-side lanes share (strikeCurvedLanes).
   CurvedStrikeSetup curvedSetup() const { return {pa_.dir, pixelPower_W_, craft_.centerOfMass_m, settings_.bounces > 0}; }
 
@@ -811,7 +842,7 @@ class PathTracer {
     int first = -1;
     bool oneSurface = true;
   };
-  static PacketScan scanPacket(const RTCRayHit16& rh, const int* valid) {
+  [[gnu::always_inline]] static PacketScan scanPacket(const RTCRayHit16& rh, const int* valid) {
     // Masks of the lanes compared all at once (lanesEqual), then read off.
     const unsigned castMask = ~lanesEqual(reinterpret_cast<const unsigned*>(valid), 0u) & 0xFFFFu;
     PacketScan scan;
@@ -823,6 +854,13 @@ class PathTracer {
                               lanesEqual(rh.hit.instID[0], rh.hit.instID[0][scan.first]);
     scan.oneSurface = (scan.hitMask & ~sameMask) == 0;
     return scan;
+  }
+
+  /// settleTies() for a primary packet (tracePacket) whose lanes `along` hit a triangle's back as
+  /// cast (the rare case, out of line), and its scan read again where a lane moved.
+  [[gnu::noinline]] void settlePrimaryTies(PrimaryHits& hits, const int* valid, const Vec3* origin, unsigned along, PacketScan& scan) const {
+    if (settleTies(hits.rh, scan.hitMask, along, [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); }))
+      scan = scanPacket(hits.rh, valid);
   }
 
   /// Counts a primary hit of lane `lane` (from origins[lane]) into `tally` if it is on a flat
@@ -1211,6 +1249,9 @@ class PathTracer {
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)
+  bool instanced_ = false;               // some articulation is an instance (settleTies)
+  bool settlesTies_ = false;             // RayScene::settlesTies
+  float dirF_[3];                        // the array's direction in float, as the primary rays are cast
   std::vector<std::vector<TalliedSide>> sides_;  // per component, per part: the sides the tally takes (tallySideOf)
   std::vector<std::vector<TalliedDisc>> discs_;  // per component, per part: the discs and rings follow() strikes (tallyDiscOf)
 };

@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "trace/primary_lanes.h"
+#include "trace/primary_packet.h"
 
 namespace pixsrp::detail {
 
@@ -33,19 +34,40 @@ inline void castHalves(const int* valid, RTCScene scene, RTCIntersectContext* co
   }
 }
 
+/// A packet of primary rays as cast: `rh`, and where it was cast as two 8-wide halves, those
+/// (whose other fields, such as the geometry normals, castHalves does not copy).
+struct PrimaryHits {
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) RTCRayHit8 halves[2];
+  bool inHalves = false;
+};
+
 /// Pixels (pu .. pu+3, pv .. pv+3) of `pa` filled lane against lane and cast in `scene` as the
 /// tracer casts them: as two 8-wide halves where `halves` (RayScene::castsHalves), else as one
 /// rtcIntersect16. `valid`, `origin` and the hits in `rh` as fillPrimaryPacket and castHalves leave them.
 inline void fillAndCastPrimary(bool halves, RTCScene scene, RTCIntersectContext* context, const PixelArray& pa, int pu, int pv, int u1,
-                               int v1, const Vec3& sceneOrigin_B, int* valid, RTCRayHit16& rh, Vec3* origin) {
+                               int v1, const Vec3& sceneOrigin_B, int* valid, PrimaryHits& hits, Vec3* origin) {
+  hits.inHalves = halves;
   if (halves) {
-    alignas(64) RTCRayHit8 packets[2];
-    fillPrimaryHalves(pa, pu, pv, u1, v1, sceneOrigin_B, valid, packets, origin);
-    castHalves(valid, scene, context, packets, rh);
+    fillPrimaryHalves(pa, pu, pv, u1, v1, sceneOrigin_B, valid, hits.halves, origin);
+    castHalves(valid, scene, context, hits.halves, hits.rh);
   } else {
-    fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, valid, rh, origin);
-    rtcIntersect16(valid, scene, context, &rh);
+    fillPrimaryPacket(pa, pu, pv, u1, v1, sceneOrigin_B, valid, hits.rh, origin);
+    rtcIntersect16(valid, scene, context, &hits.rh);
   }
+}
+
+/// Whether lane k of a cast primary packet hit the back of its triangle as Embree sees it (its
+/// geometry normal along `dir`, the packet's direction (x, y, z): facesAlong), read where it was cast.
+inline bool facesAlong(const PrimaryHits& hits, int k, const float* dir) {
+  return hits.inHalves ? facesAlong(hits.halves[k / 8].hit, k % 8, dir) : facesAlong(hits.rh.hit, k, dir);
+}
+
+/// facesAlong() of every lane, as a mask (bit k: lane k; lanes that hit nothing read what their
+/// fields hold: the caller masks them).
+inline unsigned lanesFacingAlong(const PrimaryHits& hits, const float* dir) {
+  if (!hits.inHalves) return lanesFacingAlong<16>(hits.rh.hit, dir);
+  return lanesFacingAlong<8>(hits.halves[0].hit, dir) | lanesFacingAlong<8>(hits.halves[1].hit, dir) << 8;
 }
 
 }  // namespace pixsrp::detail

@@ -8,6 +8,7 @@
 #include <cmath>
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <xmmintrin.h>
 #endif
 
 #include "pixsrp/trace/pixel_array.h"
@@ -48,6 +49,49 @@ inline unsigned lanesEqual(const unsigned* lanes, unsigned value) {
 #else
   return lanesEqualOneByOne(lanes, value);
 #endif
+}
+
+/// A mask of the lanes (bit k: lane k) of `hit` (an RTCHit16, or an RTCHit8 with width 8) whose
+/// geometry normal faces along the rays, Ng . d > 0: Embree's Ng, (v1 - v0) x (v2 - v0) of a
+/// triangle, is its front side's, so these are the hits Embree reports on a triangle's back
+/// (edge_ties.h). d: each lane's (dx, dy, dz), or one direction `dir` for all, in Ng's frame. Lanes
+/// that hit nothing read what their fields hold; the caller masks them.
+template <int width, class Hit>
+unsigned lanesFacingAlongOneByOne(const Hit& hit, const float* dx, const float* dy, const float* dz) {
+  unsigned mask = 0;
+  for (int k = 0; k < width; ++k) mask |= static_cast<unsigned>(hit.Ng_x[k] * dx[k] + hit.Ng_y[k] * dy[k] + hit.Ng_z[k] * dz[k] > 0.0f) << k;
+  return mask;
+}
+
+/// lanesFacingAlongOneByOne's mask, four lanes at a time where the processor has SSE2 (the same
+/// products and sums in the same order: the same bits). `step` 0 takes d[0] for every lane.
+template <int width, class Hit>
+unsigned lanesFacingAlong(const Hit& hit, const float* dx, const float* dy, const float* dz, int step = 1) {
+  unsigned mask = 0;
+#if defined(__SSE2__)
+  for (int k = 0; k < width; k += 4) {
+    const auto d = [&](const float* x) { return step ? _mm_loadu_ps(x + k) : _mm_set1_ps(*x); };
+    const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(hit.Ng_x + k), d(dx)), _mm_mul_ps(_mm_loadu_ps(hit.Ng_y + k), d(dy))),
+                                  _mm_mul_ps(_mm_loadu_ps(hit.Ng_z + k), d(dz)));
+    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(dot, _mm_setzero_ps()))) << k;
+  }
+#else
+  for (int k = 0; k < width; ++k)
+    mask |= static_cast<unsigned>(hit.Ng_x[k] * dx[k * step] + hit.Ng_y[k] * dy[k * step] + hit.Ng_z[k] * dz[k * step] > 0.0f) << k;
+#endif
+  return mask;
+}
+
+/// lanesFacingAlong for one direction `dir` (x, y, z) for every lane.
+template <int width, class Hit>
+unsigned lanesFacingAlong(const Hit& hit, const float* dir) {
+  return lanesFacingAlong<width>(hit, dir, dir + 1, dir + 2, 0);
+}
+
+/// Whether lane k of `hit` faces along `dir` (x, y, z; lanesFacingAlong's test, one lane).
+template <class Hit>
+bool facesAlong(const Hit& hit, int k, const float* dir) {
+  return hit.Ng_x[k] * dir[0] + hit.Ng_y[k] * dir[1] + hit.Ng_z[k] * dir[2] > 0.0f;
 }
 
 /// The valid flags of the 16 lanes (-1: cast, 0: not) from a mask of those cast (bit k: lane k):

@@ -5,6 +5,7 @@
 // 16-wide traversal the tracer fills and casts a packet as its two 8-wide halves
 // (primary_cast.h): the same rays, and the same hits as the 16-wide cast.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -171,6 +172,49 @@ TEST(PacketMasks, LanesEqualIsTheComparisonLaneByLane) {
     ASSERT_EQ(detail::lanesEqual(lanes, value), detail::lanesEqualOneByOne(lanes, value)) << "trial " << trial;
   }
   for (unsigned mask = 0; mask <= 0xFFFFu; ++mask) ASSERT_EQ(detail::popcount16(mask), std::popcount(mask)) << mask;
+}
+
+// The hits on a triangle's back as cast (lanesFacingAlong, the edge ties' filter: PathTracer::
+// settleTies): four lanes at a time as one lane after the other, for 16- and 8-wide hits, each
+// lane's own direction or one for all, away from a dot product within rounding of zero.
+TEST(PacketMasks, FacingAlongIsTheTestLaneByLane) {
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<float> span(-2.0f, 2.0f);
+  int along = 0, checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    RTCHit16 hit16;
+    RTCHit8 hit8;
+    alignas(16) float dx[16], dy[16], dz[16];
+    const float one[3] = {span(rng), span(rng), span(rng)};
+    for (int k = 0; k < 16; ++k) {
+      hit16.Ng_x[k] = span(rng), hit16.Ng_y[k] = span(rng), hit16.Ng_z[k] = trial % 7 == 0 ? 0.0f : span(rng);
+      if (k < 8) hit8.Ng_x[k] = hit16.Ng_x[k], hit8.Ng_y[k] = hit16.Ng_y[k], hit8.Ng_z[k] = hit16.Ng_z[k];
+      dx[k] = span(rng), dy[k] = span(rng), dz[k] = span(rng);
+    }
+    const unsigned lanes = detail::lanesFacingAlong<16>(hit16, dx, dy, dz), alone = detail::lanesFacingAlongOneByOne<16>(hit16, dx, dy, dz);
+    const unsigned lanes8 = detail::lanesFacingAlong<8>(hit8, dx, dy, dz);
+    const unsigned forOne = detail::lanesFacingAlong<16>(hit16, one);
+    for (int k = 0; k < 16; ++k) {
+      const double each = static_cast<double>(hit16.Ng_x[k]) * dx[k] + static_cast<double>(hit16.Ng_y[k]) * dy[k] + static_cast<double>(hit16.Ng_z[k]) * dz[k];
+      const double shared = static_cast<double>(hit16.Ng_x[k]) * one[0] + static_cast<double>(hit16.Ng_y[k]) * one[1] + static_cast<double>(hit16.Ng_z[k]) * one[2];
+      if (std::abs(each) > 1e-5) {
+        ++checked;
+        along += each > 0.0;
+        ASSERT_EQ((lanes >> k) & 1u, static_cast<unsigned>(each > 0.0)) << "trial " << trial << ", lane " << k;
+        ASSERT_EQ((alone >> k) & 1u, static_cast<unsigned>(each > 0.0)) << "trial " << trial << ", lane " << k;
+        if (k < 8) {
+          ASSERT_EQ((lanes8 >> k) & 1u, static_cast<unsigned>(each > 0.0)) << "trial " << trial << ", lane " << k;
+        }
+      }
+      if (std::abs(shared) > 1e-5) {
+        ASSERT_EQ((forOne >> k) & 1u, static_cast<unsigned>(shared > 0.0)) << "trial " << trial << ", lane " << k;
+        ASSERT_EQ(detail::facesAlong(hit16, k, one), shared > 0.0) << "trial " << trial << ", lane " << k;
+      }
+    }
+    ASSERT_EQ(lanes8 >> 8, 0u);
+  }
+  EXPECT_GT(checked, 300000);
+  EXPECT_GT(along, checked / 3);
 }
 
 // The secondary loop's valid flags (PathTracer::follow), written from a mask of its lanes, for

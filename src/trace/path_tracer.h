@@ -136,9 +136,10 @@ class PathTracer {
     Vec3 origin[16];
     fillAndCastPrimary(scene_.castsHalves(), scene_.top(), &context, pa_, pu, pv, u1, v1, scene_.sceneOrigin_B(), valid, hits, origin);
     PacketScan scan = scanPacket(rh, valid);
-    // (lanes on one triangle share its Ng: one lane tells)
     if (scan.hitMask != 0 && settlesTies_) {
-      const unsigned along = scan.oneSurface ? (facesAlong(hits, scan.first, dirF_) ? scan.hitMask : 0u) : lanesFacingAlong(hits, dirF_) & scan.hitMask;
+      // (lanes on one triangle share its Ng: one lane tells; an instance's Ng is in its own frame)
+      unsigned along = scan.oneSurface ? (facesAlong(hits, scan.first, dirF_) ? scan.hitMask : 0u) : lanesFacingAlong(hits, dirF_) & scan.hitMask;
+      if (instanced_) along |= ~lanesEqual(rh.hit.instID[0], RTC_INVALID_GEOMETRY_ID) & scan.hitMask;
       if (along != 0) settlePrimaryTies(hits, valid, origin, along, scan);
     }
     if (scan.hitMask == 0) {  // all missed: counted, and nothing else (a missed primary ray books no power)

@@ -4,9 +4,12 @@
 // away from every edge, keeps its face; an open mesh is left alone.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "pixsrp/sun.h"
 #include "test_util.h"
 #include "trace/edge_ties.h"
+#include "trace/embree_scene.h"
 #include "trace/outline.h"
 
 namespace pixsrp::test {
@@ -66,6 +69,45 @@ TEST(EdgeTies, ACornerSeenFromOutsideGoesToAFaceMetFromTheFront) {
   const std::uint32_t got = cube.ties.settle(0, side, origin, dir, kSlack_m);
   EXPECT_LT(cube.normal(got).dot(dir), 0.0);
   EXPECT_TRUE(cube.normal(got).dot(Vec3::UnitY()) > 0.99 || cube.normal(got).dot(Vec3::UnitZ()) > 0.99);
+}
+
+// RayScene::settleTie takes a ray in B into the frame of an articulated cube, posed a quarter
+// turn about Y: flattened into the top scene (the cube alone in its group) and instanced (a
+// sphere beside it in the group).
+TEST(EdgeTies, AnArticulatedCubeIsSettledInItsOwnFrame) {
+  const Cube cube;
+  const std::uint32_t side = cube.triangleAt(Vec3::UnitX(), Vec3(0.5, 0.1, 0.5));
+  const Vec3 edge(0.5, 0.1, 0.5), dir = Vec3(1.0, 0.0, -0.2).normalized();  // in the cube's frame
+  for (bool instanced : {false, true}) {
+    std::vector<Shape> shapes{makeBox(Vec3::Zero(), Vec3::Ones())};
+    if (instanced) {
+      Sphere ball;
+      ball.center_m = Vec3(0.0, 3.0, 0.0);
+      ball.radius_m = 0.2;
+      shapes.push_back(ball);
+    }
+    Spacecraft craft = craftOf(shapes, {kGrey}, std::vector<std::pair<int, int>>(shapes.size(), {0, 0}));
+    Articulation art;
+    for (std::size_t c = 0; c < shapes.size(); ++c) {
+      craft.components[c].articulation = 0;
+      art.components.push_back(static_cast<int>(c));
+    }
+    craft.articulations.push_back(art);
+    std::vector<detail::OutlineMesh> outlines;
+    for (const Component& c : craft.components) outlines.push_back(detail::outlineOf(c, {kGrey}));
+    detail::RayScene scene(craft, 1, &outlines);
+    ASSERT_EQ(scene.instances(), instanced);
+    Rigid3 bodyFromGroup = Rigid3::Identity();
+    bodyFromGroup.linear() = Eigen::AngleAxisd(0.5 * std::numbers::pi, Vec3::UnitY()).toRotationMatrix();
+    bodyFromGroup.translation() = Vec3(0.2, -0.1, 0.3);
+    scene.setPose({bodyFromGroup});
+    const Vec3 origin_B = bodyFromGroup * (edge - 3.0 * dir), dir_B = bodyFromGroup.linear() * dir;
+    const unsigned inst = static_cast<unsigned>(craft.components.size());
+    const unsigned got = scene.settleTie(inst, 0, side, origin_B, dir_B);
+    EXPECT_GT(cube.normal(got).dot(Vec3::UnitZ()), 0.99) << (instanced ? "instanced" : "flattened");
+    // From inside the posed cube through the same edge: it stands.
+    EXPECT_EQ(scene.settleTie(inst, 0, side, bodyFromGroup * Vec3::Zero(), bodyFromGroup.linear() * Vec3(1.0, 0.0, 1.0).normalized()), side);
+  }
 }
 
 TEST(EdgeTies, HitsFromInsideOrAwayFromTheEdgesStand) {

@@ -8,7 +8,6 @@
 #include <cmath>
 #if defined(__SSE2__)
 #include <emmintrin.h>
-#include <xmmintrin.h>
 #endif
 
 #include "pixsrp/trace/pixel_array.h"
@@ -64,7 +63,9 @@ unsigned lanesFacingAlongOneByOne(const Hit& hit, const float* dx, const float* 
 }
 
 /// lanesFacingAlongOneByOne's mask, four lanes at a time where the processor has SSE2 (the same
-/// products and sums in the same order: the same bits). `step` 0 takes d[0] for every lane.
+/// products and sums in the same order; a compiler that fuses the scalar loop's multiply-adds may
+/// differ where the dot product rounds to about zero, which only the filter sees). `step` 0 takes
+/// d[0] for every lane.
 template <int width, class Hit>
 unsigned lanesFacingAlong(const Hit& hit, const float* dx, const float* dy, const float* dz, int step = 1) {
   unsigned mask = 0;

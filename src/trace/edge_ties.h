@@ -20,10 +20,6 @@ namespace pixsrp::detail {
 
 class EdgeTies {
  public:
-  /// How close to an edge, as a barycentric weight, Embree's float hit must lie for settle() to
-  /// be asked (a filter only: settle() decides in double, in metres).
-  static constexpr float kBand = 1.0f / 64.0f;
-
   EdgeTies() = default;
   /// The closed meshes among `outlines` (one per component, outlineOf; others are left out).
   explicit EdgeTies(const std::vector<OutlineMesh>& outlines);
@@ -47,8 +43,9 @@ class EdgeTies {
     /// Per triangle, per edge k (its corners k and k + 1): the triangle across it.
     std::vector<std::array<std::int32_t, 3>> across;
   };
-  /// How far outside triangle t of m the ray's crossing of its plane lies (0 inside, in metres),
-  /// and the ray parameter there; false where the ray runs in the plane.
+  /// How far outside triangle t of m the ray's crossing of its plane lies, in metres: the largest
+  /// signed distance past its three edges, in the plane (negative inside: then the distance to the
+  /// nearest edge); and the ray parameter there. False where the ray runs in the plane.
   static bool crossing(const Mesh& m, std::uint32_t t, const Vec3& origin, const Vec3& dir, double& outside_m, double& t_m);
   std::vector<Mesh> meshes_;  // per component
   bool any_ = false;

@@ -138,8 +138,7 @@ class PathTracer {
     PacketScan scan = scanPacket(rh, valid);
     if (scan.hitMask != 0 && settlesTies_) {
       // (lanes on one triangle share its Ng: one lane tells; an instance's Ng is in its own frame)
-      unsigned along = scan.oneSurface ? (facesAlong(hits, scan.first, dirF_) ? scan.hitMask : 0u) : lanesFacingAlong(hits, dirF_) & scan.hitMask;
-      if (instanced_) along |= ~lanesEqual(rh.hit.instID[0], RTC_INVALID_GEOMETRY_ID) & scan.hitMask;
+      const unsigned along = tieSuspects(rh, scan.oneSurface ? (facesAlong(hits, scan.first, dirF_) ? scan.hitMask : 0u) : lanesFacingAlong(hits, dirF_)) & scan.hitMask;
       if (along != 0) settlePrimaryTies(hits, valid, origin, along, scan);
     }
     if (scan.hitMask == 0) {  // all missed: counted, and nothing else (a missed primary ray books no power)
@@ -205,7 +204,7 @@ class PathTracer {
     fillParallelPacket(pa_, origin, scene_.sceneOrigin_B(), rh);
     for (int lane = n; lane < 16; ++lane) disableLane(rh, lane);
     rtcIntersect16(valid, scene_.top(), &context, &rh);
-    if (settlesTies_) settleTies(rh, (1u << n) - 1u, lanesFacingAlong<16>(rh.hit, dirF_), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
+    if (settlesTies_) settleTies(rh, (1u << n) - 1u, tieSuspects(rh, lanesFacingAlong<16>(rh.hit, dirF_)), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(origin[lane], pa_.dir); });
     // Lane k records into its own run of bounces + 1 slots (a sample path has no more steps),
     // and the steps it took are appended to the pool in lane order afterwards. (The slots are
     // scratch: setting aside and zeroing runs of the pool itself was half of this function's time.)
@@ -639,7 +638,7 @@ class PathTracer {
           log->add(packet.lanes[std::countr_zero(rest)].origin, packet.lanes[std::countr_zero(rest)].dir);
       rtcIntersect16(valid, scene_.top(), &context, &rh);
       const unsigned missed = live & lanesEqual(rh.hit.geomID, RTC_INVALID_GEOMETRY_ID);
-      if (settlesTies_) settleTies(rh, live & ~missed, lanesFacingAlong<16>(rh.hit, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); });
+      if (settlesTies_) settleTies(rh, live & ~missed, tieSuspects(rh, lanesFacingAlong<16>(rh.hit, rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z)), [&](int lane) { return std::pair<const Vec3&, const Vec3&>(packet.lanes[lane].origin, packet.lanes[lane].dir); });
       for (unsigned rest = missed; rest != 0; rest &= rest - 1) {
         const Flight& f = packet.lanes[std::countr_zero(rest)];
         auto& sink = sinkOf(f.sink);
@@ -811,15 +810,20 @@ class PathTracer {
     }
   }
 
-  /// Settles the edge ties of a cast packet (edge_ties.h): each lane of `lanes` whose hit Embree
-  /// reports on the back of a closed mesh's triangle (`facingAlong`, lanesFacingAlong; or any hit
-  /// through an instance, whose Ng is in the instance's frame) takes the triangle its ray
+  /// The lanes of a cast packet whose ties settleTies() asks about: those whose hit Embree reports
+  /// on a triangle's back (`facingAlong`, lanesFacingAlong) and any hit through an instance, whose
+  /// Ng is in the instance's frame.
+  unsigned tieSuspects(const RTCRayHit16& rh, unsigned facingAlong) const {
+    return instanced_ ? facingAlong | ~lanesEqual(rh.hit.instID[0], RTC_INVALID_GEOMETRY_ID) : facingAlong;
+  }
+
+  /// Settles the edge ties of a cast packet (edge_ties.h): each lane of `lanes & suspects`
+  /// (tieSuspects) whose hit is on a closed mesh's triangle takes the triangle its ray
   /// (rayOf(lane): origin and unit direction in B) enters by. True when one moved.
   template <class RayOf>
-  bool settleTies(RTCRayHit16& rh, unsigned lanes, unsigned facingAlong, RayOf&& rayOf) const {
+  bool settleTies(RTCRayHit16& rh, unsigned lanes, unsigned suspects, RayOf&& rayOf) const {
     bool moved = false;
-    if (instanced_) facingAlong |= ~lanesEqual(rh.hit.instID[0], RTC_INVALID_GEOMETRY_ID);
-    for (unsigned rest = lanes & facingAlong; rest != 0; rest &= rest - 1) {
+    for (unsigned rest = lanes & suspects; rest != 0; rest &= rest - 1) {
       const int lane = std::countr_zero(rest);
       const unsigned geomID = rh.hit.geomID[lane];
       if (geomID == RTC_INVALID_GEOMETRY_ID || !scene_.settlesTiesOf(geomID)) continue;

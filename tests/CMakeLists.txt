@@ -30,6 +30,7 @@ add_executable(pixsrp_tests
   trace/test_smooth_leave.cpp
   trace/test_convex_faces.cpp
   trace/test_edge_ties.cpp
+  trace/test_footprint.cpp
   trace/test_facet_tally.cpp
   trace/test_smooth_strikes.cpp
   trace/test_curved_strikes.cpp

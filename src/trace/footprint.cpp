@@ -7,7 +7,7 @@
 namespace pixsrp::detail {
 
 Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                     const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges)
+                     const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges, bool cullMirrorImages)
     : blocksU_((pa.countU + kBlock - 1) / kBlock), blocksV_((pa.countV + kBlock - 1) / kBlock), occupied_(blockCount(), 0),
       corner_(pa.at_m(0.0, 0.0)), u_(pa.u / pa.pitch_m), v_(pa.v / pa.pitch_m) {
   if (withEdges) edgeRows_.assign(blockCount(), {}), squareEdges_.assign(blockCount(), -1);
@@ -22,7 +22,7 @@ Footprint::Footprint(const std::vector<OutlineMesh>& outlines, const std::vector
     for (const auto& t : o.triangles) markTriangle(projected[t[0]], projected[t[1]], projected[t[2]], margin);
     if (withEdges) markEdges(o, xf, projected, sun, margin, nullptr, nullptr, o.margin_m == 0.0);
   }
-  if (withEdges) markMirrorImages(outlines, bodyFromComponent, posed, pa);
+  if (withEdges) markMirrorImages(outlines, bodyFromComponent, posed, pa, cullMirrorImages);
 }
 
 Vec3 Footprint::project(const Vec3& p_B) const {
@@ -84,7 +84,7 @@ bool Footprint::clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& r) {
 /// later reflections and curved mirrors rest on the samples' paths. Skipped when mirrors x edges
 /// would exceed kMirrorWork (a dense mesh of mirrors), where the samples alone decide.
 void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                 const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa) {
+                                 const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool cull) {
   std::size_t mirrors = 0, edges = 0;
   for (const auto& o : outlines) mirrors += o.mirrors.size(), edges += o.edges.size();
   if (static_cast<double>(mirrors) * static_cast<double>(edges) > kMirrorWork) return;
@@ -92,6 +92,18 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
   const Vec3 sun = -pa.dir;
   std::vector<Vec3> projected;
   std::vector<char> inFront;  // per vertex: on the lit side of the mirror's plane
+  // Each component's posed vertices' box in B, found when a mirror first asks: a component whose
+  // box lies behind a mirror, or whose box's mirror image falls outside the mirror's rectangle,
+  // shows no edge there (mayShowIn).
+  std::vector<Bounds3> boxes(outlines.size());
+  std::vector<char> boxed(outlines.size(), 0);
+  const auto boxOf = [&](std::size_t c) -> const Bounds3& {
+    if (!boxed[c]) {
+      for (const Vec3& p : posed[c]) boxes[c].extend(p);
+      boxed[c] = 1;
+    }
+    return boxes[c];
+  };
   for (std::size_t cm = 0; cm < outlines.size(); ++cm)
     for (const auto& m : outlines[cm].mirrors) {
       const Rigid3& xfm = bodyFromComponent[cm];
@@ -111,9 +123,10 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
       for (std::size_t c = 0; c < outlines.size(); ++c) {
         const OutlineMesh& o = outlines[c];
         const Rigid3& xf = bodyFromComponent[c];
+        const double slack = 1e-9 * (std::abs(offset) + 1.0);
+        if (cull && !mayShowIn(boxOf(c), n, offset, facing, o.margin_m, rect)) continue;  // (markEdges would mark nothing)
         projected.resize(o.vertices_m.size());
         inFront.resize(o.vertices_m.size());
-        const double slack = 1e-9 * (std::abs(offset) + 1.0);
         for (std::size_t i = 0; i < o.vertices_m.size(); ++i) {
           const Vec3& p = posed[c][i];
           const double height = n.dot(p) - offset;
@@ -124,6 +137,29 @@ void Footprint::markMirrorImages(const std::vector<OutlineMesh>& outlines, const
         markEdges(o, xf, projected, -reflected, marginOf(o, pa), &rect, &inFront, false);
       }
     }
+}
+
+/// Whether a component whose posed vertices lie in `box` (B) may show an edge in the mirror of
+/// plane n . x = offset (`facing`: n . the Sun line) within `rect` (pixels): false when every
+/// point of the box lies at a height on the mirror's lit side under `frontBelow_m` (the
+/// vertices' own test, less its slack), or when the box's mirror image, seen along the Sun line,
+/// lies more than a pixel outside `rect`. Both maps are affine, so the box's corners bound every
+/// vertex's height and image; the slack and the pixel cover the roundings, so that no edge
+/// markEdges would mark is passed over.
+bool Footprint::mayShowIn(const Bounds3& box, const Vec3& n, double offset, double facing, double frontBelow_m,
+                          const std::array<double, 4>& rect) const {
+  if (box.empty()) return false;
+  double front = -INFINITY, xLo = INFINITY, xHi = -INFINITY, yLo = INFINITY, yHi = -INFINITY;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 p = box.corner(k);
+    const double height = n.dot(p) - offset;
+    front = std::max(front, facing > 0.0 ? height : -height);
+    const Vec3 image = project(p - 2.0 * height * n);
+    xLo = std::min(xLo, image.x()), xHi = std::max(xHi, image.x());
+    yLo = std::min(yLo, image.y()), yHi = std::max(yHi, image.y());
+  }
+  if (!(front >= frontBelow_m)) return false;
+  return xHi + 1.0 >= rect[0] && xLo - 1.0 <= rect[1] && yHi + 1.0 >= rect[2] && yLo - 1.0 <= rect[3];
 }
 
 /// Marks the blocks the projected triangle (a, b, d), grown by `margin`, overlaps: those of its box

@@ -19,9 +19,11 @@ class Footprint {
   using Row = std::uint64_t;  // one bit a pixel of a block row
 
   /// `bodyFromComponent[c]` places component c's outline in B, and `posed[c]` are its vertices
-  /// there (posedVertices); `withEdges` builds the edge mask.
+  /// there (posedVertices); `withEdges` builds the edge mask. `cullMirrorImages` false: every
+  /// component's vertices are taken into each mirror (the reference the tests hold the culling
+  /// of mayShowIn to; the marks are the same).
   Footprint(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-            const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges);
+            const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool withEdges, bool cullMirrorImages = true);
 
   int blocksU() const { return blocksU_; }
   int blocksV() const { return blocksV_; }
@@ -79,7 +81,8 @@ class Footprint {
                  const std::array<double, 4>* clip, const std::vector<char>* inFront, bool exact);
   static bool clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& rect);
   void markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                        const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa);
+                        const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool cull);
+  bool mayShowIn(const Bounds3& box, const Vec3& n, double offset, double facing, double frontBelow_m, const std::array<double, 4>& rect) const;
   /// An outline's margin in pixels, slack included.
   static double marginOf(const OutlineMesh& o, const PixelArray& pa) { return o.margin_m / pa.pitch_m + kSlack_px; }
   /// Slack on every mark, in pixels: rounding in the projection must never unmark a pixel.

@@ -92,9 +92,7 @@ void strikeDiscRayLanes(const CurvedStrikeSetup& setup, int n, const DiscRayLane
     // refineHit(Disc): the plane's t, or Embree's where the ray runs in the plane; the hit point
     // as RayScene::refine takes it. The same dot product gives PathTracer::strike's lit face.
     const double denom = (nx * dx + ny * dy) + nz * dz;
-    const double t =
-        denom != 0.0 ? ((nx * (d.centerX[k] - d.originX[k]) + ny * (d.centerY[k] - d.originY[k])) + nz * (d.centerZ[k] - d.originZ[k])) / denom
-                     : d.tHint[k];
+    const double t = discPlaneT(nx, ny, nz, d.centerX[k], d.centerY[k], d.centerZ[k], d.originX[k], d.originY[k], d.originZ[k], denom, d.tHint[k]);
     lanes.hits.t[k] = t;
     const double px = d.originX[k] + t * dx, py = d.originY[k] + t * dy, pz = d.originZ[k] + t * dz;
     const bool front = denom < 0.0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pixsrp/geometry/shapes/disc.h"
 #include "pixsrp/geometry/spacecraft.h"
 #include "geometry/shapes/surface_part.h"
 #include "trace/edge_ties.h"
@@ -195,7 +196,7 @@ class RayScene {
     }
     /// The ray parameter from `origin` in the surface's frame.
     double tFrom(const Vec3& origin, double tHint) const {
-      return form == Form::Triangle ? (offset - normal.dot(origin)) / denom : denom != 0.0 ? normal.dot(center_m - origin) / denom : tHint;
+      return form == Form::Triangle ? (offset - normal.dot(origin)) / denom : discPlaneT(normal, center_m, origin, denom, tHint);
     }
   };
   /// The FlatRefinement of triangle or part primID of component geomID (hit through instance

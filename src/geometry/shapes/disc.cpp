@@ -18,7 +18,7 @@ double area_m2(const Disc& disc) {
 std::optional<double> intersect(const Disc& disc, int, const Vec3& origin, const Vec3& dir, double tMin, double tMax) {
   const double denom = disc.normal.dot(dir);
   if (denom == 0.0) return std::nullopt;  // parallel to the plane
-  const double t = disc.normal.dot(disc.center_m - origin) / denom;
+  const double t = discPlaneT(disc.normal, disc.center_m, origin, denom, 0.0);
   if (!(t > tMin && t < tMax)) return std::nullopt;
   const double r2 = (origin + t * dir - disc.center_m).squaredNorm();
   if (r2 > disc.radius_m * disc.radius_m || r2 < disc.innerRadius_m * disc.innerRadius_m) return std::nullopt;
@@ -27,7 +27,7 @@ std::optional<double> intersect(const Disc& disc, int, const Vec3& origin, const
 
 double refineHit(const Disc& disc, int, const Vec3& origin, const Vec3& dir, double tHint) {
   const double denom = disc.normal.dot(dir);
-  return denom != 0.0 ? disc.normal.dot(disc.center_m - origin) / denom : tHint;
+  return discPlaneT(disc.normal, disc.center_m, origin, denom, tHint);
 }
 
 TriangleMesh tessellate(const Disc& disc, int segments) {

@@ -82,6 +82,8 @@ class Footprint {
   static bool clipSegment(Vec3& a, Vec3& b, const std::array<double, 4>& rect);
   void markMirrorImages(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
                         const std::vector<std::vector<Vec3>>& posed, const PixelArray& pa, bool cull);
+  /// Whether a component whose posed vertices lie in `box` may show an edge in a mirror's
+  /// rectangle (markMirrorImages passes the others over; footprint.cpp).
   bool mayShowIn(const Bounds3& box, const Vec3& n, double offset, double facing, double frontBelow_m, const std::array<double, 4>& rect) const;
   /// An outline's margin in pixels, slack included.
   static double marginOf(const OutlineMesh& o, const PixelArray& pa) { return o.margin_m / pa.pitch_m + kSlack_px; }

@@ -345,7 +345,7 @@ RayScene::FlatRefinement RayScene::flatRefinement(unsigned instID, unsigned geom
     const std::size_t k = instID - craft_.components.size();
     f.inGroup = true;
     f.groupFromBody = groupFromBody_[k];
-    dir = bodyFromGroup_[k].linear().transpose() * dir_B;
+    dir = dirInGroup(k, dir_B);
   }
   const Shape& shape = craft_.components[geomID].shape;
   if (std::holds_alternative<TriangleMesh>(shape)) {
@@ -384,9 +384,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, d
   }
   const std::size_t k = instID - craft_.components.size();
   const Rigid3& xf = bodyFromGroup_[k];
-  const Vec3 origin = groupFromBody_[k] * origin_B;
-  const Vec3 dir = xf.linear().transpose() * dir_B;
-  SurfaceHit h = refineLocal(geomID, primID, tHint, origin, dir);
+  SurfaceHit h = refineLocal(geomID, primID, tHint, groupFromBody_[k] * origin_B, dirInGroup(k, dir_B));
   h.point_B = origin_B + h.t * dir_B;
   h.frontNormal_B = xf.linear() * h.frontNormal_B;
   h.shadingNormal_B = xf.linear() * h.shadingNormal_B;
@@ -396,7 +394,7 @@ SurfaceHit RayScene::refine(unsigned instID, unsigned geomID, unsigned primID, d
 unsigned RayScene::settleTie(unsigned instID, unsigned geomID, unsigned primID, const Vec3& origin_B, const Vec3& dir_B) const {
   if (instID == RTC_INVALID_GEOMETRY_ID) return ties_.settle(geomID, primID, origin_B, dir_B, launchOffset_m_);
   const std::size_t k = instID - craft_.components.size();
-  return ties_.settle(geomID, primID, groupFromBody_[k] * origin_B, bodyFromGroup_[k].linear().transpose() * dir_B, launchOffset_m_);
+  return ties_.settle(geomID, primID, groupFromBody_[k] * origin_B, dirInGroup(k, dir_B), launchOffset_m_);
 }
 
 }  // namespace pixsrp::detail

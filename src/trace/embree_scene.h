@@ -222,6 +222,9 @@ class RayScene {
   };
   /// Writes the vertices of `f`, posed by `sceneFromGroup`, into its Embree buffer.
   void poseFlat(const FlatComponent& f, const Rigid3& sceneFromGroup);
+  /// A direction in B turned into articulation k's frame (k: the instance's index past the
+  /// components; refine, settleTie, flatRefinement). Points go by groupFromBody_[k].
+  Vec3 dirInGroup(std::size_t k, const Vec3& dir_B) const { return bodyFromGroup_[k].linear().transpose() * dir_B; }
   /// refine() in the frame the component is written in.
   SurfaceHit refineLocal(unsigned geomID, unsigned primID, double tHint, const Vec3& origin, const Vec3& dir) const;
 

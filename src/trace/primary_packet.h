@@ -53,12 +53,14 @@ inline unsigned lanesEqual(const unsigned* lanes, unsigned value) {
 /// A mask of the lanes (bit k: lane k) of `hit` (an RTCHit16, or an RTCHit8 with width 8) whose
 /// geometry normal faces along the rays, Ng . d > 0: Embree's Ng, (v1 - v0) x (v2 - v0) of a
 /// triangle, is its front side's, so these are the hits Embree reports on a triangle's back
-/// (edge_ties.h). d: each lane's (dx, dy, dz), or one direction `dir` for all, in Ng's frame. Lanes
-/// that hit nothing read what their fields hold; the caller masks them.
+/// (edge_ties.h). d: each lane's (dx, dy, dz), or one direction `dir` for all, in Ng's frame
+/// (`step` 0 takes d[0] for every lane). Lanes that hit nothing read what their fields hold; the
+/// caller masks them.
 template <int width, class Hit>
-unsigned lanesFacingAlongOneByOne(const Hit& hit, const float* dx, const float* dy, const float* dz) {
+unsigned lanesFacingAlongOneByOne(const Hit& hit, const float* dx, const float* dy, const float* dz, int step = 1) {
   unsigned mask = 0;
-  for (int k = 0; k < width; ++k) mask |= static_cast<unsigned>(hit.Ng_x[k] * dx[k] + hit.Ng_y[k] * dy[k] + hit.Ng_z[k] * dz[k] > 0.0f) << k;
+  for (int k = 0; k < width; ++k)
+    mask |= static_cast<unsigned>(hit.Ng_x[k] * dx[k * step] + hit.Ng_y[k] * dy[k * step] + hit.Ng_z[k] * dz[k * step] > 0.0f) << k;
   return mask;
 }
 
@@ -77,8 +79,7 @@ unsigned lanesFacingAlong(const Hit& hit, const float* dx, const float* dy, cons
     mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(dot, _mm_setzero_ps()))) << k;
   }
 #else
-  for (int k = 0; k < width; ++k)
-    mask |= static_cast<unsigned>(hit.Ng_x[k] * dx[k * step] + hit.Ng_y[k] * dy[k * step] + hit.Ng_z[k] * dz[k * step] > 0.0f) << k;
+  mask = lanesFacingAlongOneByOne<width>(hit, dx, dy, dz, step);
 #endif
   return mask;
 }

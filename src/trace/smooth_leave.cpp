@@ -26,50 +26,77 @@ constexpr std::array<std::array<double, 3>, 3> kCorners{{{1.0, 0.0, 0.0}, {0.0, 
 
 }  // namespace
 
+SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B) {
+  Balls balls;
+  if (posed_B.empty()) {
+    balls.whole = {Vec3::Zero(), INFINITY, {}};
+    return balls;
+  }
+  const auto ballOf = [&](std::vector<std::uint32_t> vertices) {
+    Bounds3 box;
+    for (std::uint32_t i : vertices) box.extend(posed_B[i]);
+    // The outline of a curved shape lies within margin_m of its surface.
+    Ball b{box.center(), o.margin_m, std::move(vertices)};
+    for (std::uint32_t i : b.vertices) b.radius_m = std::max(b.radius_m, (posed_B[i] - b.centre_B).norm() + o.margin_m);
+    return b;
+  };
+  const auto trianglesVertices = [&](std::size_t t0, std::size_t count) {
+    std::vector<std::uint32_t> vertices;
+    for (std::size_t t = t0; t < std::min(o.triangles.size(), t0 + count); ++t)
+      vertices.insert(vertices.end(), o.triangles[t].begin(), o.triangles[t].end());
+    return vertices;
+  };
+  std::vector<std::uint32_t> all(posed_B.size());
+  std::iota(all.begin(), all.end(), 0u);
+  balls.whole = ballOf(std::move(all));
+  balls.whole.vertices.clear();
+  const std::size_t count = o.triangles.size();
+  for (std::size_t t0 = 0; t0 < count; t0 += kChunk) balls.chunks.push_back(ballOf(trianglesVertices(t0, kChunk)));
+  for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) {
+    balls.groups.push_back(ballOf(trianglesVertices(t0, kChunk * kChunk)));
+    balls.groups.back().vertices.clear();
+  }
+  return balls;
+}
+
+std::vector<std::optional<SmoothLeaveProof::Balls>> SmoothLeaveProof::fixedBalls(const std::vector<OutlineMesh>& outlines,
+                                                                                   const std::vector<Component>& components) {
+  if (std::none_of(outlines.begin(), outlines.end(), [](const OutlineMesh& o) { return !o.smoothOf.empty(); })) return {};
+  // (posedVertices with RayScene's transform of a fixed component, the identity: the same bits
+  // as every pose's, -0 turned +0 included)
+  const std::vector<Rigid3> identity(outlines.size(), Rigid3::Identity());
+  const auto posed = posedVertices(outlines, identity);
+  std::vector<std::optional<Balls>> fixed(outlines.size());
+  for (std::size_t c = 0; c < outlines.size(); ++c)
+    if (components[c].articulation < 0) fixed[c] = ballsOf(outlines[c], posed[c]);
+  return fixed;
+}
+
 SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed, bool onDemand)
+                                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed, bool onDemand,
+                                   const std::vector<std::optional<Balls>>* fixed)
     : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
   leave_.resize(outlines.size());
   std::size_t smooth = 0;
   for (const auto& o : outlines) smooth += o.smoothOf.size();
   if (!reflectionsFollowed || smooth == 0 || static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork)
     return;  // none proven
-  // Each component's bounding sphere, and those of its triangles kChunk at a time (with their
-  // vertices), and of kChunk chunks at a time, for where the whole component's is too coarse.
-  const auto ballOf = [&](std::size_t c, std::vector<std::uint32_t> vertices) {
-    Bounds3 box;
-    for (std::uint32_t i : vertices) box.extend(posed[c][i]);
-    // The outline of a curved shape lies within margin_m of its surface.
-    Ball b{box.center(), outlines[c].margin_m, std::move(vertices)};
-    for (std::uint32_t i : b.vertices) b.radius_m = std::max(b.radius_m, (posed[c][i] - b.centre_B).norm() + outlines[c].margin_m);
-    return b;
-  };
-  const auto trianglesVertices = [&](std::size_t c, std::size_t t0, std::size_t count) {
-    const auto& tris = outlines[c].triangles;
-    std::vector<std::uint32_t> vertices;
-    for (std::size_t t = t0; t < std::min(tris.size(), t0 + count); ++t) vertices.insert(vertices.end(), tris[t].begin(), tris[t].end());
-    return vertices;
-  };
+  // Each component's spheres (ballsOf): those of a component fixed to the body as the model found
+  // them once, the others' from this pose.
+  const auto cached = [&](std::size_t c) { return fixed && c < fixed->size() && (*fixed)[c] ? &*(*fixed)[c] : nullptr; };
+  std::size_t found = 0;
+  for (std::size_t c = 0; c < outlines.size(); ++c) found += cached(c) ? 0 : 1;
+  own_.reserve(found);  // (balls_ points into it)
   balls_.resize(outlines.size());
-  chunks_.resize(outlines.size());
-  groups_.resize(outlines.size());
   double size_m = 0.0;
   for (std::size_t c = 0; c < outlines.size(); ++c) {
-    if (posed[c].empty()) {
-      balls_[c] = {Vec3::Zero(), INFINITY, {}};  // (nothing to bound: nothing is proven)
-      continue;
+    if (const Balls* b = cached(c)) {
+      balls_[c] = b;
+    } else {
+      own_.push_back(ballsOf(outlines[c], posed[c]));
+      balls_[c] = &own_.back();
     }
-    std::vector<std::uint32_t> all(posed[c].size());
-    std::iota(all.begin(), all.end(), 0u);
-    balls_[c] = ballOf(c, std::move(all));
-    balls_[c].vertices.clear();
-    size_m = std::max(size_m, balls_[c].centre_B.norm() + balls_[c].radius_m);
-    const std::size_t count = outlines[c].triangles.size();
-    for (std::size_t t0 = 0; t0 < count; t0 += kChunk) chunks_[c].push_back(ballOf(c, trianglesVertices(c, t0, kChunk)));
-    for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) {
-      groups_[c].push_back(ballOf(c, trianglesVertices(c, t0, kChunk * kChunk)));
-      groups_[c].back().vertices.clear();
-    }
+    if (!posed[c].empty()) size_m = std::max(size_m, balls_[c]->whole.centre_B.norm() + balls_[c]->whole.radius_m);
   }
   // Slack on the plane tests: above the offset a reflected ray is launched at, and rounding.
   slack_m_ = 1e-5 * (size_m + 1e-9);
@@ -108,11 +135,11 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   // closed mesh, what lies in shadow). Otherwise every triangle is proven now, in order, the work
   // counted over them all.
   std::size_t groupsAll = 0;
-  for (const auto& g : groups_) groupsAll += g.size();
+  for (const Balls* b : balls_) groupsAll += b->groups.size();
   double workMost = 0.0;  // (each smooth triangle looking at every other component's every group)
   for (std::size_t c = 0; c < outlines.size(); ++c)
     workMost += static_cast<double>(std::count_if(outlines[c].smoothOf.begin(), outlines[c].smoothOf.end(), [](auto s) { return s >= 0; })) *
-                static_cast<double>(groupsAll - groups_[c].size());
+                static_cast<double>(groupsAll - balls_[c]->groups.size());
   const bool limitOut = workMost <= static_cast<double>(kChunkWork);
   for (std::size_t c = 0; c < outlines.size(); ++c)
     if (!outlines[c].smoothOf.empty()) leave_[c] = std::vector<std::atomic<std::uint8_t>>(outlines[c].triangles.size());
@@ -288,13 +315,14 @@ bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
 
 bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {
   for (std::size_t c2 = 0; c2 < outlines_.size(); ++c2) {
-    if (c2 == c || ballClear(balls_[c2], r) || faceClear(c2, r)) continue;
-    work += groups_[c2].size();
+    const Balls& b = *balls_[c2];
+    if (c2 == c || ballClear(b.whole, r) || faceClear(c2, r)) continue;
+    work += b.groups.size();
     if (work > workLimit) return false;
-    for (std::size_t g = 0; g < groups_[c2].size(); ++g) {
-      if (ballClear(groups_[c2][g], r)) continue;
-      for (std::size_t k = g * kChunk; k < std::min(chunks_[c2].size(), (g + 1) * kChunk); ++k)
-        if (!ballClear(chunks_[c2][k], r) && !planeClear(c2, chunks_[c2][k], r)) return false;
+    for (std::size_t g = 0; g < b.groups.size(); ++g) {
+      if (ballClear(b.groups[g], r)) continue;
+      for (std::size_t k = g * kChunk; k < std::min(b.chunks.size(), (g + 1) * kChunk); ++k)
+        if (!ballClear(b.chunks[k], r) && !planeClear(c2, b.chunks[k], r)) return false;
     }
   }
   return true;

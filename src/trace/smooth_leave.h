@@ -16,24 +16,48 @@
 #include <atomic>
 #include <cstdint>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "trace/convex_faces.h"
 #include "trace/mirror_escape.h"
 #include "trace/outline.h"
+#include "pixsrp/geometry/spacecraft.h"
 
 namespace pixsrp::detail {
 
 class SmoothLeaveProof {
  public:
+  /// A bounding sphere in B, and the vertices it bounds (those of a chunk only).
+  struct Ball {
+    Vec3 centre_B;
+    double radius_m;
+    std::vector<std::uint32_t> vertices;  // of a chunk
+  };
+  /// One component's spheres: the whole posed outline's, and those of its triangles kChunk at a
+  /// time (with their vertices) and kChunk chunks at a time, for where the whole is too coarse.
+  struct Balls {
+    Ball whole;
+    std::vector<Ball> chunks, groups;
+  };
+  /// The spheres of outline `o` with its vertices at `posed_B` (B): an infinite `whole`, and no
+  /// chunks, for an outline without vertices (nothing is proven near it).
+  static Balls ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B);
+  /// ballsOf for each component fixed to the body (articulation < 0; bodyFromComponent the
+  /// identity, so its posed vertices are the same for every pose), once for a model: where no
+  /// outline has smooth triangles, none (empty).
+  static std::vector<std::optional<Balls>> fixedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<Component>& components);
+
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
   /// each smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
   /// or no reflection is followed (`reflectionsFollowed` false: no bounce), when nothing is proven:
   /// where the work limit cannot be reached, each when first asked for (leaves); else all now, in
   /// order. `onDemand` off (for its test): all now, in order, whatever the limit, with the same
-  /// verdicts.
+  /// verdicts. `fixed` (fixedBalls, or null): the spheres of those components it has, taken
+  /// instead of being found again from `posed` (the same numbers); it must outlive the proof.
   SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true, bool onDemand = true);
+                   const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, bool reflectionsFollowed = true, bool onDemand = true,
+                   const std::vector<std::optional<Balls>>* fixed = nullptr);
 
   /// Whether the first reflections off smooth triangle t of component c all leave (false for a
   /// component without smooth surfaces, a triangle not on one, and all when nothing is proven).
@@ -54,11 +78,6 @@ class SmoothLeaveProof {
   bool patchLeaves(std::size_t c, std::size_t t, const std::array<double, 3>* weights, std::size_t count) const;
 
  private:
-  struct Ball {
-    Vec3 centre_B;
-    double radius_m;
-    std::vector<std::uint32_t> vertices;  // of a chunk
-  };
   /// A bowl's rim edge in B: outward normal, offset (normal . x on it), its ends' greatest height
   /// along the bowl's up, and its triangle's steepest rise as an angle (atan of its slope).
   struct Rim {
@@ -100,8 +119,8 @@ class SmoothLeaveProof {
   const std::vector<std::vector<Vec3>>& posed_;
   Vec3 dir_;  // of travel of the sunlight
   double slack_m_ = 0.0;
-  std::vector<Ball> balls_;
-  std::vector<std::vector<Ball>> chunks_, groups_;
+  std::vector<Balls> own_;           // the spheres found here (those `fixed` did not have)
+  std::vector<const Balls*> balls_;  // per component: in `fixed` or own_
   std::vector<ConvexFaces> faces_;
   std::vector<Bowl> bowls_;
   static constexpr std::uint8_t kUnknown = 0, kNo = 1, kYes = 2;

@@ -50,6 +50,7 @@ struct SrpModel::Impl {
       const auto smooth = std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.smooth; });
       outlineEdges += static_cast<std::size_t>(4.0 * std::sqrt(static_cast<double>(smooth)));
     }
+    fixedLeaveBalls = detail::SmoothLeaveProof::fixedBalls(outlines, craft.components);
     all.push_back(std::make_unique<RayScene>(craft, threads, &outlines));
     idle.push_back(all.back().get());
   }
@@ -97,6 +98,9 @@ struct SrpModel::Impl {
   ParameterIndex parameterIndex;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
+  /// The smooth triangles' escape proofs' spheres of the components fixed to the body, the same
+  /// for every direction: found once here, not again for each.
+  std::vector<std::optional<detail::SmoothLeaveProof::Balls>> fixedLeaveBalls;
 
   /// With partials: the outlines with every flat facet taken as a mirror, for the first
   /// reflections of zero power that carry only a derivative (their escape test); their geometry
@@ -203,7 +207,8 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
   // (Without a bounce no reflection is followed, and neither the tracer nor refinement asks
   // whether one leaves: the smooth triangles' proofs, most of this set-up, are not made.)
-  const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, settings.bounces > 0);
+  const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, settings.bounces > 0, true,
+                                             &impl_->fixedLeaveBalls);
   const detail::SmoothSurfaces smooth{impl_->outlines, posed, smoothLeave};
   std::optional<detail::DerivativeEscapes> derivativeEscapes;
   if (settings.partials) {

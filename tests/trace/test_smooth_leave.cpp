@@ -184,6 +184,59 @@ TEST(SmoothReflections, ProvenWhenAskedIsProvenUpFront) {
   EXPECT_LT(proven, smooth - smooth / 10);
 }
 
+TEST(SmoothReflections, SpheresFoundOnceForFixedComponentsAreThoseOfEachPose) {
+  // A model finds the spheres of its components fixed to the body once (fixedBalls), and each
+  // direction's proof takes them instead of finding them again from its pose: they must be the
+  // very numbers ballsOf finds from the posed vertices, and the verdicts those of a proof that
+  // finds every sphere itself. The CAD model, its array (the last component) turned as an
+  // articulated one would be and left to be found from its pose, from 20 directions; with
+  // patches of triangles the whole-triangle proof did not prove.
+  const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml");
+  std::vector<Optics> optics;
+  for (const auto& m : craft.materials) optics.push_back(m.optics);
+  std::vector<detail::OutlineMesh> outlines;
+  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  auto fixed = detail::SmoothLeaveProof::fixedBalls(outlines, craft.components);
+  ASSERT_EQ(fixed.size(), outlines.size());
+  const std::size_t array = outlines.size() - 1;
+  ASSERT_TRUE(fixed[array].has_value());
+  fixed[array].reset();
+  std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+  pose[array] = Rigid3(Eigen::AngleAxisd(0.7, Vec3::UnitY()));
+  pose[array].translation() = Vec3(0.0, 0.1, 0.0);
+  const auto posed = detail::posedVertices(outlines, pose);
+  for (std::size_t c = 0; c < array; ++c) {
+    const auto again = detail::SmoothLeaveProof::ballsOf(outlines[c], posed[c]);
+    const auto same = [](const detail::SmoothLeaveProof::Ball& a, const detail::SmoothLeaveProof::Ball& b) {
+      return a.centre_B == b.centre_B && a.radius_m == b.radius_m && a.vertices == b.vertices;
+    };
+    ASSERT_TRUE(same(fixed[c]->whole, again.whole)) << "component " << c;
+    ASSERT_EQ(fixed[c]->chunks.size(), again.chunks.size());
+    ASSERT_EQ(fixed[c]->groups.size(), again.groups.size());
+    for (std::size_t k = 0; k < again.chunks.size(); ++k) ASSERT_TRUE(same(fixed[c]->chunks[k], again.chunks[k])) << c << " chunk " << k;
+    for (std::size_t k = 0; k < again.groups.size(); ++k) ASSERT_TRUE(same(fixed[c]->groups[k], again.groups[k])) << c << " group " << k;
+  }
+  std::mt19937_64 rng(11);
+  std::size_t proven = 0, patches = 0;
+  const std::array<std::array<double, 3>, 3> nearCorner0{{{1.0, 0.0, 0.0}, {0.9, 0.1, 0.0}, {0.9, 0.0, 0.1}}};
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 sun = randomUnit(rng);
+    const detail::SmoothLeaveProof cached(outlines, pose, posed, sun, true, true, &fixed), found(outlines, pose, posed, sun);
+    const auto verdicts = found.triangles();
+    ASSERT_EQ(cached.triangles(), verdicts) << "direction " << k;
+    for (std::size_t c = 0; c < outlines.size(); ++c)
+      for (std::size_t t = 0; t < verdicts[c].size(); ++t) {
+        proven += static_cast<std::size_t>(verdicts[c][t]);
+        if (verdicts[c][t] || outlines[c].smoothOf[t] < 0) continue;
+        const bool leaves = found.patchLeaves(c, t, nearCorner0.data(), nearCorner0.size());
+        ASSERT_EQ(cached.patchLeaves(c, t, nearCorner0.data(), nearCorner0.size()), leaves) << "direction " << k << ", " << c << " " << t;
+        patches += static_cast<std::size_t>(leaves);
+      }
+  }
+  EXPECT_GT(proven, 0u);
+  EXPECT_GT(patches, 0u);
+}
+
 TEST(SmoothReflections, NothingIsProvenWhenNoReflectionIsFollowed) {
   // Without a bounce the tracer follows no reflection and asks no proof: none is made, and the
   // proof answers as one past its work limit does (nothing leaves), for triangles and patches.

@@ -36,6 +36,15 @@ std::vector<detail::OutlineMesh> outlinesOf(const std::vector<Shape>& shapes) {
   return outlines;
 }
 
+/// The outlines of a loaded spacecraft, at rest.
+std::vector<detail::OutlineMesh> outlinesOf(const Spacecraft& craft) {
+  std::vector<Optics> optics;
+  for (const auto& m : craft.materials) optics.push_back(m.optics);
+  std::vector<detail::OutlineMesh> outlines;
+  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  return outlines;
+}
+
 /// Whether the ray from `origin` along `d` strikes triangle (a, b, c) beyond 1e-9 m.
 bool strikes(const Vec3& origin, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
@@ -159,10 +168,7 @@ TEST(SmoothReflections, ProvenWhenAskedIsProvenUpFront) {
   // order must not change them. The CAD model at rest (B = each component's frame: its meshes hold
   // no articulation), from 60 directions over the sphere.
   const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml");
-  std::vector<Optics> optics;
-  for (const auto& m : craft.materials) optics.push_back(m.optics);
-  std::vector<detail::OutlineMesh> outlines;
-  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  const auto outlines = outlinesOf(craft);
   const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
   const auto posed = detail::posedVertices(outlines, pose);
   std::mt19937_64 rng(7);
@@ -192,10 +198,7 @@ TEST(SmoothReflections, SpheresFoundOnceForFixedComponentsAreThoseOfEachPose) {
   // articulated one would be and left to be found from its pose, from 20 directions; with
   // patches of triangles the whole-triangle proof did not prove.
   const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml");
-  std::vector<Optics> optics;
-  for (const auto& m : craft.materials) optics.push_back(m.optics);
-  std::vector<detail::OutlineMesh> outlines;
-  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  const auto outlines = outlinesOf(craft);
   auto fixed = detail::SmoothLeaveProof::fixedBalls(outlines, craft.components);
   ASSERT_EQ(fixed.size(), outlines.size());
   const std::size_t array = outlines.size() - 1;

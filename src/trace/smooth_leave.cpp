@@ -26,6 +26,12 @@ constexpr std::array<std::array<double, 3>, 3> kCorners{{{1.0, 0.0, 0.0}, {0.0, 
 
 }  // namespace
 
+bool SmoothLeaveProof::withinWork(const std::vector<OutlineMesh>& outlines) {
+  std::size_t smooth = 0;
+  for (const auto& o : outlines) smooth += o.smoothOf.size();
+  return smooth > 0 && static_cast<double>(smooth) * static_cast<double>(outlines.size()) <= kMirrorEscapeWork;
+}
+
 SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B) {
   Balls balls;
   if (posed_B.empty()) {
@@ -61,7 +67,7 @@ SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const st
 
 std::vector<std::optional<SmoothLeaveProof::Balls>> SmoothLeaveProof::fixedBalls(const std::vector<OutlineMesh>& outlines,
                                                                                    const std::vector<Component>& components) {
-  if (std::none_of(outlines.begin(), outlines.end(), [](const OutlineMesh& o) { return !o.smoothOf.empty(); })) return {};
+  if (!withinWork(outlines)) return {};  // (no proof will ask for them)
   // (posedVertices with RayScene's transform of a fixed component, the identity: the same bits
   // as every pose's, -0 turned +0 included)
   const std::vector<Rigid3> identity(outlines.size(), Rigid3::Identity());
@@ -77,10 +83,7 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
                                    const std::vector<std::optional<Balls>>* fixed)
     : outlines_(outlines), bodyFromComponent_(bodyFromComponent), posed_(posed), dir_(-sun_B) {
   leave_.resize(outlines.size());
-  std::size_t smooth = 0;
-  for (const auto& o : outlines) smooth += o.smoothOf.size();
-  if (!reflectionsFollowed || smooth == 0 || static_cast<double>(smooth) * static_cast<double>(outlines.size()) > kMirrorEscapeWork)
-    return;  // none proven
+  if (!reflectionsFollowed || !withinWork(outlines)) return;  // none proven
   // Each component's spheres (ballsOf): those of a component fixed to the body as the model found
   // them once, the others' from this pose.
   const auto cached = [&](std::size_t c) { return fixed && c < fixed->size() && (*fixed)[c] ? &*(*fixed)[c] : nullptr; };

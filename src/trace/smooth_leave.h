@@ -43,9 +43,12 @@ class SmoothLeaveProof {
   /// The spheres of outline `o` with its vertices at `posed_B` (B): an infinite `whole`, and no
   /// chunks, for an outline without vertices (nothing is proven near it).
   static Balls ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B);
+  /// Whether proofs are made for these outlines at all: some smooth triangles, and (triangles of
+  /// meshes with smooth surfaces x components) within kMirrorEscapeWork.
+  static bool withinWork(const std::vector<OutlineMesh>& outlines);
   /// ballsOf for each component fixed to the body (articulation < 0; bodyFromComponent the
-  /// identity, so its posed vertices are the same for every pose), once for a model: where no
-  /// outline has smooth triangles, none (empty).
+  /// identity, so its posed vertices are the same for every pose), once for a model: none (empty)
+  /// where no proof is made (withinWork false).
   static std::vector<std::optional<Balls>> fixedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<Component>& components);
 
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves

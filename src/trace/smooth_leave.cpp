@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "trace/angle_below.h"
 
@@ -35,33 +34,31 @@ bool SmoothLeaveProof::withinWork(const std::vector<OutlineMesh>& outlines) {
 SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B) {
   Balls balls;
   if (posed_B.empty()) {
-    balls.whole = {Vec3::Zero(), INFINITY, {}};
+    balls.whole = {Vec3::Zero(), INFINITY};
     return balls;
   }
-  const auto ballOf = [&](std::vector<std::uint32_t> vertices) {
+  // (a box, then the greatest distance from its centre, over the vertices `eachVertex` visits)
+  const auto ballOf = [&](auto&& eachVertex) {
     Bounds3 box;
-    for (std::uint32_t i : vertices) box.extend(posed_B[i]);
+    eachVertex([&](std::uint32_t i) { box.extend(posed_B[i]); });
     // The outline of a curved shape lies within margin_m of its surface.
-    Ball b{box.center(), o.margin_m, std::move(vertices)};
-    for (std::uint32_t i : b.vertices) b.radius_m = std::max(b.radius_m, (posed_B[i] - b.centre_B).norm() + o.margin_m);
+    Ball b{box.center(), o.margin_m};
+    eachVertex([&](std::uint32_t i) { b.radius_m = std::max(b.radius_m, (posed_B[i] - b.centre_B).norm() + o.margin_m); });
     return b;
   };
-  const auto trianglesVertices = [&](std::size_t t0, std::size_t count) {
-    std::vector<std::uint32_t> vertices;
-    for (std::size_t t = t0; t < std::min(o.triangles.size(), t0 + count); ++t)
-      vertices.insert(vertices.end(), o.triangles[t].begin(), o.triangles[t].end());
-    return vertices;
+  balls.whole = ballOf([&](auto&& f) {
+    for (std::uint32_t i = 0; i < posed_B.size(); ++i) f(i);
+  });
+  // Triangles t0 .. t0 + count - 1's corners, triangle after triangle (those planeClear takes).
+  const auto corners = [&](std::size_t t0, std::size_t count) {
+    return [&o, t0, count](auto&& f) {
+      for (std::size_t t = t0; t < std::min(o.triangles.size(), t0 + count); ++t)
+        for (std::uint32_t i : o.triangles[t]) f(i);
+    };
   };
-  std::vector<std::uint32_t> all(posed_B.size());
-  std::iota(all.begin(), all.end(), 0u);
-  balls.whole = ballOf(std::move(all));
-  balls.whole.vertices.clear();
   const std::size_t count = o.triangles.size();
-  for (std::size_t t0 = 0; t0 < count; t0 += kChunk) balls.chunks.push_back(ballOf(trianglesVertices(t0, kChunk)));
-  for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) {
-    balls.groups.push_back(ballOf(trianglesVertices(t0, kChunk * kChunk)));
-    balls.groups.back().vertices.clear();
-  }
+  for (std::size_t t0 = 0; t0 < count; t0 += kChunk) balls.chunks.push_back(ballOf(corners(t0, kChunk)));
+  for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) balls.groups.push_back(ballOf(corners(t0, kChunk * kChunk)));
   return balls;
 }
 
@@ -291,7 +288,7 @@ bool SmoothLeaveProof::ballClear(const Ball& b, const Reflections& r) const {
                           std::min(1.0, r.radius_m / distance));
 }
 
-bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflections& r) const {
+bool SmoothLeaveProof::planeClear(std::size_t c2, std::size_t chunk, const Ball& b, const Reflections& r) const {
   // A plane separates them: every reflected direction d has d . m > 0, and every vertex of the
   // chunk lies below the patch's lowest corner along m. m leans from the axis away from the chunk
   // as far as the cone allows.
@@ -303,7 +300,9 @@ bool SmoothLeaveProof::planeClear(std::size_t c2, const Ball& b, const Reflectio
   for (const Vec3& m : {leaned, r.axis}) {
     double lowest = INFINITY, highest = -INFINITY;
     for (std::size_t i = 0; i < r.count; ++i) lowest = std::min(lowest, r.points[i].dot(m));
-    for (std::uint32_t i : b.vertices) highest = std::max(highest, posed_[c2][i].dot(m));
+    const auto& tris = outlines_[c2].triangles;
+    for (std::size_t t = chunk * kChunk; t < std::min(tris.size(), (chunk + 1) * kChunk); ++t)
+      for (std::uint32_t i : tris[t]) highest = std::max(highest, posed_[c2][i].dot(m));
     if (highest + outlines_[c2].margin_m + slack_m_ < lowest) return true;
   }
   return false;
@@ -325,7 +324,7 @@ bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::siz
     for (std::size_t g = 0; g < b.groups.size(); ++g) {
       if (ballClear(b.groups[g], r)) continue;
       for (std::size_t k = g * kChunk; k < std::min(b.chunks.size(), (g + 1) * kChunk); ++k)
-        if (!ballClear(b.chunks[k], r) && !planeClear(c2, b.chunks[k], r)) return false;
+        if (!ballClear(b.chunks[k], r) && !planeClear(c2, k, b.chunks[k], r)) return false;
     }
   }
   return true;

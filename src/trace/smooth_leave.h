@@ -28,14 +28,14 @@ namespace pixsrp::detail {
 
 class SmoothLeaveProof {
  public:
-  /// A bounding sphere in B, and the vertices it bounds (those of a chunk only).
+  /// A bounding sphere in B.
   struct Ball {
     Vec3 centre_B;
     double radius_m;
-    std::vector<std::uint32_t> vertices;  // of a chunk
   };
   /// One component's spheres: the whole posed outline's, and those of its triangles kChunk at a
-  /// time (with their vertices) and kChunk chunks at a time, for where the whole is too coarse.
+  /// time (chunk k: triangles k kChunk ..) and kChunk chunks at a time, for where the whole is
+  /// too coarse.
   struct Balls {
     Ball whole;
     std::vector<Ball> chunks, groups;
@@ -114,7 +114,9 @@ class SmoothLeaveProof {
   /// fails the proof beyond `workLimit`.
   bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const;
   bool ballClear(const Ball& b, const Reflections& r) const;
-  bool planeClear(std::size_t c2, const Ball& b, const Reflections& r) const;
+  /// Whether chunk `chunk` of component c2 (sphere b) lies below the reflections along a
+  /// direction every one of them rises along.
+  bool planeClear(std::size_t c2, std::size_t chunk, const Ball& b, const Reflections& r) const;
   bool faceClear(std::size_t c2, const Reflections& r) const;
 
   const std::vector<OutlineMesh>& outlines_;

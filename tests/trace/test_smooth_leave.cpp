@@ -211,7 +211,7 @@ TEST(SmoothReflections, SpheresFoundOnceForFixedComponentsAreThoseOfEachPose) {
   for (std::size_t c = 0; c < array; ++c) {
     const auto again = detail::SmoothLeaveProof::ballsOf(outlines[c], posed[c]);
     const auto same = [](const detail::SmoothLeaveProof::Ball& a, const detail::SmoothLeaveProof::Ball& b) {
-      return a.centre_B == b.centre_B && a.radius_m == b.radius_m && a.vertices == b.vertices;
+      return a.centre_B == b.centre_B && a.radius_m == b.radius_m;
     };
     ASSERT_TRUE(same(fixed[c]->whole, again.whole)) << "component " << c;
     ASSERT_EQ(fixed[c]->chunks.size(), again.chunks.size());

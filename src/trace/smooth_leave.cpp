@@ -23,6 +23,14 @@ constexpr double kGraze = 1e-3;
 /// A whole triangle's barycentric weights: its corners.
 constexpr std::array<std::array<double, 3>, 3> kCorners{{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
 
+/// f(i) for each corner i of triangles t0 .. t0 + count - 1 of `o`, triangle after triangle: the
+/// vertices a chunk's or a group's sphere bounds (ballsOf), and a chunk's plane test (planeClear).
+template <class F>
+void forCorners(const OutlineMesh& o, std::size_t t0, std::size_t count, F&& f) {
+  for (std::size_t t = t0; t < std::min(o.triangles.size(), t0 + count); ++t)
+    for (std::uint32_t i : o.triangles[t]) f(i);
+}
+
 }  // namespace
 
 bool SmoothLeaveProof::withinWork(const std::vector<OutlineMesh>& outlines) {
@@ -49,13 +57,7 @@ SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const st
   balls.whole = ballOf([&](auto&& f) {
     for (std::uint32_t i = 0; i < posed_B.size(); ++i) f(i);
   });
-  // Triangles t0 .. t0 + count - 1's corners, triangle after triangle (those planeClear takes).
-  const auto corners = [&](std::size_t t0, std::size_t count) {
-    return [&o, t0, count](auto&& f) {
-      for (std::size_t t = t0; t < std::min(o.triangles.size(), t0 + count); ++t)
-        for (std::uint32_t i : o.triangles[t]) f(i);
-    };
-  };
+  const auto corners = [&o](std::size_t t0, std::size_t count) { return [&o, t0, count](auto&& f) { forCorners(o, t0, count, f); }; };
   const std::size_t count = o.triangles.size();
   for (std::size_t t0 = 0; t0 < count; t0 += kChunk) balls.chunks.push_back(ballOf(corners(t0, kChunk)));
   for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) balls.groups.push_back(ballOf(corners(t0, kChunk * kChunk)));
@@ -83,18 +85,15 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   if (!reflectionsFollowed || !withinWork(outlines)) return;  // none proven
   // Each component's spheres (ballsOf): those of a component fixed to the body as the model found
   // them once, the others' from this pose.
-  const auto cached = [&](std::size_t c) { return fixed && c < fixed->size() && (*fixed)[c] ? &*(*fixed)[c] : nullptr; };
-  std::size_t found = 0;
-  for (std::size_t c = 0; c < outlines.size(); ++c) found += cached(c) ? 0 : 1;
-  own_.reserve(found);  // (balls_ points into it)
+  own_.resize(outlines.size());  // (balls_ points into it: never resized again)
   balls_.resize(outlines.size());
   double size_m = 0.0;
   for (std::size_t c = 0; c < outlines.size(); ++c) {
-    if (const Balls* b = cached(c)) {
-      balls_[c] = b;
+    if (fixed && c < fixed->size() && (*fixed)[c]) {
+      balls_[c] = &*(*fixed)[c];
     } else {
-      own_.push_back(ballsOf(outlines[c], posed[c]));
-      balls_[c] = &own_.back();
+      own_[c] = ballsOf(outlines[c], posed[c]);
+      balls_[c] = &own_[c];
     }
     if (!posed[c].empty()) size_m = std::max(size_m, balls_[c]->whole.centre_B.norm() + balls_[c]->whole.radius_m);
   }
@@ -288,7 +287,8 @@ bool SmoothLeaveProof::ballClear(const Ball& b, const Reflections& r) const {
                           std::min(1.0, r.radius_m / distance));
 }
 
-bool SmoothLeaveProof::planeClear(std::size_t c2, std::size_t chunk, const Ball& b, const Reflections& r) const {
+bool SmoothLeaveProof::planeClear(std::size_t c2, std::size_t chunk, const Reflections& r) const {
+  const Ball& b = balls_[c2]->chunks[chunk];
   // A plane separates them: every reflected direction d has d . m > 0, and every vertex of the
   // chunk lies below the patch's lowest corner along m. m leans from the axis away from the chunk
   // as far as the cone allows.
@@ -300,9 +300,7 @@ bool SmoothLeaveProof::planeClear(std::size_t c2, std::size_t chunk, const Ball&
   for (const Vec3& m : {leaned, r.axis}) {
     double lowest = INFINITY, highest = -INFINITY;
     for (std::size_t i = 0; i < r.count; ++i) lowest = std::min(lowest, r.points[i].dot(m));
-    const auto& tris = outlines_[c2].triangles;
-    for (std::size_t t = chunk * kChunk; t < std::min(tris.size(), (chunk + 1) * kChunk); ++t)
-      for (std::uint32_t i : tris[t]) highest = std::max(highest, posed_[c2][i].dot(m));
+    forCorners(outlines_[c2], chunk * kChunk, kChunk, [&](std::uint32_t i) { highest = std::max(highest, posed_[c2][i].dot(m)); });
     if (highest + outlines_[c2].margin_m + slack_m_ < lowest) return true;
   }
   return false;
@@ -324,7 +322,7 @@ bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::siz
     for (std::size_t g = 0; g < b.groups.size(); ++g) {
       if (ballClear(b.groups[g], r)) continue;
       for (std::size_t k = g * kChunk; k < std::min(b.chunks.size(), (g + 1) * kChunk); ++k)
-        if (!ballClear(b.chunks[k], r) && !planeClear(c2, k, b.chunks[k], r)) return false;
+        if (!ballClear(b.chunks[k], r) && !planeClear(c2, k, r)) return false;
     }
   }
   return true;

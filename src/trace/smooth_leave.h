@@ -114,9 +114,9 @@ class SmoothLeaveProof {
   /// fails the proof beyond `workLimit`.
   bool othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const;
   bool ballClear(const Ball& b, const Reflections& r) const;
-  /// Whether chunk `chunk` of component c2 (sphere b) lies below the reflections along a
-  /// direction every one of them rises along.
-  bool planeClear(std::size_t c2, std::size_t chunk, const Ball& b, const Reflections& r) const;
+  /// Whether chunk `chunk` of component c2 lies below the reflections along a direction every one
+  /// of them rises along.
+  bool planeClear(std::size_t c2, std::size_t chunk, const Reflections& r) const;
   bool faceClear(std::size_t c2, const Reflections& r) const;
 
   const std::vector<OutlineMesh>& outlines_;
@@ -124,7 +124,7 @@ class SmoothLeaveProof {
   const std::vector<std::vector<Vec3>>& posed_;
   Vec3 dir_;  // of travel of the sunlight
   double slack_m_ = 0.0;
-  std::vector<Balls> own_;           // the spheres found here (those `fixed` did not have)
+  std::vector<Balls> own_;           // per component: the spheres found here (empty where `fixed` had them)
   std::vector<const Balls*> balls_;  // per component: in `fixed` or own_
   std::vector<ConvexFaces> faces_;
   std::vector<Bowl> bowls_;

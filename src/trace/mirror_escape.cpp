@@ -22,7 +22,7 @@ std::array<double, 4> rectangleOf(const Points& points, const Vec3& e1, const Ve
 }  // namespace
 
 std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineMesh>& outlines, const std::vector<Rigid3>& bodyFromComponent,
-                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B) {
+                                                      const std::vector<std::vector<Vec3>>& posed, const Vec3& sun_B, double launchOffset_m) {
   std::vector<std::vector<char>> escapes(outlines.size());
   std::size_t mirrors = 0, vertices = 0;
   for (std::size_t c = 0; c < outlines.size(); ++c) {
@@ -51,10 +51,17 @@ std::vector<std::vector<char>> firstReflectionsEscape(const std::vector<OutlineM
       bool clear = true;
       for (std::size_t c = 0; c < outlines.size() && clear; ++c) {
         if (c == cm && outlines[c].convex) continue;
-        const bool inFront = std::any_of(posed[c].begin(), posed[c].end(), [&](const Vec3& p) { return lit.dot(p) - litOffset > pad; });
+        // A curved shape's true surface lies within its outline's margin of the outline's
+        // vertices' hull: it may reach that much further forward and across the light.
+        const double margin = outlines[c].margin_m;
+        const bool inFront =
+            std::any_of(posed[c].begin(), posed[c].end(), [&](const Vec3& p) { return lit.dot(p) - litOffset + margin > pad; });
         if (!inFront) continue;
+        // Across the light, the reflections cast start up to a launch offset from the mirror's
+        // points (off its plane; an offset's float rounding is in pad).
         const auto r = rectangleOf(posed[c], e1, e2);
-        clear = r[1] < shadow[0] - pad || r[0] > shadow[1] + pad || r[3] < shadow[2] - pad || r[2] > shadow[3] + pad;
+        const double gap = pad + margin + launchOffset_m;
+        clear = r[1] < shadow[0] - gap || r[0] > shadow[1] + gap || r[3] < shadow[2] - gap || r[2] > shadow[3] + gap;
       }
       escapes[cm][k] = clear ? 1 : 0;
     }

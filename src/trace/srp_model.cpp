@@ -204,7 +204,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
                         32.0 * static_cast<double>(impl_->outlineEdges) < static_cast<double>(pa.size());
   const auto posed = detail::posedVertices(impl_->outlines, scene.bodyFromComponent());
   const Footprint footprint(impl_->outlines, scene.bodyFromComponent(), posed, pa, adaptive);
-  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B);
+  const auto escapes = detail::firstReflectionsEscape(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, scene.launchOffset_m());
   // (Without a bounce no reflection is followed, and neither the tracer nor refinement asks
   // whether one leaves: the smooth triangles' proofs, most of this set-up, are not made.)
   const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, settings.bounces > 0, true,
@@ -214,7 +214,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   if (settings.partials) {
     const auto& outlines = impl_->derivativeOutlines();
     derivativeEscapes = detail::DerivativeEscapes{
-        &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B)};
+        &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B, scene.launchOffset_m())};
   }
   const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave, pa, settings, execution.recordHits, execution.tallyFacets,
                           settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);

@@ -18,9 +18,11 @@
 // ray against the robust scene's: kept and the same triangle (or part), kept but different (the
 // design's flaw if any), cast again, and missed where the robust scene hits (a leak). Prints
 // figures; asserts nothing.
-//   pixsrp_bench_secondary_scene [MODEL.yaml ...] [PITCH] [--rounds N] [--margin K]
+//   pixsrp_bench_secondary_scene [MODEL.yaml ...] [PITCH] [--rounds N] [--margin K] [--shift S]
 // K: delta in launch offsets (RayScene::launchOffset_m, eight float ulps of twice the model's
-// diagonal); 0.5 unless given.
+// diagonal); 0.5 unless given. S: the grown scene's rays start S launch offsets behind their
+// origins, and a hit there within 2 S of the start is cast again as well (a surface at or behind
+// the true origin); 0 unless given.
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <omp.h>
@@ -106,7 +108,7 @@ bool clearlyInside(const TriangleMesh& mesh, std::size_t t, const Vec3& origin, 
   return true;
 }
 
-void benchModel(const std::string& path, double pitch_m, int rounds, double margin) {
+void benchModel(const std::string& path, double pitch_m, int rounds, double margin, double shift) {
   const Spacecraft craft = loadSpacecraft(path);
   const SrpModel model{Spacecraft(craft)};
   detail::RayScene robust(craft, 0);
@@ -117,7 +119,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
   const int threads = omp_get_max_threads();
   // The margin, in launch offsets (a launch offset is eight float ulps of twice the model's
   // diagonal).
-  const double delta_m = margin * robust.launchOffset_m();
+  const double delta_m = margin * robust.launchOffset_m(), shift_m = shift * robust.launchOffset_m();
   fmt::print("\nmodel: {}  pitch: {} m  directions: {}  threads: {}  margin delta: {:.3g} m\n", path, pitch_m, suns.size(), threads, delta_m);
   double tPlain = 0.0, tRobust = 0.0, tGrown = 0.0, tCheck = 0.0;
   std::uint64_t rays = 0, kept = 0, keptSame = 0, keptOther = 0, keptOtherAtZero = 0, tested = 0, recast = 0, leaks = 0, curved = 0, misses = 0;
@@ -130,8 +132,11 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
     const Spacecraft flatGrown = grown(flat, delta_m);
     const detail::RayScene fast(flatGrown, 0, nullptr, false);
     robust.setPose(poseFor(craft, sun));
+    std::vector<double> shifted_B = r_B;  // (origins moved back along the ray by shift_m)
+    for (std::size_t i = 0; i < shifted_B.size(); i += 6)
+      for (int k = 0; k < 3; ++k) shifted_B[i + k] -= shift_m * shifted_B[i + 3 + k];
     const std::vector<float> inPlain = bench::inFrame(r_B, plain.sceneOrigin_B()), inRobust = bench::inFrame(r_B, robust.sceneOrigin_B()),
-                             inFast = bench::inFrame(r_B, fast.sceneOrigin_B());
+                             inFast = bench::inFrame(shifted_B, fast.sceneOrigin_B());
     double best[3] = {1e30, 1e30, 1e30};
     for (int round = 0; round < rounds; ++round) {
       auto t0 = Clock::now();
@@ -155,7 +160,7 @@ void benchModel(const std::string& path, double pitch_m, int rounds, double marg
       const auto* mesh = std::get_if<TriangleMesh>(&flat.components[g.geomID].shape);
       if (!mesh) continue;
       const Vec3 o(r_B[6 * i], r_B[6 * i + 1], r_B[6 * i + 2]), d(r_B[6 * i + 3], r_B[6 * i + 4], r_B[6 * i + 5]);
-      stands[i] = clearlyInside(*mesh, g.primID, o, d, delta_m);
+      stands[i] = (shift_m == 0.0 || g.t > 2.0 * shift_m) && clearlyInside(*mesh, g.primID, o, d, delta_m);
       ++tested;
     }
     tCheck += seconds(t0);
@@ -203,16 +208,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> models;
   double pitch_m = 0.002;
   int rounds = 3;
-  double margin = 0.5;
+  double margin = 0.5, shift = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rounds" && i + 1 < argc) rounds = std::max(1, std::stoi(argv[++i]));
     else if (a == "--margin" && i + 1 < argc) margin = std::stod(argv[++i]);
+    else if (a == "--shift" && i + 1 < argc) shift = std::stod(argv[++i]);
     else if (a.size() > 5 && a.substr(a.size() - 5) == ".yaml") models.push_back(a);
     else pitch_m = parseLength_m(a);
   }
   if (models.empty())
     models = {std::string(PIXSRP_MODELS) + "/gnss_boxwing.yaml", std::string(PIXSRP_MODELS) + "/probe_curved.yaml",
               std::string(PIXSRP_MODELS) + "/cad_orbiter.yaml"};
-  for (const std::string& m : models) benchModel(m, pitch_m, rounds, margin);
+  for (const std::string& m : models) benchModel(m, pitch_m, rounds, margin, shift);
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -123,9 +124,9 @@ TEST(MirrorEscape, APlateJustBeyondTheReflectedLightIsNotProvenAway) {
       return craftOf({squarePlate(Vec3::Zero(), Vec3::UnitZ(), 1.0), squarePlate(centre, -along, 0.5)}, {Optics{0.9, 0.9}, Optics{0.5, 0.0}},
                      {{0, 0}, {1, 1}});
     };
-    const detail::RayScene probe(craftWithGap(0.0), 1);
     // (the reflections start launchOffset sin a across the light from the mirror's edge)
-    provenAndChecked(craftWithGap(0.5 * probe.launchOffset_m() * std::sin(a)), sun);
+    const double launchOffset_m = detail::RayScene(craftWithGap(0.0), 1).launchOffset_m();
+    provenAndChecked(craftWithGap(0.5 * launchOffset_m * std::sin(a)), sun);
     EXPECT_EQ(provenAndChecked(craftWithGap(1e-3), sun), 1u) << "sun at " << a_deg << " deg";
   }
 }

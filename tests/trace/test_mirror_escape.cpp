@@ -13,6 +13,7 @@
 
 #include "pixsrp/geometry/spacecraft_loader.h"
 
+#include "scene_cast.h"
 #include "test_util.h"
 #include "trace/embree_scene.h"
 #include "trace/mirror_escape.h"
@@ -20,23 +21,6 @@
 
 namespace pixsrp::test {
 namespace {
-
-/// Whether the ray from origin_B along dir_B strikes anything of `scene` (beyond tnear 0).
-bool strikesScene(const detail::RayScene& scene, const Vec3& origin_B, const Vec3& dir_B) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  const Vec3 o = origin_B - scene.sceneOrigin_B();
-  rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
-  rh.ray.dir_x = static_cast<float>(dir_B.x()), rh.ray.dir_y = static_cast<float>(dir_B.y()), rh.ray.dir_z = static_cast<float>(dir_B.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = INFINITY;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene.top(), &context, &rh);
-  return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-}
 
 /// The mirrors of `craft` (at rest) that firstReflectionsEscape proves for this Sun, each claim
 /// checked by casting the reflections of a triangular grid of (steps + 1)(steps + 2) / 2 points over

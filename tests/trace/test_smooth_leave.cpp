@@ -17,8 +17,10 @@
 #include "pixsrp/geometry/shape.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "lane_test_util.h"
+#include "scene_cast.h"
 #include "test_util.h"
 #include "trace/angle_below.h"
+#include "trace/embree_scene.h"
 #include "trace/outline.h"
 #include "trace/smooth_leave.h"
 
@@ -62,23 +64,36 @@ bool strikes(const Vec3& origin, const Vec3& d, const Vec3& a, const Vec3& b, co
 /// Whether sunlight (arriving along -sun) reaches triangle t of component c at the point of
 /// barycentric weights w and its first reflection there strikes any other triangle (brute force,
 /// at rest).
-bool reflectionStrikes(const std::vector<detail::OutlineMesh>& outlines, std::size_t c, std::size_t t, const std::array<double, 3>& w,
-                       const Vec3& sun) {
-  const detail::OutlineMesh& o = outlines[c];
+/// The first reflection of sunlight (arriving along -sun) at the point of barycentric weights w of
+/// triangle t of outline o, at rest, as the force kernel makes it (PathTracer::strike): the point,
+/// the triangle's lit side's own normal and the reflected direction.
+struct KernelReflection {
+  Vec3 point, litFlat, reflected;
+};
+KernelReflection kernelReflection(const detail::OutlineMesh& o, std::size_t t, const std::array<double, 3>& w, const Vec3& sun) {
   const Vec3 d = -sun;
-  const Vec3 flat = o.normals[t];
-  const double side = d.dot(flat) < 0.0 ? 1.0 : -1.0;
-  const Vec3 litFlat = side * flat;
-  Vec3 point = Vec3::Zero(), shading = Vec3::Zero();
+  const double side = d.dot(o.normals[t]) < 0.0 ? 1.0 : -1.0;
+  KernelReflection r{Vec3::Zero(), side * o.normals[t], Vec3::Zero()};
+  Vec3 shading = Vec3::Zero();
   for (std::size_t k = 0; k < 3; ++k) {
-    point += w[k] * o.vertices_m[o.triangles[t][k]];
+    r.point += w[k] * o.vertices_m[o.triangles[t][k]];
     shading += w[k] * side * o.shadingNormals[o.cornerNormalOf[t][k]];
   }
   shading.normalize();
-  // The force kernel's normal (PathTracer::strike).
+  // The force kernel's normal: the interpolated one where the light meets it from the front and
+  // its reflection leaves the triangle, else the triangle's own.
   const double cosine = d.dot(shading);
-  const Vec3 n = cosine < 0.0 && (d - 2.0 * cosine * shading).dot(litFlat) > 0.0 ? shading : litFlat;
-  const Vec3 reflected = (d - 2.0 * d.dot(n) * n).normalized();
+  const Vec3 n = cosine < 0.0 && (d - 2.0 * cosine * shading).dot(r.litFlat) > 0.0 ? shading : r.litFlat;
+  r.reflected = (d - 2.0 * d.dot(n) * n).normalized();
+  return r;
+}
+
+bool reflectionStrikes(const std::vector<detail::OutlineMesh>& outlines, std::size_t c, std::size_t t, const std::array<double, 3>& w,
+                       const Vec3& sun) {
+  const detail::OutlineMesh& o = outlines[c];
+  const KernelReflection kr = kernelReflection(o, t, w, sun);
+  const Vec3& point = kr.point;
+  const Vec3& reflected = kr.reflected;
   const auto anyStruck = [&](const Vec3& from, const Vec3& direction) {
     for (std::size_t c2 = 0; c2 < outlines.size(); ++c2)
       for (std::size_t t2 = 0; t2 < outlines[c2].triangles.size(); ++t2) {
@@ -521,6 +536,64 @@ TEST(SmoothReflections, APatchProvesWhatItsTriangleCannot) {
   bool struck = false;
   for (const auto& w : spreadOver(top)) struck = struck || reflectionStrikes(outlines, 0, facing, w, sun);
   EXPECT_TRUE(struck);
+}
+
+// A smooth tessellated sphere and a native ball (its true surface Embree user geometry), the ball
+// put beside the reflection of the light off one lit triangle's centre, from just touching that
+// ray to clear of it by half its radius, and lit again from three random directions: every
+// triangle of the sphere the proof claims is checked by brute force in the tracer's own scene, its
+// reflections cast as the tracer casts them (off the kernel's normal, launched one launch offset
+// off the triangle), where sunlight arrives.
+TEST(SmoothReflections, ProvenTrianglesMissATrueCurvedSurface) {
+  const std::vector<Optics> optics{{0.7, 0.5}};
+  Sphere big;
+  big.radius_m = 0.5;
+  const Shape bigMesh = tessellate(Shape(big), 32);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto randomUnit = [&] {
+    for (;;) {
+      const Vec3 v(u(rng), u(rng), u(rng));
+      if (v.norm() > 0.1 && v.norm() < 1.0) return Vec3(v.normalized());
+    }
+  };
+  const detail::OutlineMesh alone = detail::outlineOf(craftOf({bigMesh}, optics, {{0, 0}}).components[0], optics);
+  const std::array<double, 3> centre{1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+  std::size_t claims = 0;
+  for (int config = 0; config < 20; ++config) {
+    const Vec3 aimSun = randomUnit();
+    std::size_t t0 = 0;
+    do t0 = static_cast<std::size_t>((u(rng) + 1.0) * 0.5 * static_cast<double>(alone.triangles.size() - 1));
+    while (alone.smoothOf[t0] < 0 || (alone.outwardSign * alone.normals[t0]).dot(aimSun) < 0.3);
+    const KernelReflection aim = kernelReflection(alone, t0, centre, aimSun);
+    Sphere ball;
+    ball.radius_m = 0.05 + 0.05 * (u(rng) + 1.0);
+    const Vec3 sideways = aim.reflected.unitOrthogonal();
+    ball.center_m = aim.point + (0.6 + 0.4 * (u(rng) + 1.0)) * aim.reflected + ball.radius_m * (1.0 + 0.25 * (u(rng) + 1.0)) * sideways;
+    const Spacecraft craft = craftOf({bigMesh, ball}, optics, {{0, 0}, {0, 0}});
+    std::vector<detail::OutlineMesh> outlines;
+    for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+    const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
+    const detail::RayScene scene(craft, 1, &outlines);
+    for (int s = 0; s < 4; ++s) {
+      const Vec3 sun = s == 0 ? aimSun : randomUnit();
+      const auto leave = detail::smoothReflectionsLeave(outlines, pose, detail::posedVertices(outlines, pose), sun);
+      const detail::OutlineMesh& o = outlines[0];
+      for (std::size_t t = 0; t < o.triangles.size(); ++t) {
+        if (o.smoothOf[t] < 0 || !leave[0][t]) continue;
+        ++claims;
+        const Vec3 centroid = (o.vertices_m[o.triangles[t][0]] + o.vertices_m[o.triangles[t][1]] + o.vertices_m[o.triangles[t][2]]) / 3.0;
+        for (const auto& w : spreadOver(kCorners)) {
+          const KernelReflection kr = kernelReflection(o, t, w, sun);
+          const Vec3 start = kr.point + scene.launchOffset_m() * kr.litFlat;
+          if (strikesScene(scene, start + 1e-3 * (centroid - kr.point), sun)) continue;  // no sunlight there
+          EXPECT_FALSE(strikesScene(scene, start, kr.reflected)) << "config " << config << " triangle " << t;
+        }
+      }
+    }
+  }
+  std::printf("%zu claims checked\n", claims);
+  EXPECT_GT(claims, 0u);
 }
 
 }  // namespace

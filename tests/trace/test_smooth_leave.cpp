@@ -61,9 +61,6 @@ bool strikes(const Vec3& origin, const Vec3& d, const Vec3& a, const Vec3& b, co
   return e2.dot(q) / det > 1e-9;
 }
 
-/// Whether sunlight (arriving along -sun) reaches triangle t of component c at the point of
-/// barycentric weights w and its first reflection there strikes any other triangle (brute force,
-/// at rest).
 /// The first reflection of sunlight (arriving along -sun) at the point of barycentric weights w of
 /// triangle t of outline o, at rest, as the force kernel makes it (PathTracer::strike): the point,
 /// the triangle's lit side's own normal and the reflected direction.
@@ -88,12 +85,13 @@ KernelReflection kernelReflection(const detail::OutlineMesh& o, std::size_t t, c
   return r;
 }
 
+/// Whether sunlight (arriving along -sun) reaches triangle t of component c at the point of
+/// barycentric weights w and its first reflection there strikes any other triangle (brute force,
+/// at rest).
 bool reflectionStrikes(const std::vector<detail::OutlineMesh>& outlines, std::size_t c, std::size_t t, const std::array<double, 3>& w,
                        const Vec3& sun) {
   const detail::OutlineMesh& o = outlines[c];
   const KernelReflection kr = kernelReflection(o, t, w, sun);
-  const Vec3& point = kr.point;
-  const Vec3& reflected = kr.reflected;
   const auto anyStruck = [&](const Vec3& from, const Vec3& direction) {
     for (std::size_t c2 = 0; c2 < outlines.size(); ++c2)
       for (std::size_t t2 = 0; t2 < outlines[c2].triangles.size(); ++t2) {
@@ -106,7 +104,7 @@ bool reflectionStrikes(const std::vector<detail::OutlineMesh>& outlines, std::si
   // No reflection where no sunlight arrives (the far side of a closed mesh), judged from a point
   // nudged into the triangle, off the contour.
   const Vec3 centroid = (o.vertices_m[o.triangles[t][0]] + o.vertices_m[o.triangles[t][1]] + o.vertices_m[o.triangles[t][2]]) / 3.0;
-  return !anyStruck(point + 1e-6 * (centroid - point), sun) && anyStruck(point, reflected);
+  return !anyStruck(kr.point + 1e-6 * (centroid - kr.point), sun) && anyStruck(kr.point, kr.reflected);
 }
 
 /// Barycentric weights spread over the polygon of the given corners' weights: its corners, the

@@ -17,6 +17,8 @@ set(PIXSRP_TRACE_SOURCES
   trace/footprint.cpp
   trace/kink_rule.cpp
   trace/mirror_escape.cpp
+  trace/curved_leave.cpp
+  trace/curved_patches.cpp
   trace/smooth_leave.cpp
   trace/smooth_strikes.cpp
   trace/curved_strikes.cpp

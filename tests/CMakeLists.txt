@@ -29,6 +29,7 @@ add_executable(pixsrp_tests
   trace/test_smooth_mesh.cpp
   trace/test_smooth_leave.cpp
   trace/test_mirror_escape.cpp
+  trace/test_curved_leave.cpp
   trace/test_convex_faces.cpp
   trace/test_edge_ties.cpp
   trace/test_footprint.cpp

@@ -24,6 +24,7 @@
 #include "trace/ray_log.h"
 #include "trace/reemission.h"
 #include "trace/sample_path.h"
+#include "trace/curved_leave.h"
 #include "trace/curved_strikes.h"
 #include "trace/smooth_leave.h"
 #include "trace/smooth_strikes.h"
@@ -46,17 +47,18 @@ class PathTracer {
   /// `outlines[c]`: component c's flat facets and mirrors (OutlineMesh::facetOf, mirrorOf);
   /// `escapes[c][m]`: whether mirror m's first reflections of this direction's sunlight all leave
   /// (mirror_escape.h); `smoothEscapes.leaves(c, t)`: the same for triangle t of a smooth surface
-  /// (SmoothLeaveProof); `partials`: the model's parameters when their partials are carried
-  /// (TraceSettings::partials; path_partials.h), else null.
+  /// (SmoothLeaveProof); `curvedEscapes.leaves(c, part, front)`: the same for a face of a part of
+  /// a curved shape (CurvedLeaveProof; null: none proven); `partials`: the model's parameters
+  /// when their partials are carried (TraceSettings::partials; path_partials.h), else null.
   PathTracer(const RayScene& scene, const std::vector<Optics>& optics, const InfraredTables& infrared,
              const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<char>>& escapes,
              const SmoothLeaveProof& smoothEscapes, const PixelArray& pa,
              const TraceSettings& settings, bool recordHits, bool tallyFacets, const ParameterIndex* partials = nullptr,
-             const DerivativeEscapes* derivativeEscapes = nullptr)
+             const DerivativeEscapes* derivativeEscapes = nullptr, const CurvedLeaveProof* curvedEscapes = nullptr)
       : scene_(scene), craft_(scene.craft()), optics_(optics), infrared_(infrared), outlines_(outlines), escapes_(escapes), smoothEscapes_(smoothEscapes), pa_(pa),
         settings_(settings), recordHits_(recordHits), tallyFacets_(tallyFacets), pixelPower_W_(settings.flux_Wpm2 * pa.pixelArea_m2()),
         infraredPixelPower_W_(settings.infraredResponse ? pixelPower_W_ : 0.0), partials_(partials),
-        derivativeEscapes_(derivativeEscapes),
+        derivativeEscapes_(derivativeEscapes), curvedEscapes_(curvedEscapes),
         partialRoom_(static_cast<std::size_t>(settings.bounces) + 1) {
     for (const OutlineMesh& o : outlines) curvedOf_.push_back(o.facetOf.empty() ? 1 : 0);
     anyCurved_ = std::find(curvedOf_.begin(), curvedOf_.end(), 1) != curvedOf_.end();
@@ -570,7 +572,7 @@ class PathTracer {
       // (negative only below specular 0: a finite difference's)
       if (f.power_W == 0.0 && f.powerIR_W == 0.0) return false;
     }
-    if (!last && f.bounce == 0 && firstReflectionEscapes(hit)) {
+    if (!last && f.bounce == 0 && firstReflectionEscapes(hit, f.dir.dot(h.frontNormal_B) < 0.0)) {
       sink.escaped(f.power_W);
       return false;
     }
@@ -1109,7 +1111,7 @@ class PathTracer {
       const std::uint32_t n = reflectPowerPartials(dW.data(), 0, pixelPower_W_, optics.specular(), fresh.specularParam);
       goesOn = n > 0 && dW[0].dW != 0.0 && settings_.bounces > 0 && !derivativeReflectionEscapes(hit);
     }
-    fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit);
+    fresh.castsReflection = goesOn && settings_.bounces > 0 && !firstReflectionEscapes(hit, fresh.front);
     if (fresh.castsReflection && !smooth && !sideFrontNormal_B) fresh.flat = scene_.flatRefinement(hit.instID, hit.geomID, hit.primID, pa_.dir);
     return fresh;
   }
@@ -1217,7 +1219,7 @@ class PathTracer {
     const double specular_W = power_W * optics.specular();
     if (specular_W == 0.0) return;
     if (settings_.bounces == 0) acc.untraced(specular_W);
-    else if (firstReflectionEscapes(EmbreeHit{e.instID, e.geomID, e.primID, 0.0f})) acc.escaped(specular_W);
+    else if (firstReflectionEscapes(EmbreeHit{e.instID, e.geomID, e.primID, 0.0f}, e.front)) acc.escaped(specular_W);
   }
 
   bool derivativeReflectionEscapes(const EmbreeHit& hit) const {
@@ -1228,7 +1230,10 @@ class PathTracer {
     return m >= 0 && derivativeEscapes_->escapes[hit.geomID][static_cast<std::size_t>(m)] != 0;
   }
 
-  bool firstReflectionEscapes(const EmbreeHit& hit) const {
+  /// Whether the first reflections off the surface of `hit` all leave, its front face lit (`front`)
+  /// or its back.
+  bool firstReflectionEscapes(const EmbreeHit& hit, bool front) const {
+    if (curvedOf_[hit.geomID]) return curvedEscapes_ && curvedEscapes_->leaves(hit.geomID, hit.primID, front);
     if (smoothEscapes_.leaves(hit.geomID, hit.primID)) return true;
     const auto& mirrors = outlines_[hit.geomID].mirrorOf;
     if (mirrors.empty()) return false;
@@ -1251,6 +1256,7 @@ class PathTracer {
   double infraredPixelPower_W_;  // of the infrared response's pixel paths (TraceSettings::infraredResponse), else 0
   const ParameterIndex* partials_;
   const DerivativeEscapes* derivativeEscapes_;
+  const CurvedLeaveProof* curvedEscapes_;
   std::size_t partialRoom_;  // power-derivative entries a path can have: one per hit (its reflection, or the one the limit cuts)
   std::vector<unsigned char> curvedOf_;  // per component: a curved shape (curved())
   bool anyCurved_ = false;               // any is (Refined)

@@ -66,7 +66,6 @@ SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const st
 
 std::vector<std::optional<SmoothLeaveProof::Balls>> SmoothLeaveProof::fixedBalls(const std::vector<OutlineMesh>& outlines,
                                                                                    const std::vector<Component>& components) {
-  if (!withinWork(outlines)) return {};  // (no proof will ask for them)
   // (posedVertices with RayScene's transform of a fixed component, the identity: the same bits
   // as every pose's, -0 turned +0 included)
   const std::vector<Rigid3> identity(outlines.size(), Rigid3::Identity());

@@ -47,8 +47,8 @@ class SmoothLeaveProof {
   /// meshes with smooth surfaces x components) within kMirrorEscapeWork.
   static bool withinWork(const std::vector<OutlineMesh>& outlines);
   /// ballsOf for each component fixed to the body (articulation < 0; bodyFromComponent the
-  /// identity, so its posed vertices are the same for every pose), once for a model: none (empty)
-  /// where no proof is made (withinWork false).
+  /// identity, so its posed vertices are the same for every pose), once for a model (for these
+  /// proofs and the curved shapes', curved_leave.h).
   static std::vector<std::optional<Balls>> fixedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<Component>& components);
 
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves

@@ -13,6 +13,7 @@
 
 #include "trace/accumulator.h"
 #include "trace/block_tracer.h"
+#include "trace/curved_leave.h"
 #include "trace/embree_scene.h"
 #include "trace/emitted_parts.h"
 #include "trace/footprint.h"
@@ -50,9 +51,10 @@ struct SrpModel::Impl {
       const auto smooth = std::count_if(o.edges.begin(), o.edges.end(), [](const auto& e) { return e.smooth; });
       outlineEdges += static_cast<std::size_t>(4.0 * std::sqrt(static_cast<double>(smooth)));
     }
-    fixedLeaveBalls = detail::SmoothLeaveProof::fixedBalls(outlines, craft.components);
+    fixedBalls = detail::SmoothLeaveProof::fixedBalls(outlines, craft.components);
     all.push_back(std::make_unique<RayScene>(craft, threads, &outlines));
     idle.push_back(all.back().get());
+    curvedPatches = detail::CurvedLeaveProof::patchesFor(*all.back());
   }
 
   /// A scene no other call is posing, for the length of one compute(): an idle one of the pool,
@@ -98,9 +100,11 @@ struct SrpModel::Impl {
   ParameterIndex parameterIndex;
   std::vector<detail::OutlineMesh> outlines;
   std::size_t outlineEdges = 0;
-  /// The smooth triangles' escape proofs' spheres of the components fixed to the body, the same
-  /// for every direction: found once here, not again for each.
-  std::vector<std::optional<detail::SmoothLeaveProof::Balls>> fixedLeaveBalls;
+  /// The spheres of the components fixed to the body, the same for every direction, for the
+  /// escape proofs of smooth triangles and curved shapes: found once here, not again for each.
+  std::vector<std::optional<detail::SmoothLeaveProof::Balls>> fixedBalls;
+  /// The patches of the curved shapes fixed to the body, for their escape proofs.
+  detail::CurvedLeaveProof::Patches curvedPatches;
 
   /// With partials: the outlines with every flat facet taken as a mirror, for the first
   /// reflections of zero power that carry only a derivative (their escape test); their geometry
@@ -208,8 +212,9 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
   // (Without a bounce no reflection is followed, and neither the tracer nor refinement asks
   // whether one leaves: the smooth triangles' proofs, most of this set-up, are not made.)
   const detail::SmoothLeaveProof smoothLeave(impl_->outlines, scene.bodyFromComponent(), posed, sun_B, settings.bounces > 0, true,
-                                             &impl_->fixedLeaveBalls);
+                                             &impl_->fixedBalls);
   const detail::SmoothSurfaces smooth{impl_->outlines, posed, smoothLeave};
+  const detail::CurvedLeaveProof curvedLeave(scene, impl_->outlines, posed, impl_->fixedBalls, impl_->curvedPatches, sun_B, settings.bounces > 0);
   std::optional<detail::DerivativeEscapes> derivativeEscapes;
   if (settings.partials) {
     const auto& outlines = impl_->derivativeOutlines();
@@ -217,7 +222,7 @@ SrpResult SrpModel::compute(const Vec3& sun_B, const Vec3& articulationSun_B, co
         &outlines, detail::firstReflectionsEscape(outlines, scene.bodyFromComponent(), posed, sun_B, scene.launchOffset_m())};
   }
   const PathTracer tracer(scene, impl_->optics, impl_->infrared, impl_->outlines, escapes, smoothLeave, pa, settings, execution.recordHits, execution.tallyFacets,
-                          settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr);
+                          settings.partials ? &impl_->parameterIndex : nullptr, derivativeEscapes ? &*derivativeEscapes : nullptr, &curvedLeave);
   const std::size_t nParameters = settings.partials ? impl_->parameters.size() : 0;
   const double torqueScale_m = scene.posedBounds().diagonal().norm();
 

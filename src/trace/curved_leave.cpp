@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "geometry/shapes/axial_quadric.h"
+#include "trace/angle_below.h"
 #include "pixsrp/geometry/shapes/disc.h"
 
 namespace pixsrp::detail {
@@ -126,13 +127,10 @@ CurvedLeaveProof::CurvedLeaveProof(const RayScene& scene, const std::vector<Outl
 bool CurvedLeaveProof::ballClear(const SmoothLeaveProof::Ball& b, const Fan& fan) const {
   // A ray from a point of the fan's sphere meets b only if the parallel ray from its centre meets
   // b widened by the fan's radius: within asin(reach / distance) of the direction to b's centre.
-  // (with the angle past spread + asin(s), s = reach / distance, below half a turn: its cosine
-  // below cos(spread) sqrt(1 - s^2) - sin(spread) s)
   const Vec3 v = b.centre_B - fan.centre_m;
   const double distance = v.norm(), reach = b.radius_m + fan.radius_m;
   if (!(distance > reach)) return false;
-  const double s = reach / distance;
-  return v.dot(fan.axis) < distance * (fan.cosSpread * std::sqrt(1.0 - s * s) - fan.sinSpread * s);
+  return angleBeyondReach(v / distance, fan.axis, fan.spread, fan.cosSpread, fan.sinSpread, reach / distance, 0.0);
 }
 
 bool CurvedLeaveProof::othersClear(std::size_t c, const Fan& fan) const {

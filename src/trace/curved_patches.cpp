@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/shapes/axial_quadric.h"
+#include "trace/angle_below.h"
 #include "pixsrp/geometry/shapes/disc.h"
 
 namespace pixsrp::detail {
@@ -13,8 +14,6 @@ namespace pixsrp::detail {
 namespace {
 
 constexpr int kGrid = kPatchGrid;
-
-double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 /// The patch whose grid point (i, j) is at(i, j), with front normal normalAt(i, j).
 template <class At, class NormalAt>
@@ -32,9 +31,9 @@ CurvedPatch patchFrom(At&& at, NormalAt&& normalAt) {
   for (int i = 0; i < kGrid; ++i)
     for (int j = 0; j < kGrid; ++j) {
       far = std::max(far, (p[i][j] - centre).norm());
-      spread = std::max(spread, angleBetween(n[i][j], mean));
-      if (i + 1 < kGrid) step = std::max(step, (p[i + 1][j] - p[i][j]).norm()), turn = std::max(turn, angleBetween(n[i + 1][j], n[i][j]));
-      if (j + 1 < kGrid) step = std::max(step, (p[i][j + 1] - p[i][j]).norm()), turn = std::max(turn, angleBetween(n[i][j + 1], n[i][j]));
+      spread = std::max(spread, angle(n[i][j], mean));
+      if (i + 1 < kGrid) step = std::max(step, (p[i + 1][j] - p[i][j]).norm()), turn = std::max(turn, angle(n[i + 1][j], n[i][j]));
+      if (j + 1 < kGrid) step = std::max(step, (p[i][j + 1] - p[i][j]).norm()), turn = std::max(turn, angle(n[i][j + 1], n[i][j]));
     }
   const double cone = std::min(spread + turn, 0.5 * std::numbers::pi);
   CurvedPatch patch{centre, far + step, mean, cone, std::cos(cone), std::sin(cone), {}, step};

@@ -10,13 +10,14 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/shapes/axial_quadric.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "pixsrp/sun.h"
 
-#include "scene_cast.h"
+#include "escape_checks.h"
 #include "test_util.h"
 #include "trace/curved_leave.h"
 #include "trace/embree_scene.h"
@@ -30,11 +31,9 @@ struct Model {
   std::vector<detail::OutlineMesh> outlines;
 };
 
-Model modelOf(const std::string& name) {
-  Model m{loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + name + ".yaml"), {}};
-  std::vector<Optics> optics;
-  for (const auto& mat : m.craft.materials) optics.push_back(mat.optics);
-  for (const auto& c : m.craft.components) m.outlines.push_back(detail::outlineOf(c, optics));
+Model modelOf(Spacecraft craft) {
+  Model m{std::move(craft), {}};
+  m.outlines = outlinesOf(m.craft);
   return m;
 }
 
@@ -91,23 +90,13 @@ Claims provenAndChecked(const Model& m, const detail::RayScene& scene, const Vec
   return claims;
 }
 
-/// Sun directions spread over the sphere (a Fibonacci lattice).
-std::vector<Vec3> suns(int count) {
-  std::vector<Vec3> out;
-  for (int i = 0; i < count; ++i) {
-    const double z = 1.0 - (2.0 * i + 1.0) / count, r = std::sqrt(1.0 - z * z), phi = 2.39996322972865332 * i;
-    out.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
-  }
-  return out;
-}
-
 // Every face proven on the bundled models with curved shapes, over 40 Suns, leaves by brute force.
 TEST(CurvedLeave, TheFacesProvenOnTheBundledModelsLeave) {
   for (const char* name : {"probe_curved", "gnss_boxwing", "explorer12", "contour_cylinder"}) {
-    const Model m = modelOf(name);
+    const Model m = modelOf(loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + name + ".yaml"));
     const detail::RayScene scene(m.craft, 1, &m.outlines);
     Claims all;
-    for (const Vec3& sun : suns(40)) {
+    for (const Vec3& sun : fibonacciSuns(40)) {
       const Claims c = provenAndChecked(m, scene, sun, 40);
       all.faces += c.faces, all.proven += c.proven, all.rays += c.rays;
     }
@@ -131,9 +120,7 @@ TEST(CurvedLeave, AShallowDishIsProvenByItsRimADeepOneIsNot) {
     dish.rimCenter_m = Vec3(0.0, 0.0, depth);
     dish.radius_m = 1.0;
     dish.facing = Facing::Inward;
-    Model m{craftOf({dish}, {Optics{0.9, 0.9}}, {{0, 0}}), {}};
-    std::vector<Optics> optics{Optics{0.9, 0.9}};
-    for (const auto& c : m.craft.components) m.outlines.push_back(detail::outlineOf(c, optics));
+    const Model m = modelOf(craftOf({dish}, {Optics{0.9, 0.9}}, {{0, 0}}));
     const detail::RayScene scene(m.craft, 1, &m.outlines);
     const Vec3 sun = Vec3(0.03, 0.02, 1.0).normalized();
     const Claims c = provenAndChecked(m, scene, sun);

@@ -13,7 +13,7 @@
 
 #include "pixsrp/geometry/spacecraft_loader.h"
 
-#include "scene_cast.h"
+#include "escape_checks.h"
 #include "test_util.h"
 #include "trace/embree_scene.h"
 #include "trace/mirror_escape.h"
@@ -26,10 +26,7 @@ namespace {
 /// checked by casting the reflections of a triangular grid of (steps + 1)(steps + 2) / 2 points over
 /// each of its triangles, edges and corners included, where sunlight arrives.
 std::size_t provenAndChecked(const Spacecraft& craft, const Vec3& sun_B, int steps = 40) {
-  std::vector<Optics> optics;
-  for (const auto& m : craft.materials) optics.push_back(m.optics);
-  std::vector<detail::OutlineMesh> outlines;
-  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
+  const auto outlines = outlinesOf(craft);
   const std::vector<Rigid3> pose(outlines.size(), Rigid3::Identity());
   const detail::RayScene scene(craft, 1, &outlines);
   const auto escapes = detail::firstReflectionsEscape(outlines, pose, detail::posedVertices(outlines, pose), sun_B, scene.launchOffset_m());
@@ -122,10 +119,7 @@ TEST(MirrorEscape, TheMirrorsProvenOnTheBundledModelsLeave) {
     const Spacecraft craft = loadSpacecraft(std::string(PIXSRP_MODELS) + "/" + name + ".yaml");
     std::size_t proven = 0;
     constexpr int kSuns = 40;
-    for (int i = 0; i < kSuns; ++i) {
-      const double z = 1.0 - (2.0 * i + 1.0) / kSuns, r = std::sqrt(1.0 - z * z), phi = 2.39996322972865332 * i;
-      proven += provenAndChecked(craft, Vec3(r * std::cos(phi), r * std::sin(phi), z), 12);
-    }
+    for (const Vec3& sun : fibonacciSuns(kSuns)) proven += provenAndChecked(craft, sun, 12);
     std::printf("%s: %zu mirrors proven over %d Suns\n", name, proven, kSuns);
     EXPECT_GT(proven, 0u) << name;
   }

@@ -17,7 +17,7 @@
 #include "pixsrp/geometry/shape.h"
 #include "pixsrp/geometry/spacecraft_loader.h"
 #include "lane_test_util.h"
-#include "scene_cast.h"
+#include "escape_checks.h"
 #include "test_util.h"
 #include "trace/angle_below.h"
 #include "trace/embree_scene.h"
@@ -29,22 +29,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+using test::outlinesOf;  // (a loaded spacecraft's, escape_checks.h; beside the one below)
+
 /// The outlines of a spacecraft of `shapes` (all of one material), at rest (B = each frame).
 std::vector<detail::OutlineMesh> outlinesOf(const std::vector<Shape>& shapes) {
   const std::vector<Optics> optics{{0.7, 0.5}};
-  const Spacecraft craft = craftOf(shapes, optics, std::vector<std::pair<int, int>>(shapes.size(), {0, 0}));
-  std::vector<detail::OutlineMesh> outlines;
-  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
-  return outlines;
-}
-
-/// The outlines of a loaded spacecraft, at rest.
-std::vector<detail::OutlineMesh> outlinesOf(const Spacecraft& craft) {
-  std::vector<Optics> optics;
-  for (const auto& m : craft.materials) optics.push_back(m.optics);
-  std::vector<detail::OutlineMesh> outlines;
-  for (const auto& c : craft.components) outlines.push_back(detail::outlineOf(c, optics));
-  return outlines;
+  return outlinesOf(craftOf(shapes, optics, std::vector<std::pair<int, int>>(shapes.size(), {0, 0})));
 }
 
 /// Whether the ray from `origin` along `d` strikes triangle (a, b, c) beyond 1e-9 m.

@@ -36,9 +36,12 @@ CurvedPatch patchFrom(At&& at, NormalAt&& normalAt) {
       if (j + 1 < kGrid) step = std::max(step, (p[i][j + 1] - p[i][j]).norm()), turn = std::max(turn, angle(n[i][j + 1], n[i][j]));
     }
   const double cone = std::min(spread + turn, 0.5 * std::numbers::pi);
-  CurvedPatch patch{centre, far + step, mean, cone, std::cos(cone), std::sin(cone), {}, step};
+  CurvedPatch patch{centre, far + step, mean, cone, std::cos(cone), std::sin(cone), {}, step, {}};
   for (int i = 0; i < kGrid; ++i)
-    for (int j = 0; j < kGrid; ++j) patch.points_m[static_cast<std::size_t>(i * kGrid + j)] = p[i][j];
+    for (int j = 0; j < kGrid; ++j) {
+      patch.points_m[static_cast<std::size_t>(i * kGrid + j)] = p[i][j];
+      patch.box_m.extend(p[i][j]);
+    }
   return patch;
 }
 

@@ -25,6 +25,7 @@ struct CurvedPatch {
   double cosSpread, sinSpread;
   std::array<Vec3, kPatchGrid * kPatchGrid> points_m;  // its grid, on the true surface
   double step_m;      // the largest step between neighbouring grid points: every point of the patch is that near one
+  Bounds3 box_m;      // of the grid's points
 };
 
 /// Angles and heights (or radii) a side (a disc) is cut into.

@@ -9,8 +9,6 @@ namespace pixsrp::detail {
 
 namespace {
 
-/// Triangles per chunk of a component tested at once, and chunks per group.
-constexpr std::size_t kChunk = 8;
 /// Most groups of chunks looked at for one direction's triangles; beyond, those left are not
 /// proven. A patch has a budget of its own (it is proven only where its triangle was not).
 constexpr std::size_t kChunkWork = 1'000'000;
@@ -45,22 +43,26 @@ SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const st
     balls.whole = {Vec3::Zero(), INFINITY};
     return balls;
   }
-  // (a box, then the greatest distance from its centre, over the vertices `eachVertex` visits)
-  const auto ballOf = [&](auto&& eachVertex) {
+  // (a box, then the greatest distance from its centre, over the vertices `eachVertex` visits;
+  // the box, widened by the margin, into `widened` where asked for)
+  const auto ballOf = [&](auto&& eachVertex, Bounds3* widened = nullptr) {
     Bounds3 box;
     eachVertex([&](std::uint32_t i) { box.extend(posed_B[i]); });
     // The outline of a curved shape lies within margin_m of its surface.
     Ball b{box.center(), o.margin_m};
     eachVertex([&](std::uint32_t i) { b.radius_m = std::max(b.radius_m, (posed_B[i] - b.centre_B).norm() + o.margin_m); });
+    if (widened) *widened = {box.lo - Vec3::Constant(o.margin_m), box.hi + Vec3::Constant(o.margin_m)};
     return b;
   };
-  balls.whole = ballOf([&](auto&& f) {
-    for (std::uint32_t i = 0; i < posed_B.size(); ++i) f(i);
-  });
+  balls.whole = ballOf(
+      [&](auto&& f) {
+        for (std::uint32_t i = 0; i < posed_B.size(); ++i) f(i);
+      },
+      &balls.wholeBox);
   const auto corners = [&o](std::size_t t0, std::size_t count) { return [&o, t0, count](auto&& f) { forCorners(o, t0, count, f); }; };
   const std::size_t count = o.triangles.size();
   for (std::size_t t0 = 0; t0 < count; t0 += kChunk) balls.chunks.push_back(ballOf(corners(t0, kChunk)));
-  for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) balls.groups.push_back(ballOf(corners(t0, kChunk * kChunk)));
+  for (std::size_t t0 = 0; t0 < count; t0 += kChunk * kChunk) balls.groups.push_back(ballOf(corners(t0, kChunk * kChunk), &balls.groupBoxes.emplace_back()));
   return balls;
 }
 

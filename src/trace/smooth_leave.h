@@ -39,7 +39,12 @@ class SmoothLeaveProof {
   struct Balls {
     Ball whole;
     std::vector<Ball> chunks, groups;
+    /// The boxes of the whole's and each group's vertices, widened by the outline's margin.
+    Bounds3 wholeBox;
+    std::vector<Bounds3> groupBoxes;
   };
+  /// Triangles a chunk, and chunks a group (group g: chunks g kChunk ..).
+  static constexpr std::size_t kChunk = 8;
   /// The spheres of outline `o` with its vertices at `posed_B` (B): an infinite `whole`, and no
   /// chunks, for an outline without vertices (nothing is proven near it).
   static Balls ballsOf(const OutlineMesh& o, const std::vector<Vec3>& posed_B);

@@ -90,6 +90,14 @@ Claims provenAndChecked(const Model& m, const detail::RayScene& scene, const Vec
   return claims;
 }
 
+/// Whether the proof for this Sun proves face `front` of part `part` of component c.
+bool proves(const Model& m, const detail::RayScene& scene, const Vec3& sun_B, std::size_t c, std::size_t part, bool front) {
+  const auto posed = detail::posedVertices(m.outlines, scene.bodyFromComponent());
+  const auto fixed = detail::SmoothLeaveProof::fixedBalls(m.outlines, m.craft.components);
+  const auto patches = detail::CurvedLeaveProof::patchesFor(scene);
+  return detail::CurvedLeaveProof(scene, m.outlines, posed, fixed, patches, sun_B).leaves(c, part, front);
+}
+
 // Every face proven on the bundled models with curved shapes, over 40 Suns, leaves by brute force.
 TEST(CurvedLeave, TheFacesProvenOnTheBundledModelsLeave) {
   for (const char* name : {"probe_curved", "gnss_boxwing", "explorer12", "contour_cylinder"}) {
@@ -101,12 +109,59 @@ TEST(CurvedLeave, TheFacesProvenOnTheBundledModelsLeave) {
       all.faces += c.faces, all.proven += c.proven, all.rays += c.rays;
     }
     std::printf("%s: %zu of %zu faces proven over 40 Suns, %zu of their reflections cast\n", name, all.proven, all.faces, all.rays);
-    // (On the probe and the box-wing only unlit faces are proven: every lit one has a patch whose
-    // reflections may reach another part, or, the dish's inside, cross its rim's plane outside.)
-    if (std::string(name) == "explorer12" || std::string(name) == "contour_cylinder") {
+    // (Lit faces are proven on each but the box-wing, whose one curved shape, the L-band antenna,
+    // reflects nothing specularly: there is nothing to spare. On the probe, the bus's side for
+    // some Suns above it.)
+    if (std::string(name) != "gnss_boxwing") {
       EXPECT_GT(all.rays, 0u) << name;
     }
   }
+}
+
+// The outer face of a cylinder's side, lit from above, past three things its fans' cones reach but
+// its reflections cannot: a wide plate just above it (beyond a plane that every reflection, going
+// down along the axis at the sunlight's own rate, leaves), a ball below it within its radius (no
+// reflection off the outside of a cylinder comes nearer its axis), and a ball beside it (every
+// reflection falls at one slope, and is below it by the time it gets there). Each proven, and each
+// claim holding by brute force; lit from below, the side under the plate is not proven, and brute
+// force finds reflections that strike the plate.
+TEST(CurvedLeave, ACylindersSideIsProvenPastWhatItsReflectionsCannotReach) {
+  Cylinder side;
+  side.base_m = Vec3(0.0, 0.0, -0.5);
+  side.top_m = Vec3(0.0, 0.0, 0.5);
+  side.radius_m = 0.5;
+  Disc plate;
+  plate.center_m = Vec3(0.0, 0.0, 0.6);
+  plate.radius_m = 1.5;
+  Sphere below, beside;
+  below.center_m = Vec3(0.0, 0.0, -0.95);
+  below.radius_m = 0.45;
+  beside.center_m = Vec3(2.0, 0.0, 0.0);
+  beside.radius_m = 0.3;
+  const auto sunAt = [](double elevationDeg) {
+    const double e = elevationDeg * std::numbers::pi / 180.0;
+    return Vec3(std::cos(e), 0.01, std::sin(e)).normalized();
+  };
+  const std::vector<std::pair<Shape, double>> cases{{plate, 45.0}, {below, 70.0}, {beside, 45.0}};
+  for (const auto& [other, elevation] : cases) {
+    const Model m = modelOf(craftOf({side, other}, {Optics{0.9, 0.9}}, {{0, 0}, {0, 0}}));
+    const detail::RayScene scene(m.craft, 1, &m.outlines);
+    const Vec3 sun = sunAt(elevation);
+    EXPECT_TRUE(proves(m, scene, sun, 0, 0, true)) << "blocker " << other.index() << ", elevation " << elevation;
+    const Claims c = provenAndChecked(m, scene, sun);
+    EXPECT_GT(c.rays, 1000u);
+  }
+  const Model m = modelOf(craftOf({side, plate}, {Optics{0.9, 0.9}}, {{0, 0}, {0, 0}}));
+  const detail::RayScene scene(m.craft, 1, &m.outlines);
+  const Vec3 sun = sunAt(-45.0), d = -sun;
+  EXPECT_FALSE(proves(m, scene, sun, 0, 0, true));
+  std::size_t struck = 0;
+  for (int i = 0; i <= 40; ++i) {
+    const Vec3 p(0.5, 0.0, -0.5 + i / 40.0);  // (the side's line facing the Sun)
+    const Vec3 n = Vec3::UnitX();
+    struck += strikesScene(scene, p + scene.launchOffset_m() * n, (d - 2.0 * d.dot(n) * n).normalized()) ? 1 : 0;
+  }
+  EXPECT_GT(struck, 0u) << "lit from below, the side sends none onto the plate";
 }
 
 // A lone dish lit nearly along its axis sends each reflection off its inside close by its focus.

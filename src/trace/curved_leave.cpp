@@ -69,20 +69,9 @@ CurvedLeaveProof::CurvedLeaveProof(const RayScene& scene, const std::vector<Outl
   leave_.resize(components.size());
   const bool any = std::any_of(patches.begin(), patches.end(), [](const auto& p) { return !p.empty(); });
   if (!reflectionsFollowed || !any) return;
-  own_.resize(outlines.size());  // (balls_ points into it: never resized again)
-  balls_.resize(outlines.size());
-  double size_m = 0.0;
-  for (std::size_t c = 0; c < outlines.size(); ++c) {
-    if (c < fixed.size() && fixed[c]) {
-      balls_[c] = &*fixed[c];
-    } else {
-      own_[c] = SmoothLeaveProof::ballsOf(outlines[c], posed[c]);
-      balls_[c] = &own_[c];
-    }
-    if (!posed[c].empty()) size_m = std::max(size_m, balls_[c]->whole.centre_B.norm() + balls_[c]->whole.radius_m);
-  }
+  balls_ = SmoothLeaveProof::PosedBalls(outlines, posed, &fixed);
   // Slack: above Embree's float error at the model's size; the launch offset is added to it.
-  slack_m_ = 1e-5 * (size_m + 1e-9);
+  slack_m_ = 1e-5 * (balls_.size_m() + 1e-9);
   const double start_m = scene.launchOffset_m() + slack_m_;
   const Vec3 sun = sun_B.normalized(), d = -sun;
   for (std::size_t c = 0; c < patches.size(); ++c) {
@@ -90,7 +79,7 @@ CurvedLeaveProof::CurvedLeaveProof(const RayScene& scene, const std::vector<Outl
     const Shape& shape = components[c].shape;
     const bool loneDisc = std::holds_alternative<Disc>(shape);
     const bool dish = std::holds_alternative<Paraboloid>(shape);
-    const Vec3 inside = balls_[c]->whole.centre_B;  // (the middle of the convex solid the shape bounds)
+    const Vec3 inside = balls_[c].whole.centre_B;  // (the middle of the convex solid the shape bounds)
     const auto& parts = scene.parts(static_cast<unsigned>(c));
     leave_[c].assign(parts.size(), {0, 0});
     for (std::size_t k = 0; k < parts.size(); ++k)
@@ -255,7 +244,7 @@ bool CurvedLeaveProof::othersClear(std::size_t c, const Fan& fan) const {
   constexpr std::size_t kChunk = SmoothLeaveProof::kChunk;
   for (std::size_t c2 = 0; c2 < balls_.size(); ++c2) {
     if (c2 == c) continue;
-    const SmoothLeaveProof::Balls& b = *balls_[c2];
+    const SmoothLeaveProof::Balls& b = balls_[c2];
     if (partClear(b.whole, nullptr, 0, b.wholeBox, fan)) continue;
     if (b.groups.empty()) return false;
     for (std::size_t g = 0; g < b.groups.size(); ++g) {

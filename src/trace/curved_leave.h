@@ -94,8 +94,7 @@ class CurvedLeaveProof {
   /// triangles (partClear).
   bool othersClear(std::size_t c, const Fan& fan) const;
 
-  std::vector<const SmoothLeaveProof::Balls*> balls_;  // per component
-  std::vector<SmoothLeaveProof::Balls> own_;           // those found here
+  SmoothLeaveProof::PosedBalls balls_;
   double slack_m_ = 0.0;
 
   std::vector<std::vector<std::array<char, 2>>> leave_;  // [component][part][front, back]

@@ -66,6 +66,20 @@ SmoothLeaveProof::Balls SmoothLeaveProof::ballsOf(const OutlineMesh& o, const st
   return balls;
 }
 
+SmoothLeaveProof::PosedBalls::PosedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<Vec3>>& posed,
+                                         const std::vector<std::optional<Balls>>* fixed)
+    : own_(outlines.size()), of_(outlines.size()) {  // (of_ points into own_: never resized again)
+  for (std::size_t c = 0; c < outlines.size(); ++c) {
+    if (fixed && c < fixed->size() && (*fixed)[c]) {
+      of_[c] = &*(*fixed)[c];
+    } else {
+      own_[c] = ballsOf(outlines[c], posed[c]);
+      of_[c] = &own_[c];
+    }
+    if (!posed[c].empty()) size_m_ = std::max(size_m_, of_[c]->whole.centre_B.norm() + of_[c]->whole.radius_m);
+  }
+}
+
 std::vector<std::optional<SmoothLeaveProof::Balls>> SmoothLeaveProof::fixedBalls(const std::vector<OutlineMesh>& outlines,
                                                                                    const std::vector<Component>& components) {
   // (posedVertices with RayScene's transform of a fixed component, the identity: the same bits
@@ -86,18 +100,8 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   if (!reflectionsFollowed || !withinWork(outlines)) return;  // none proven
   // Each component's spheres (ballsOf): those of a component fixed to the body as the model found
   // them once, the others' from this pose.
-  own_.resize(outlines.size());  // (balls_ points into it: never resized again)
-  balls_.resize(outlines.size());
-  double size_m = 0.0;
-  for (std::size_t c = 0; c < outlines.size(); ++c) {
-    if (fixed && c < fixed->size() && (*fixed)[c]) {
-      balls_[c] = &*(*fixed)[c];
-    } else {
-      own_[c] = ballsOf(outlines[c], posed[c]);
-      balls_[c] = &own_[c];
-    }
-    if (!posed[c].empty()) size_m = std::max(size_m, balls_[c]->whole.centre_B.norm() + balls_[c]->whole.radius_m);
-  }
+  balls_ = PosedBalls(outlines, posed, fixed);
+  const double size_m = balls_.size_m();
   // Slack on the plane tests: above the offset a reflected ray is launched at, and rounding.
   slack_m_ = 1e-5 * (size_m + 1e-9);
   // The outward face planes of each closed convex component, in B: normal and offset (slack in);
@@ -135,11 +139,11 @@ SmoothLeaveProof::SmoothLeaveProof(const std::vector<OutlineMesh>& outlines, con
   // closed mesh, what lies in shadow). Otherwise every triangle is proven now, in order, the work
   // counted over them all.
   std::size_t groupsAll = 0;
-  for (const Balls* b : balls_) groupsAll += b->groups.size();
+  for (std::size_t c = 0; c < balls_.size(); ++c) groupsAll += balls_[c].groups.size();
   double workMost = 0.0;  // (each smooth triangle looking at every other component's every group)
   for (std::size_t c = 0; c < outlines.size(); ++c)
     workMost += static_cast<double>(std::count_if(outlines[c].smoothOf.begin(), outlines[c].smoothOf.end(), [](auto s) { return s >= 0; })) *
-                static_cast<double>(groupsAll - balls_[c]->groups.size());
+                static_cast<double>(groupsAll - balls_[c].groups.size());
   const bool limitOut = workMost <= static_cast<double>(kChunkWork);
   for (std::size_t c = 0; c < outlines.size(); ++c)
     if (!outlines[c].smoothOf.empty()) leave_[c] = std::vector<std::atomic<std::uint8_t>>(outlines[c].triangles.size());
@@ -289,7 +293,7 @@ bool SmoothLeaveProof::ballClear(const Ball& b, const Reflections& r) const {
 }
 
 bool SmoothLeaveProof::planeClear(std::size_t c2, std::size_t chunk, const Reflections& r) const {
-  const Ball& b = balls_[c2]->chunks[chunk];
+  const Ball& b = balls_[c2].chunks[chunk];
   // A plane separates them: every reflected direction d has d . m > 0, and every vertex of the
   // chunk lies below the patch's lowest corner along m. m leans from the axis away from the chunk
   // as far as the cone allows.
@@ -316,7 +320,7 @@ bool SmoothLeaveProof::faceClear(std::size_t c2, const Reflections& r) const {
 
 bool SmoothLeaveProof::othersClear(std::size_t c, const Reflections& r, std::size_t& work, std::size_t workLimit) const {
   for (std::size_t c2 = 0; c2 < outlines_.size(); ++c2) {
-    const Balls& b = *balls_[c2];
+    const Balls& b = balls_[c2];
     if (c2 == c || ballClear(b.whole, r) || faceClear(c2, r)) continue;
     work += b.groups.size();
     if (work > workLimit) return false;

@@ -55,6 +55,29 @@ class SmoothLeaveProof {
   /// identity, so its posed vertices are the same for every pose), once for a model (for these
   /// proofs and the curved shapes', curved_leave.h).
   static std::vector<std::optional<Balls>> fixedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<Component>& components);
+  /// Each component's spheres for one pose: a component's in `fixed` (fixedBalls, or null) where it
+  /// has them, the others' found from `posed` (the outlines' vertices in B); and the model's size
+  /// from them. Moved, not copied (it points into what it found).
+  class PosedBalls {
+   public:
+    PosedBalls() = default;
+    PosedBalls(const std::vector<OutlineMesh>& outlines, const std::vector<std::vector<Vec3>>& posed,
+               const std::vector<std::optional<Balls>>* fixed);
+    PosedBalls(const PosedBalls&) = delete;
+    PosedBalls& operator=(const PosedBalls&) = delete;
+    PosedBalls(PosedBalls&&) = default;
+    PosedBalls& operator=(PosedBalls&&) = default;
+
+    const Balls& operator[](std::size_t c) const { return *of_[c]; }
+    std::size_t size() const { return of_.size(); }
+    /// The farthest reach from B's origin of a sphere of a component with vertices, m.
+    double size_m() const { return size_m_; }
+
+   private:
+    std::vector<Balls> own_;           // per component: the spheres found here (empty where `fixed` had them)
+    std::vector<const Balls*> of_;     // per component: in `fixed` or own_
+    double size_m_ = 0.0;
+  };
 
   /// `posed`: the outlines' vertices in B (posedVertices); sunlight arrives along -sun_B. Proves
   /// each smooth triangle once, unless (smooth triangles x components) exceeds kMirrorEscapeWork
@@ -129,8 +152,7 @@ class SmoothLeaveProof {
   const std::vector<std::vector<Vec3>>& posed_;
   Vec3 dir_;  // of travel of the sunlight
   double slack_m_ = 0.0;
-  std::vector<Balls> own_;           // per component: the spheres found here (empty where `fixed` had them)
-  std::vector<const Balls*> balls_;  // per component: in `fixed` or own_
+  PosedBalls balls_;
   std::vector<ConvexFaces> faces_;
   std::vector<Bowl> bowls_;
   static constexpr std::uint8_t kUnknown = 0, kNo = 1, kYes = 2;

@@ -18,6 +18,9 @@ constexpr double kLeastRise = 0.01;
 /// Least angle, radians, by which every reflected direction climbs away from a separating plane.
 constexpr double kGraze = 1e-3;
 
+/// v's part across the unit axis a.
+Vec3 across(const Vec3& v, const Vec3& a) { return v - v.dot(a) * a; }
+
 /// Whether every reflection off patch `p` of the inner face of paraboloid side `q` (c1 > 0, its
 /// rim at its greatest height H = zMax, of radius R) whose directions are within `spread` of
 /// `axis` leaves it: each crosses the rim's plane inside the rim. A ray leaving a point of the
@@ -38,7 +41,7 @@ bool crossesInsideRim(const AxialQuadric& q, const CurvedPatch& p, double near_m
   for (const Vec3& point : p.points_m) {
     const Vec3 r = point - q.origin;
     const double w = height - r.dot(q.axis);
-    const Vec3 rho = r - r.dot(q.axis) * q.axis;
+    const Vec3 rho = across(r, q.axis);
     gMost = std::max(gMost, 2.0 * rho.dot(slope) + w * slope.squaredNorm() - q.c1);
     wMost = std::max(wMost, std::abs(w));
   }
@@ -138,11 +141,11 @@ void CurvedLeaveProof::findStarts(const Fan& fan) {
   fan.startsFound = true;
   const Vec3& a = fan.cylinder->axis;
   Vec3 centre = Vec3::Zero();
-  for (const Vec3& point : fan.patch->points_m) centre += point - point.dot(a) * a;
+  for (const Vec3& point : fan.patch->points_m) centre += across(point, a);
   fan.acrossCentre_m = centre / static_cast<double>(fan.patch->points_m.size());
   fan.alongLo_m = INFINITY, fan.alongHi_m = -INFINITY;
   for (const Vec3& point : fan.patch->points_m) {
-    fan.acrossRadius_m = std::max(fan.acrossRadius_m, (point - point.dot(a) * a - fan.acrossCentre_m).norm());
+    fan.acrossRadius_m = std::max(fan.acrossRadius_m, (across(point, a) - fan.acrossCentre_m).norm());
     fan.alongLo_m = std::min(fan.alongLo_m, point.dot(a)), fan.alongHi_m = std::max(fan.alongHi_m, point.dot(a));
   }
   fan.acrossRadius_m += fan.near_m, fan.alongLo_m -= fan.near_m, fan.alongHi_m += fan.near_m;
@@ -173,12 +176,12 @@ bool CurvedLeaveProof::planeClear(const SmoothLeaveProof::Ball* chunks, std::siz
   // a (the normals are across it): each climbs along a sign(d . a) at |d . a|, however wide the
   // fan, so that m is taken whenever the share is above grazing.
   const Vec3 from = fan.centre_m - centre_B;
-  const Vec3 across = from - from.dot(fan.axis) * fan.axis;
+  const Vec3 sideways = across(from, fan.axis);
   Vec3 toward = fan.axis;
   if (from.norm() > 0.0 && from.normalized().dot(fan.axis) >= cosLean)
     toward = from.normalized();
-  else if (across.norm() > 0.0)
-    toward = cosLean * fan.axis + std::sin(lean) * across.normalized();
+  else if (sideways.norm() > 0.0)
+    toward = cosLean * fan.axis + std::sin(lean) * sideways.normalized();
   const auto separates = [&](const Vec3& m, double lowest) {
     double highest = m.dot(box.center()) + 0.5 * m.cwiseAbs().dot(box.diagonal());
     if (count > 0) {
@@ -213,7 +216,7 @@ bool CurvedLeaveProof::insideCylinder(const SmoothLeaveProof::Ball& b, const Fan
   if (!fan.cylinder) return false;
   const AxialQuadric& q = *fan.cylinder;
   const Vec3 r = b.centre_B - q.origin;
-  return (r - r.dot(q.axis) * q.axis).norm() + b.radius_m + slack_m_ < std::sqrt(q.c0);
+  return across(r, q.axis).norm() + b.radius_m + slack_m_ < std::sqrt(q.c0);
 }
 
 bool CurvedLeaveProof::slopeClear(const SmoothLeaveProof::Ball& b, const Fan& fan) const {
@@ -227,7 +230,7 @@ bool CurvedLeaveProof::slopeClear(const SmoothLeaveProof::Ball& b, const Fan& fa
   if (!fan.startsFound) findStarts(fan);
   const Vec3& a = fan.cylinder->axis;
   const double da = fan.axis.dot(a), k = da / std::sqrt(std::max(0.0, 1.0 - da * da));
-  const double h = (b.centre_B - b.centre_B.dot(a) * a - fan.acrossCentre_m).norm();
+  const double h = (across(b.centre_B, a) - fan.acrossCentre_m).norm();
   const double reach = b.radius_m + slack_m_;
   const double tauLo = std::max(0.0, h - fan.acrossRadius_m - reach), tauHi = h + fan.acrossRadius_m + reach;
   const double lo = fan.alongLo_m + std::min(k * tauLo, k * tauHi), hi = fan.alongHi_m + std::max(k * tauLo, k * tauHi);

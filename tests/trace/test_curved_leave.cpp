@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,14 +42,26 @@ struct Claims {
   std::size_t faces = 0, proven = 0, rays = 0;  // faces, those proven, and their reflections cast
 };
 
+/// The proof for one Sun, made as the tracer makes it, with what it is made from.
+struct Proof {
+  Proof(const Model& m, const detail::RayScene& scene, const Vec3& sun_B)
+      : posed(detail::posedVertices(m.outlines, scene.bodyFromComponent())),
+        fixed(detail::SmoothLeaveProof::fixedBalls(m.outlines, m.craft.components)),
+        patches(detail::CurvedLeaveProof::patchesFor(scene)),
+        proof(scene, m.outlines, posed, fixed, patches, sun_B) {}
+  std::vector<std::vector<Vec3>> posed;
+  std::vector<std::optional<detail::SmoothLeaveProof::Balls>> fixed;
+  detail::CurvedLeaveProof::Patches patches;
+  detail::CurvedLeaveProof proof;
+};
+
 /// The faces CurvedLeaveProof proves for this Sun, each claim checked by casting the reflections
 /// of an (n + 1) x (n + 1) grid of points over each proven face, edges included, where sunlight
 /// arrives.
 Claims provenAndChecked(const Model& m, const detail::RayScene& scene, const Vec3& sun_B, int n = 60) {
-  const auto posed = detail::posedVertices(m.outlines, scene.bodyFromComponent());
-  const auto fixed = detail::SmoothLeaveProof::fixedBalls(m.outlines, m.craft.components);
-  const auto patches = detail::CurvedLeaveProof::patchesFor(scene);
-  const detail::CurvedLeaveProof proof(scene, m.outlines, posed, fixed, patches, sun_B);
+  const Proof made(m, scene, sun_B);
+  const auto& patches = made.patches;
+  const auto& proof = made.proof;
   const Vec3 d = -sun_B;
   Claims claims;
   for (std::size_t c = 0; c < patches.size(); ++c) {
@@ -92,10 +105,7 @@ Claims provenAndChecked(const Model& m, const detail::RayScene& scene, const Vec
 
 /// Whether the proof for this Sun proves face `front` of part `part` of component c.
 bool proves(const Model& m, const detail::RayScene& scene, const Vec3& sun_B, std::size_t c, std::size_t part, bool front) {
-  const auto posed = detail::posedVertices(m.outlines, scene.bodyFromComponent());
-  const auto fixed = detail::SmoothLeaveProof::fixedBalls(m.outlines, m.craft.components);
-  const auto patches = detail::CurvedLeaveProof::patchesFor(scene);
-  return detail::CurvedLeaveProof(scene, m.outlines, posed, fixed, patches, sun_B).leaves(c, part, front);
+  return Proof(m, scene, sun_B).proof.leaves(c, part, front);
 }
 
 // Every face proven on the bundled models with curved shapes, over 40 Suns, leaves by brute force.

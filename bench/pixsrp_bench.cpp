@@ -12,8 +12,10 @@
 // Prints figures; asserts nothing but that the tracer on 1 and 2 threads sees the same primary
 // hits (the plain loop, without robust mode, may not).
 //   pixsrp_bench [MODEL.yaml ...] [PITCH] [--rounds N]
-// With --rounds N every line runs N times, round after round, and its fastest round is printed
-// (and makes the ratios): this machine's speed drifts by 2-3x within minutes.
+// The lines are timed direction by direction (every line of one direction, then the next), so that
+// the lines a ratio compares run seconds apart. With --rounds N that is done N times, and each
+// line's figure at each direction is its fastest round's, summed over the directions for the
+// print and the ratios: this machine's speed drifts by 2-3x within minutes.
 // For a model with thermal models or emitters, also the cost of thermal re-radiation: the same
 // directions with it off (a copy of the model without thermal models and emitters), on, and traced
 // with 8 infrared rays, interleaved and the fastest of 5 rounds kept, and the Monte Carlo scatter of
@@ -23,6 +25,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -89,7 +92,6 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
     bool adaptive;
     int bounces;
   };
-  Figures figures[12][2];
   const Run runs[] = {{"bare Embree, rectangle", Kind::Bare, false, 0},
                       {"plain loop, rectangle", Kind::PlainRectangle, false, 0},
                       {"plain loop, uniform array's rays", Kind::PlainTight, false, 0},
@@ -115,15 +117,19 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
     bare.setPose(poseFor(craft, suns[d]));
     tracerSecondariesBare[d] = bench::inFrame(rays_B, bare.sceneOrigin_B());
   }
-  // Every line once a round, rounds one after the other, and each line's fastest round kept: this
-  // machine's speed drifts by 2-3x, and the fastest round is the one least disturbed.
+  // Every line of one direction, then the next direction, round after round; each line's
+  // figures at each direction from its fastest round, summed over the directions. This machine's
+  // speed drifts by 2-3x within minutes: the lines a ratio compares are timed seconds apart, on the
+  // same direction, and the fastest round of each is the one least disturbed.
+  constexpr std::size_t kRuns = std::size(runs);
+  std::vector<std::array<std::array<Figures, 2>, kRuns>> fastest(suns.size());
   for (int round = 0; round < rounds; ++round) {
-    for (std::size_t r = 0; r < std::size(runs); ++r) {
-      const Run& run = runs[r];
-      for (int threads = 1; threads <= 2; ++threads) {
-        Figures f;
-        for (std::size_t d = 0; d < suns.size(); ++d) {
-          const Vec3& sun = suns[d];
+    for (std::size_t d = 0; d < suns.size(); ++d) {
+      const Vec3& sun = suns[d];
+      for (std::size_t r = 0; r < kRuns; ++r) {
+        const Run& run = runs[r];
+        for (int threads = 1; threads <= 2; ++threads) {
+          Figures f;
           const auto t0 = Clock::now();
           if (run.kind == Kind::Bare) {
             bare.setPose(poseFor(craft, sun));
@@ -170,12 +176,20 @@ int benchModel(const std::string& path, double pitch_m, int rounds) {
             f.rays += res.rays, f.primaryRays += res.primaryRays;
             f.primaryHits += run.adaptive ? 0 : res.hitsPerBounce[0];  // adaptive: fill not defined per ray
           }
+          Figures& best = fastest[d][r][static_cast<std::size_t>(threads - 1)];
+          if (round == 0 || f.seconds < best.seconds) best = f;
         }
-        Figures& best = figures[r][threads - 1];
-        if (round == 0 || f.seconds < best.seconds) best = f;
       }
     }
   }
+  Figures figures[kRuns][2];
+  for (std::size_t d = 0; d < suns.size(); ++d)
+    for (std::size_t r = 0; r < kRuns; ++r)
+      for (std::size_t t = 0; t < 2; ++t) {
+        const Figures& f = fastest[d][r][t];
+        Figures& sum = figures[r][t];
+        sum.seconds += f.seconds, sum.rays += f.rays, sum.primaryRays += f.primaryRays, sum.primaryHits += f.primaryHits;
+      }
   for (std::size_t r = 0; r < std::size(runs); ++r)
     for (int threads = 1; threads <= 2; ++threads) {
       const std::string label = fmt::format("{}; {}", runs[r].name, threads);
@@ -304,7 +318,7 @@ int main(int argc, char** argv) {
     else pitch_m = parseLength_m(a);
   }
   if (models.empty()) models = {PIXSRP_MODELS "/gnss_boxwing.yaml", PIXSRP_MODELS "/probe_curved.yaml", PIXSRP_MODELS "/cad_orbiter.yaml"};
-  fmt::print("pixsrp bench: {} hardware threads; {} round(s), each line's fastest kept; adaptive fill column is blank (its samples "
+  fmt::print("pixsrp bench: {} hardware threads; {} round(s), each line's fastest at each direction kept; adaptive fill column is blank (its samples "
              "stand for many pixels)\n",
              omp_get_num_procs(), rounds);
   int status = 0;

@@ -36,9 +36,11 @@ PIXSRP_LANE_INLINE void strike(const CurvedStrikeSetup& setup, const Sides& side
   const double sharedMomentum = sharedPower_W / kSpeedOfLight_mps;  // [N]
   const double cx = setup.centerOfMass_m.x(), cy = setup.centerOfMass_m.y(), cz = setup.centerOfMass_m.z();
   QuadricHitLanes& h = lanes.hits;
+  // Every lane refined first, then every lane struck: each pass's chain of square roots and
+  // divisions is short, and the lanes' chains run side by side (the same bits as lane by lane).
+  refineQuadricLanesIn(h, n, [&](int k) { return sides.side(k); });
   for (int k = 0; k < n; ++k) {
     const QuadricSideLane side = sides.side(k);
-    refineQuadricLane(h, k, side);
     const double dx = kOwnRays ? side.dirX : sdx, dy = kOwnRays ? side.dirY : sdy, dz = kOwnRays ? side.dirZ : sdz;
     const double power_W = kOwnRays ? lanes.rayPower_W[k] : sharedPower_W;
     const double momentum = kOwnRays ? power_W / kSpeedOfLight_mps : sharedMomentum;  // (interact()'s)

@@ -2,7 +2,7 @@
 // The primary hits of a packet's pixels on the sides of curved primitives fixed to the body (a
 // cylinder's, cone's, paraboloid's or sphere's), refined and struck lane against lane for the
 // facet tally (internal). Each lane is what RayScene::refine and PathTracer::strike do for one
-// pixel, to the bit: the root nearest Embree's t and the front normal there (refineQuadricLane,
+// pixel, to the bit: the root nearest Embree's t and the front normal there (refineQuadricLanesIn,
 // quadric_lanes.h), the hit point, the face the light arrives on and that face's optics,
 // interact() and the torque arm (kernel_lanes.h). Each lane has its own side and both faces'
 // optics, or (strikeCurvedSideLanes) every lane the same ones; what the packet shares (the

@@ -26,6 +26,11 @@ PIXSRP_LANE_INLINE void strike(const SmoothStrikeSetup& setup, int n, SmoothStri
   const double lx = setup.normalLit_B.x(), ly = setup.normalLit_B.y(), lz = setup.normalLit_B.z();
   const LaneKernel kernel(setup.dir_B, setup.specular, setup.diffuse, setup.power_W, setup.centerOfMass_m);
   lanes.reflectedPower_W = setup.power_W * setup.specular;
+  // Three passes over the lanes: the hit points and interpolated normals of every lane, then their
+  // kernel normals (a square root and divisions), then the strikes (and the reflections' square
+  // roots and divisions): each pass's chain is short, and the lanes' chains run side by side (the
+  // same bits as lane by lane).
+  alignas(32) double mxs[SmoothStrikeLanes::kLanes], mys[SmoothStrikeLanes::kLanes], mzs[SmoothStrikeLanes::kLanes];
   for (int k = 0; k < n; ++k) {
     const double ox = lanes.originX_B[k], oy = lanes.originY_B[k], oz = lanes.originZ_B[k];
     // SmoothTriangle::strike.
@@ -41,9 +46,13 @@ PIXSRP_LANE_INLINE void strike(const SmoothStrikeSetup& setup, int n, SmoothStri
     const double w2Capped = w2Top < w2Raw ? w2Top : w2Raw;
     const double w2 = w2Raw < 0.0 ? 0.0 : w2Capped;
     const double w0 = (1.0 - w1) - w2;
-    const double mx = (w0 * n0x + w1 * n1x) + w2 * n2x;
-    const double my = (w0 * n0y + w1 * n1y) + w2 * n2y;
-    const double mz = (w0 * n0z + w1 * n1z) + w2 * n2z;
+    lanes.pointX_B[k] = px, lanes.pointY_B[k] = py, lanes.pointZ_B[k] = pz;
+    mxs[k] = (w0 * n0x + w1 * n1x) + w2 * n2x;
+    mys[k] = (w0 * n0y + w1 * n1y) + w2 * n2y;
+    mzs[k] = (w0 * n0z + w1 * n1z) + w2 * n2z;
+  }
+  for (int k = 0; k < n; ++k) {
+    const double mx = mxs[k], my = mys[k], mz = mzs[k];
     const double m2 = (mx * mx + my * my) + mz * mz;
     const bool smooth = m2 > 0.0;
     const double root = std::sqrt(smooth ? m2 : 1.0);
@@ -54,9 +63,11 @@ PIXSRP_LANE_INLINE void strike(const SmoothStrikeSetup& setup, int n, SmoothStri
     const double twoC = 2.0 * c;
     const double leaves = ((dx - twoC * sx) * lx + (dy - twoC * sy) * ly) + (dz - twoC * sz) * lz;
     const bool shade = smooth & (c < 0.0) & (leaves > 0.0);  // (no branch: the lanes go together)
-    const double kx = shade ? sx : lx, ky = shade ? sy : ly, kz = shade ? sz : lz;
-    kernel.strike<kReflects>(k, px, py, pz, kx, ky, kz, lanes);
+    lanes.kernelX_B[k] = shade ? sx : lx, lanes.kernelY_B[k] = shade ? sy : ly, lanes.kernelZ_B[k] = shade ? sz : lz;
   }
+  for (int k = 0; k < n; ++k)
+    kernel.strike<kReflects>(k, lanes.pointX_B[k], lanes.pointY_B[k], lanes.pointZ_B[k], lanes.kernelX_B[k], lanes.kernelY_B[k],
+                             lanes.kernelZ_B[k], lanes);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@ namespace pixsrp::detail {
 
 PIXSRP_LANE_CLONES
 void refineQuadricLanes(int n, QuadricHitLanes& L) {
-  for (int k = 0; k < n; ++k) refineQuadricLane(L, k);
+  refineQuadricLanesIn(L, n, [&](int k) { return sideLane(L, k); });
 }
 
 }  // namespace pixsrp::detail

@@ -15,7 +15,7 @@ namespace pixsrp::detail {
 
 /// Up to 16 lanes, each its own side and ray (in the side's frame): in, the side, the ray and
 /// Embree's t; out, the refined t and the unit front normal at origin + t dir. (Lanes refined on
-/// one side they share, refineQuadricLane's QuadricSideLane, need only their rays: setRay.)
+/// one side they share, refineQuadricLanesIn's QuadricSideLane, need only their rays: setRay.)
 struct QuadricHitLanes {
   static constexpr int kLanes = 16;
   alignas(32) double baseX[kLanes], baseY[kLanes], baseZ[kLanes];  // AxialQuadric::origin
@@ -72,7 +72,7 @@ PIXSRP_LANE_INLINE AlongLane alongLane(double rx, double ry, double rz, double d
 /// Refines lanes 0 .. n-1 (n <= 16).
 void refineQuadricLanes(int n, QuadricHitLanes& lanes);
 
-/// A lane's side and ray direction as refineQuadricLane reads them (QuadricHitLanes::setSide).
+/// A lane's side and ray direction as rootQuadricLane and normalQuadricLane read them (QuadricHitLanes::setSide).
 struct QuadricSideLane {
   double baseX, baseY, baseZ, axisX, axisY, axisZ, c0, c1, c2, frontSign, dirX, dirY, dirZ;
 };
@@ -85,15 +85,11 @@ inline QuadricSideLane sideLane(const AxialQuadric& q, double sign, const Vec3& 
   return {q.origin.x(), q.origin.y(), q.origin.z(), q.axis.x(), q.axis.y(), q.axis.z(), q.c0, q.c1, q.c2, sign, dir.x(), dir.y(), dir.z()};
 }
 
-/// Refines lane k (its origin and t from L) on side S: what refineQuadricLanes does for each
-/// lane, for the lane functions that refine and go on at once (curved_strikes.h). S is lane k's
-/// own (sideLane(L, k)) or one side all lanes share.
-PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k, const QuadricSideLane& S) {
-  const double ax = S.axisX, ay = S.axisY, az = S.axisZ;
-  const double dx = S.dirX, dy = S.dirY, dz = S.dirZ;
-  const double c0 = S.c0, c1 = S.c1, c2 = S.c2;
+/// The refinement of lane k (its origin and t from L) on side S, lane k's own (sideLane(L, k)) or
+/// one side all lanes share, first half: lane k's refined t (L.t[k]), nearestRoot's.
+PIXSRP_LANE_INLINE void rootQuadricLane(QuadricHitLanes& L, int k, const QuadricSideLane& S) {
   const double rx = L.originX[k] - S.baseX, ry = L.originY[k] - S.baseY, rz = L.originZ[k] - S.baseZ;
-  const auto [a, b, c, oa, da] = alongLane(rx, ry, rz, dx, dy, dz, ax, ay, az, c0, c1, c2);
+  const auto [a, b, c, oa, da] = alongLane(rx, ry, rz, S.dirX, S.dirY, S.dirZ, S.axisX, S.axisY, S.axisZ, S.c0, S.c1, S.c2);
   // nearestRoot: the discriminant clamped at zero (std::max keeps a NaN), every candidate
   // computed and taken only where nearestRoot would consider it (no branch: the lanes go together).
   const double hint = L.tHint[k];
@@ -113,11 +109,16 @@ PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k, const Quadr
   const bool takeC = !qNonZero & aNonZero & (std::abs(tC) < INFINITY) & (gapC < bestGap);
   best = takeC ? tC : best;
   L.t[k] = best;
-  // outwardNormal at origin + t dir, signed to the front.
-  const double px = L.originX[k] + best * dx, py = L.originY[k] + best * dy, pz = L.originZ[k] + best * dz;
+}
+
+/// Second half: outwardNormal at origin + t dir (t from rootQuadricLane), signed to the front.
+PIXSRP_LANE_INLINE void normalQuadricLane(QuadricHitLanes& L, int k, const QuadricSideLane& S) {
+  const double ax = S.axisX, ay = S.axisY, az = S.axisZ;
+  const double best = L.t[k];
+  const double px = L.originX[k] + best * S.dirX, py = L.originY[k] + best * S.dirY, pz = L.originZ[k] + best * S.dirZ;
   const double sx = px - S.baseX, sy = py - S.baseY, sz = pz - S.baseZ;
   const double z = (sx * ax + sy * ay) + sz * az;
-  const double slope = c1 + 2.0 * c2 * z;
+  const double slope = S.c1 + 2.0 * S.c2 * z;
   const double gx = 2.0 * (sx - z * ax) - slope * ax, gy = 2.0 * (sy - z * ay) - slope * ay, gz = 2.0 * (sz - z * az) - slope * az;
   const double len = std::sqrt((gx * gx + gy * gy) + gz * gz);
   const bool degenerate = !(len > 0.0);  // a cone's apex: the axis
@@ -126,7 +127,17 @@ PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k, const Quadr
   L.normalY[k] = sign * (degenerate ? ay : gy / len);
   L.normalZ[k] = sign * (degenerate ? az : gz / len);
 }
-/// Refines lane k on its own side.
-PIXSRP_LANE_INLINE void refineQuadricLane(QuadricHitLanes& L, int k) { refineQuadricLane(L, k, sideLane(L, k)); }
+
+/// Refines lanes 0 .. n-1 (n <= 16) of L, lane k on side sideOf(k): the roots of every lane, then
+/// the normals of every lane. Each lane's arithmetic is what one lane alone would do, to the bit; in
+/// two passes, the lanes' square roots and divisions do not wait on one another (each pass's chain
+/// is half a lane's). refineQuadricLanes, and the lane functions that refine and go on
+/// (curved_strikes.h), refine by it.
+template <class SideOf>
+PIXSRP_LANE_INLINE void refineQuadricLanesIn(QuadricHitLanes& L, int n, SideOf&& sideOf) {
+  for (int k = 0; k < n; ++k) rootQuadricLane(L, k, sideOf(k));
+  for (int k = 0; k < n; ++k) normalQuadricLane(L, k, sideOf(k));
+}
+
 
 }  // namespace pixsrp::detail
